@@ -252,6 +252,9 @@ importers:
       '@colyseus/schema':
         specifier: 'catalog:'
         version: 5.0.34(typescript@6.0.3)
+      flatbush:
+        specifier: ^4.7.0
+        version: 4.7.0
 
   libs/react-sdf2d:
     dependencies:
