@@ -1,0 +1,170 @@
+import { parseArgs } from 'node:util';
+import {
+  ConfigError,
+  checkNumber,
+  type GameRoomOptions,
+  type ResolvedRoomOptions,
+  resolveRoomOptions,
+} from './room-options.js';
+
+/** Process-level configuration of the CLI server. */
+export interface ServerConfig {
+  /** TCP port; 0 picks a free one. */
+  port: number;
+  /** Interface to bind; 127.0.0.1 unless told otherwise. */
+  host: string;
+  /** Redis URL; when set, rooms are shared with other processes through RedisPresence + RedisDriver. */
+  redisUrl: string | null;
+  /** Rooms created in this process at start so the lobby is never empty. */
+  initialRooms: number;
+  /** Options of every room this process hosts. */
+  room: ResolvedRoomOptions;
+}
+
+interface FlagSpec {
+  env: string;
+  description: string;
+  kind: 'number' | 'string';
+}
+
+/** Every flag with its environment variable; `--flag value`, `--flag=value` or `ENV=value`. */
+export const FLAGS: Readonly<Record<string, FlagSpec>> = {
+  port: { env: 'PORT', kind: 'number', description: 'TCP port, 0 for a free one (default 3000)' },
+  host: {
+    env: 'HOST',
+    kind: 'string',
+    description: 'interface to bind (default 127.0.0.1; 0.0.0.0 for all)',
+  },
+  name: { env: 'SERVER_NAME', kind: 'string', description: 'room name in the lobby (default decla.red)' },
+  'player-limit': { env: 'PLAYER_LIMIT', kind: 'number', description: 'humans per room, 1–64 (default 16)' },
+  'bot-count': {
+    env: 'BOT_COUNT',
+    kind: 'number',
+    description: 'bots fill rooms to this, 0–64 (default 16)',
+  },
+  seed: { env: 'SEED', kind: 'number', description: 'world seed, unsigned 32-bit (default random)' },
+  'score-limit': { env: 'SCORE_LIMIT', kind: 'number', description: 'points to win a round (default 1000)' },
+  'world-size': { env: 'WORLD_SIZE', kind: 'number', description: 'world radius in units (default 8000)' },
+  'physics-rate': {
+    env: 'PHYSICS_RATE',
+    kind: 'number',
+    description: 'physics steps per second, 20–500 (default 200)',
+  },
+  'patch-rate': { env: 'PATCH_RATE', kind: 'number', description: 'state patches per second (default 20)' },
+  'reconnect-seconds': {
+    env: 'RECONNECT_SECONDS',
+    kind: 'number',
+    description: 'seconds to rejoin and keep your character (default 20)',
+  },
+  rooms: { env: 'ROOMS', kind: 'number', description: 'rooms opened at start, 0–32 (default 1)' },
+  'redis-url': {
+    env: 'REDIS_URL',
+    kind: 'string',
+    description: 'share matchmaking over Redis (default off)',
+  },
+};
+
+const ROOM_KEYS: Readonly<Record<string, keyof GameRoomOptions>> = {
+  name: 'name',
+  'player-limit': 'playerLimit',
+  'bot-count': 'botCount',
+  seed: 'seed',
+  'score-limit': 'scoreLimit',
+  'world-size': 'worldSize',
+  'physics-rate': 'physicsRate',
+  'patch-rate': 'patchRate',
+  'reconnect-seconds': 'reconnectSeconds',
+};
+
+/** Usage text for `--help`. */
+export function usage(): string {
+  const lines = Object.entries(FLAGS).map(
+    ([flag, spec]) => `  --${flag.padEnd(18)} ${spec.env.padEnd(18)} ${spec.description}`,
+  );
+  return `usage: decla-red-server [flags]   (every flag also reads the environment variable beside it)\n${lines.join('\n')}`;
+}
+
+function toNumber(flag: string, raw: string, problems: string[]): number | undefined {
+  const trimmed = raw.trim();
+  const value = trimmed === '' ? Number.NaN : Number(trimmed);
+  if (!Number.isFinite(value)) {
+    problems.push(`--${flag} (${FLAGS[flag]?.env}) must be a number (got ${JSON.stringify(raw)})`);
+    return undefined;
+  }
+  return value;
+}
+
+/**
+ * Reads the configuration from command-line flags, falling back to environment variables, then to
+ * defaults. Flags win over the environment.
+ *
+ * @throws {@link ConfigError} for unknown flags and every invalid value, all listed at once.
+ * @example
+ * ```ts
+ * const config = parseServerConfig(process.argv.slice(2), process.env);
+ * ```
+ */
+export function parseServerConfig(
+  argv: readonly string[],
+  env: Readonly<Record<string, string | undefined>>,
+) {
+  let values: Record<string, string | boolean | undefined>;
+  try {
+    const options = Object.fromEntries(Object.keys(FLAGS).map((flag) => [flag, { type: 'string' as const }]));
+    values = parseArgs({ args: [...argv], options, strict: true, allowPositionals: false }).values;
+  } catch (error) {
+    throw new ConfigError([`${(error as Error).message} (try --help)`]);
+  }
+  const raw = (flag: string): string | undefined => {
+    const fromFlag = values[flag];
+    if (typeof fromFlag === 'string') return fromFlag;
+    const fromEnv = env[FLAGS[flag]?.env ?? ''];
+    return fromEnv === undefined || fromEnv === '' ? undefined : fromEnv;
+  };
+  const problems: string[] = [];
+  const room: GameRoomOptions = {};
+  for (const [flag, key] of Object.entries(ROOM_KEYS)) {
+    const value = raw(flag);
+    if (value === undefined) continue;
+    if (key === 'name') room.name = value;
+    else {
+      const n = toNumber(flag, value, problems);
+      if (n !== undefined) room[key] = n;
+    }
+  }
+  const port = raw('port') === undefined ? 3000 : toNumber('port', raw('port') ?? '', problems);
+  const portProblem =
+    port === undefined ? null : checkNumber('port', port, { min: 0, max: 65535, integer: true });
+  if (portProblem) problems.push(portProblem);
+  const rooms = raw('rooms') === undefined ? 1 : toNumber('rooms', raw('rooms') ?? '', problems);
+  const roomsProblem =
+    rooms === undefined ? null : checkNumber('rooms', rooms, { min: 0, max: 32, integer: true });
+  if (roomsProblem) problems.push(roomsProblem);
+  const host = raw('host') ?? '127.0.0.1';
+  if (!/^[A-Za-z0-9.:-]+$/.test(host)) problems.push(`--host must be a host name or address (got ${host})`);
+  const redisUrl = raw('redis-url') ?? null;
+  if (redisUrl !== null && !/^rediss?:\/\/.+/.test(redisUrl)) {
+    problems.push(`--redis-url (REDIS_URL) must start with redis:// or rediss:// (got ${redisUrl})`);
+  }
+  let resolved: ResolvedRoomOptions | undefined;
+  try {
+    resolved = resolveRoomOptions(room);
+  } catch (error) {
+    if (!(error instanceof ConfigError)) throw error;
+    // Name the flag and variable the user actually typed, not the option key.
+    for (const problem of error.problems) {
+      const entry = Object.entries(ROOM_KEYS).find(([, key]) => problem.startsWith(`${key} `));
+      problems.push(
+        entry ? `--${entry[0]} (${FLAGS[entry[0]]?.env})${problem.slice(entry[1].length)}` : problem,
+      );
+    }
+  }
+  if (problems.length > 0 || !resolved) throw new ConfigError(problems);
+  return {
+    port: port ?? 3000,
+    host,
+    redisUrl,
+    initialRooms: rooms ?? 1,
+    room: resolved,
+  } satisfies ServerConfig;
+}

@@ -1,0 +1,97 @@
+/**
+ * Message names and payloads between the decla.red client and server. String names (not numbers) so
+ * traffic reads in a debugger; both sides import these constants instead of spelling the strings.
+ */
+
+/** Room name the server registers and the client joins. */
+export const ROOM_NAME = 'decla.red';
+
+/** Messages a client sends. */
+export const ClientMessage = {
+  /** Movement, aim and trigger; send on change and at least every 250 ms while held. */
+  input: 'input',
+  /** Size of the client's view rectangle in world units; the server bounds it by the fair view. */
+  view: 'view',
+  /** Frame-rate report every 15 s, collected into the server's Prometheus histogram. */
+  clientStats: 'clientStats',
+} as const;
+/** One of {@link ClientMessage}'s values. */
+export type ClientMessageName = (typeof ClientMessage)[keyof typeof ClientMessage];
+
+/** Messages the server sends. */
+export const ServerMessage = {
+  /** Sent once after joining (and after reconnecting): who you are and how the room runs. */
+  welcome: 'welcome',
+  /** Directions to living characters outside your view, at the patch rate. */
+  directions: 'directions',
+  /** A game event near you (shots, hits, +1) or of global interest (kills, captures, round end). */
+  event: 'event',
+  /** The server dropped one of your messages; `reason` says why. At most one per second. */
+  rejected: 'rejected',
+} as const;
+/** One of {@link ServerMessage}'s values. */
+export type ServerMessageName = (typeof ServerMessage)[keyof typeof ServerMessage];
+
+/** Options passed to `client.joinOrCreate(ROOM_NAME, options)`. */
+export interface JoinOptions {
+  /** Player name, 1–20 characters after trimming; control characters are rejected. */
+  name: string;
+}
+
+/** Payload of {@link ClientMessage.input}. Movement is a direction, aim a world-space point. */
+export interface InputMessage {
+  /** Client's counter, echoed nowhere yet; lets a client drop stale acks later. Unsigned 32-bit. */
+  seq: number;
+  /** Walk direction, each axis in [-1, 1] (world axes: +x right, +y up). */
+  moveX: number;
+  moveY: number;
+  /** World-space point the character aims at; within ±1e6 units. */
+  aimX: number;
+  aimY: number;
+  /** True while the trigger is held. */
+  shoot: boolean;
+}
+
+/** Payload of {@link ClientMessage.view}: the client's visible world size. */
+export interface ViewMessage {
+  /** World units, 1–100 000. */
+  width: number;
+  height: number;
+}
+
+/** Payload of {@link ClientMessage.clientStats}. */
+export interface ClientStatsMessage {
+  /** Frames per second the client measured, 0–1000. */
+  fps: number;
+  /** Render scale of the distance pass, 0–4. */
+  distanceScale: number;
+  /** Render scale of the lights pass, 0–4. */
+  lightsScale: number;
+}
+
+/** Payload of {@link ServerMessage.welcome}. */
+export interface WelcomeMessage {
+  /** Key of your character in `state.characters` and `state.players`. */
+  characterId: string;
+  /** 0 = decla, 1 = red. */
+  team: number;
+  /** Largest view rectangle the server honours, in world units, for your last `view` message. */
+  viewWidth: number;
+  viewHeight: number;
+  physicsRate: number;
+  patchRate: number;
+}
+
+/** Payload of {@link ServerMessage.directions}: angles in whole degrees, 0 = +x, counter-clockwise. */
+export interface DirectionsMessage {
+  /** Directions to living characters of your team outside your view. */
+  allies: number[];
+  /** Directions to living characters of the other team outside your view. */
+  enemies: number[];
+}
+
+/** Payload of {@link ServerMessage.rejected}. */
+export interface RejectedMessage {
+  type: string;
+  reason: string;
+}

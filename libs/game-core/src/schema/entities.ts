@@ -1,0 +1,84 @@
+import { Schema, type } from '@colyseus/schema';
+
+/**
+ * One character as clients see it. Positions are world units (y up). The three circles are sent in
+ * the character's own frame (rotation removed) as whole units, so a character walking steadily only
+ * changes `x`, `y`, `vx`, `vy` and `angle` between patches.
+ *
+ * World position of circle i: `(x, y) + rotate((cxi, cyi), angle)` with
+ * `rotate((a, b), θ) = (a·cosθ − b·sinθ, a·sinθ + b·cosθ)`. Radii: head 50, feet 20 (see rules).
+ */
+export class CharacterState extends Schema {
+  @type('string') id = '';
+  @type('uint8') team = 0;
+  @type('boolean') alive = true;
+  /** Whole health points, 0–100. */
+  @type('uint8') health = 100;
+  /** Whole energy points, 0–80. */
+  @type('uint8') energy = 0;
+  @type('float32') x = 0;
+  @type('float32') y = 0;
+  /** Velocity in whole units per second, for extrapolation between patches. */
+  @type('int16') vx = 0;
+  @type('int16') vy = 0;
+  /** Rotation in radians of "up" from +y, counter-clockwise, in [−π, π]. */
+  @type('float32') angle = 0;
+  /** Head, left foot, right foot centres in the character frame, whole units. */
+  @type('int8') c0x = 0;
+  @type('int8') c0y = 0;
+  @type('int8') c1x = 0;
+  @type('int8') c1y = 0;
+  @type('int8') c2x = 0;
+  @type('int8') c2y = 0;
+  /** Whole seconds until respawn while dead, else 0. */
+  @type('uint8') respawnIn = 0;
+}
+
+/** A projectile. Radius and fade are constants of the rules. */
+export class ProjectileState extends Schema {
+  @type('string') id = '';
+  @type('uint8') team = 0;
+  @type('float32') x = 0;
+  @type('float32') y = 0;
+  @type('int16') vx = 0;
+  @type('int16') vy = 0;
+  /** Remaining strength (= damage it would do), whole points. */
+  @type('uint8') strength = 0;
+}
+
+/** A planet. `shape` never changes during a round; `ownership` moves as teams conquer it. */
+export class PlanetState extends Schema {
+  @type('string') id = '';
+  @type('float32') x = 0;
+  @type('float32') y = 0;
+  @type('float32') radius = 0;
+  /**
+   * JSON of the game-core `PlanetShape` (world-space vertices and outline noise), exactly what the
+   * server collides with; parse once per planet and draw it with the shared SDF.
+   */
+  @type('string') shape = '';
+  /** 0 = decla … 1 = red; neutral while |ownership − 0.5| < 0.1. */
+  @type('float32') ownership = 0.5;
+}
+
+/** A lamp: a static coloured light. */
+export class LampState extends Schema {
+  @type('string') id = '';
+  @type('float32') x = 0;
+  @type('float32') y = 0;
+  /** CSS colour, e.g. `#ffd28a`. */
+  @type('string') color = '#ffffff';
+  @type('float32') intensity = 1;
+}
+
+/** Scoreboard entry of one character (human or bot); visible to every client. */
+export class PlayerInfo extends Schema {
+  @type('string') id = '';
+  @type('string') name = '';
+  @type('uint8') team = 0;
+  @type('boolean') isBot = false;
+  /** False while a human is away inside the reconnection window. */
+  @type('boolean') connected = true;
+  @type('uint16') kills = 0;
+  @type('uint16') deaths = 0;
+}

@@ -1,0 +1,3 @@
+export * from './entities.js';
+export * from './game-state.js';
+export * from './planet-shape.js';
