@@ -286,6 +286,9 @@ importers:
       '@types/three':
         specifier: 'catalog:'
         version: 0.187.0
+      jsdom:
+        specifier: ^27.4.0
+        version: 27.4.0
       react:
         specifier: 'catalog:'
         version: 19.3.1
