@@ -278,8 +278,8 @@ importers:
         specifier: 'catalog:'
         version: 9.8.2(@types/react@19.3.3)(react-dom@19.3.1(react@19.3.1))(react@19.3.1)(three@0.187.0)
       '@react-three/test-renderer':
-        specifier: ^11.0.0
-        version: 11.0.0(@react-three/fiber@9.8.2(@types/react@19.3.3)(react-dom@19.3.1(react@19.3.1))(react@19.3.1)(three@0.187.0))(react@19.3.1)(three@0.187.0)
+        specifier: ^9.1.1
+        version: 9.1.1(@react-three/fiber@9.8.2(@types/react@19.3.3)(react-dom@19.3.1(react@19.3.1))(react@19.3.1)(three@0.187.0))(react@19.3.1)(three@0.187.0)
       '@types/react':
         specifier: 'catalog:'
         version: 19.3.3
@@ -797,12 +797,12 @@ packages:
       react-native:
         optional: true
 
-  '@react-three/test-renderer@11.0.0':
-    resolution: {integrity: sha512-5VgxhSB6HeccDCh+VO0YZBC8Uud+dzJ278sia5bw05J1CPr13KI7nQMdCjs/HfHoIhq3ZfDmg4IqjeNUy2RYug==}
+  '@react-three/test-renderer@9.1.1':
+    resolution: {integrity: sha512-4DmLn0tg+AP8aU0Mb5vekjHqFrwRJ3z11HfQGOJIDj6DxZ/5BjRHRsDxY0Y+g4l8+WHysQ6PeuSdzTDDYoGuXg==}
     peerDependencies:
-      '@react-three/fiber': '>=8.8.0'
-      react: '>=17.0'
-      three: '>=0.126'
+      '@react-three/fiber': '>=9.0.0'
+      react: ^19.0.0
+      three: '>=0.156'
 
   '@rolldown/binding-android-arm-eabi@1.4.0':
     resolution: {integrity: sha512-XvouOmCwiV6erLhn4u3gtzT3RE/tXmtG+0HS4r7t1sbUmSLzK4ZUsi8/dexfb/jGEgmjdh+9vWjsOz6pjpHw0Q==}
@@ -2412,7 +2412,7 @@ snapshots:
       - '@types/react'
       - immer
 
-  '@react-three/test-renderer@11.0.0(@react-three/fiber@9.8.2(@types/react@19.3.3)(react-dom@19.3.1(react@19.3.1))(react@19.3.1)(three@0.187.0))(react@19.3.1)(three@0.187.0)':
+  '@react-three/test-renderer@9.1.1(@react-three/fiber@9.8.2(@types/react@19.3.3)(react-dom@19.3.1(react@19.3.1))(react@19.3.1)(three@0.187.0))(react@19.3.1)(three@0.187.0)':
     dependencies:
       '@react-three/fiber': 9.8.2(@types/react@19.3.3)(react-dom@19.3.1(react@19.3.1))(react@19.3.1)(three@0.187.0)
       react: 19.3.1
