@@ -1,0 +1,22 @@
+// Public API of the runtime helpers; re-exported from the package root.
+export {
+  type AnimationCallback,
+  type AnimationFrame,
+  type AnimationHandle,
+  type AnimationOptions,
+  type FrameTimeListener,
+  runAnimation,
+} from './animation.js';
+export {
+  QualityAutoscaler,
+  type QualityAutoscalerEventMap,
+  type QualityAutoscalerOptions,
+  type QualityChangeReason,
+} from './autoscaler.js';
+export {
+  createQualityLadder,
+  type QualityLadder,
+  type QualityLadderOptions,
+  type QualityScales,
+  relativeCost,
+} from './quality-ladder.js';
