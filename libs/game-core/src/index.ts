@@ -1,2 +1,5 @@
 export * from './protocol/index.js';
+export * from './rules/constants.js';
 export * from './schema/index.js';
+export * from './sdf/index.js';
+export * from './sim/index.js';
