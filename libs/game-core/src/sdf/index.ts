@@ -1,0 +1,2 @@
+export * from './planet.js';
+export * from './shapes.js';

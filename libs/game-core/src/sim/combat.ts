@@ -1,0 +1,137 @@
+import {
+  ENERGY_REGEN,
+  MAX_ENERGY,
+  MAX_SHOT_STRENGTH,
+  MIN_SHOT_STRENGTH,
+  POINTS_PER_KILL,
+  PROJECTILE_FADE,
+  PROJECTILE_MAX_BOUNCES,
+  PROJECTILE_RADIUS,
+  PROJECTILE_RESTITUTION,
+  PROJECTILE_SPEED,
+  SHOT_ENERGY_FRACTION,
+  SHOT_INTERVAL,
+} from '../rules/constants.js';
+import type { Character, CircleBody } from './character.js';
+import { refreshNearby, type TraceResult, traceCircle } from './collide.js';
+import { Projectile } from './projectile.js';
+import type { Simulation } from './simulation.js';
+
+const trace: TraceResult = { x: 0, y: 0, t: 0, hit: false, nx: 0, ny: 0 };
+/** A character's circles stay within this of its frame origin (head top at 115, plus spring stretch). */
+const CHARACTER_REACH = 200;
+
+/**
+ * Regenerates energy and fires when asked: a shot takes half the current energy (max 40) as its
+ * strength and leaves the head along the aim at 2500 u/s.
+ */
+export function stepShooting(sim: Simulation, ch: Character, dt: number): void {
+  ch.energy = Math.min(MAX_ENERGY, ch.energy + ENERGY_REGEN * dt);
+  if (ch.shotCooldown > 0) ch.shotCooldown -= dt;
+  if (!(ch.shoot || ch.shootOnce) || ch.shotCooldown > 0) return;
+  ch.shootOnce = false;
+  const strength = Math.min(MAX_SHOT_STRENGTH, ch.energy * SHOT_ENERGY_FRACTION);
+  if (strength < MIN_SHOT_STRENGTH) return;
+  ch.energy -= strength;
+  ch.shotCooldown = SHOT_INTERVAL;
+  const head: CircleBody = ch.head;
+  const gap = head.r + PROJECTILE_RADIUS + 1;
+  const p = new Projectile(
+    sim.nextProjectileId++,
+    ch.id,
+    ch.team,
+    head.x + ch.aimX * gap,
+    head.y + ch.aimY * gap,
+    ch.aimX * PROJECTILE_SPEED,
+    ch.aimY * PROJECTILE_SPEED,
+    PROJECTILE_RADIUS,
+    strength,
+  );
+  sim.projectiles.push(p);
+  sim.emit({ type: 'shot', tick: sim.tick, shooterId: ch.id, projectileId: p.id, x: p.x, y: p.y, strength });
+}
+
+/** First living enemy of the projectile's team whose circles overlap it, or null. */
+function findTarget(sim: Simulation, p: Projectile): Character | null {
+  for (const ch of sim.characters) {
+    if (!ch.alive || ch.team === p.team) continue;
+    if (Math.abs(ch.x - p.x) > CHARACTER_REACH || Math.abs(ch.y - p.y) > CHARACTER_REACH) continue;
+    for (const c of ch.circles) {
+      const dx = c.x - p.x;
+      const dy = c.y - p.y;
+      const rr = c.r + p.r;
+      if (dx * dx + dy * dy < rr * rr) return ch;
+    }
+  }
+  return null;
+}
+
+/** Applies damage; on death scores the kill and starts the respawn timer. */
+export function damage(sim: Simulation, target: Character, amount: number, attackerId: string): void {
+  target.health -= amount;
+  if (target.health > 0) return;
+  target.health = 0;
+  target.alive = false;
+  target.deaths++;
+  target.respawnIn = sim.options.respawnSeconds;
+  target.planetId = -1;
+  const killer = sim.byId.get(attackerId);
+  if (killer !== undefined) killer.kills++;
+  const team = killer?.team ?? (target.team === 0 ? 1 : 0);
+  sim.scores[team] += POINTS_PER_KILL;
+  sim.emit({ type: 'kill', tick: sim.tick, killerId: attackerId, victimId: target.id, team });
+}
+
+/**
+ * Moves every projectile: its strength fades 20/s, it bounces off planets (restitution 0.9, the
+ * third contact removes it), passes through teammates and hits the first enemy it overlaps.
+ */
+export function stepProjectiles(sim: Simulation, dt: number): void {
+  const list = sim.projectiles;
+  for (const p of list) {
+    p.strength -= PROJECTILE_FADE * dt;
+    if (p.strength <= 0) {
+      p.alive = false;
+      continue;
+    }
+    refreshNearby(sim.world, p);
+    traceCircle(p.nearby, p.x, p.y, p.r, p.vx * dt, p.vy * dt, trace);
+    p.x = trace.x;
+    p.y = trace.y;
+    if (trace.hit) {
+      const vn = p.vx * trace.nx + p.vy * trace.ny;
+      if (vn < 0) {
+        p.bounces++;
+        if (p.bounces > PROJECTILE_MAX_BOUNCES) {
+          p.alive = false;
+          continue;
+        }
+        p.vx = (p.vx - 2 * vn * trace.nx) * PROJECTILE_RESTITUTION;
+        p.vy = (p.vy - 2 * vn * trace.ny) * PROJECTILE_RESTITUTION;
+      }
+    }
+    const target = findTarget(sim, p);
+    if (target !== null) {
+      p.alive = false;
+      const amount = p.strength;
+      sim.emit({
+        type: 'hit',
+        tick: sim.tick,
+        projectileId: p.id,
+        shooterId: p.ownerId,
+        targetId: target.id,
+        damage: amount,
+        x: p.x,
+        y: p.y,
+      });
+      damage(sim, target, amount, p.ownerId);
+    }
+  }
+  // Compact in place, keeping order (deterministic and allocation-free).
+  let w = 0;
+  for (let i = 0; i < list.length; i++) {
+    const p = list[i] as Projectile;
+    if (p.alive) list[w++] = p;
+  }
+  list.length = w;
+}

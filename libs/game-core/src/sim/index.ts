@@ -1,0 +1,13 @@
+export * from './bench.js';
+export * from './bots.js';
+export type { CharacterView, CircleView, PlayerInput } from './character.js';
+export * from './conquest.js';
+export * from './events.js';
+export * from './interest.js';
+export { gravityAt } from './physics.js';
+export * from './prng.js';
+export type { ProjectileView } from './projectile.js';
+export * from './roster.js';
+export * from './simulation.js';
+export { StaticIndex } from './spatial.js';
+export * from './world.js';

@@ -1,0 +1,97 @@
+import { FAIR_VIEW_AREA, FAIR_VIEW_MAX_ASPECT, type Team, VIEW_MARGIN } from '../rules/constants.js';
+import type { CharacterView } from './character.js';
+import type { ProjectileView } from './projectile.js';
+import type { Simulation } from './simulation.js';
+import type { Lamp, Planet } from './world.js';
+
+/** A view rectangle: centre and size in world units. */
+export interface ViewRect {
+  readonly x: number;
+  readonly y: number;
+  readonly width: number;
+  readonly height: number;
+}
+
+/** Direction from the view centre to a living character outside the view (for edge arrows). */
+export interface OffscreenCharacter {
+  readonly id: string;
+  readonly team: Team;
+  /** Unit vector. */
+  readonly dx: number;
+  readonly dy: number;
+  readonly distance: number;
+}
+
+/** Everything a client with a given view should know about. */
+export interface InterestView {
+  readonly planets: readonly Planet[];
+  readonly lamps: readonly Lamp[];
+  readonly characters: readonly CharacterView[];
+  readonly projectiles: readonly ProjectileView[];
+  readonly offscreen: readonly OffscreenCharacter[];
+}
+
+/** Circles of a character stay within this of its frame origin. */
+const CHARACTER_REACH = 200;
+/** Lamps light the scene up to this far beyond the view (sdf-2d's lightCutoffDistance default). */
+const LAMP_REACH = 400;
+
+/**
+ * The fair view size for a display aspect ratio (width / height): area 1920×1080×4 world units²,
+ * aspect clamped to [1/3, 3] so no window shape sees much further than others.
+ */
+export function fairViewSize(aspect: number): { width: number; height: number } {
+  const a = Number.isFinite(aspect) && aspect > 0 ? aspect : 16 / 9;
+  const clamped = Math.min(FAIR_VIEW_MAX_ASPECT, Math.max(1 / FAIR_VIEW_MAX_ASPECT, a));
+  const height = Math.sqrt(FAIR_VIEW_AREA / clamped);
+  return { width: height * clamped, height };
+}
+
+/** Bounds a client-provided view to the fair view (same centre; each side at most the fair one). */
+export function clampViewArea(rect: ViewRect): ViewRect {
+  const w = Number.isFinite(rect.width) && rect.width > 0 ? rect.width : 0;
+  const h = Number.isFinite(rect.height) && rect.height > 0 ? rect.height : 0;
+  const fair = fairViewSize(h > 0 ? w / h : 16 / 9);
+  return { x: rect.x, y: rect.y, width: Math.min(w, fair.width), height: Math.min(h, fair.height) };
+}
+
+/**
+ * Entities intersecting `rect` grown × 1.2 (planets through the spatial index, lamps with their
+ * light reach), plus directions to living characters outside it.
+ */
+export function viewFor(sim: Simulation, rect: ViewRect): InterestView {
+  const hw = (rect.width * VIEW_MARGIN) / 2;
+  const hh = (rect.height * VIEW_MARGIN) / 2;
+  const minX = rect.x - hw;
+  const maxX = rect.x + hw;
+  const minY = rect.y - hh;
+  const maxY = rect.y + hh;
+  const planets = sim.world.planetIndex
+    .query(minX, minY, maxX, maxY, [])
+    .filter((p) => p.bbox.minX <= maxX && p.bbox.maxX >= minX && p.bbox.minY <= maxY && p.bbox.maxY >= minY);
+  const lamps = sim.world.lampIndex.query(
+    minX - LAMP_REACH,
+    minY - LAMP_REACH,
+    maxX + LAMP_REACH,
+    maxY + LAMP_REACH,
+    [],
+  );
+  const characters: CharacterView[] = [];
+  const offscreen: OffscreenCharacter[] = [];
+  for (const ch of sim.characters) {
+    if (!ch.alive) continue;
+    const r = CHARACTER_REACH;
+    if (ch.x + r >= minX && ch.x - r <= maxX && ch.y + r >= minY && ch.y - r <= maxY) {
+      characters.push(ch);
+    } else {
+      const dx = ch.x - rect.x;
+      const dy = ch.y - rect.y;
+      const distance = Math.hypot(dx, dy);
+      offscreen.push({ id: ch.id, team: ch.team, dx: dx / distance, dy: dy / distance, distance });
+    }
+  }
+  const projectiles = sim.projectiles.filter(
+    (p) => p.x + p.r >= minX && p.x - p.r <= maxX && p.y + p.r >= minY && p.y - p.r <= maxY,
+  );
+  return { planets, lamps, characters, projectiles, offscreen };
+}

@@ -1,0 +1,255 @@
+import {
+  BOT_NAME_PREFIX,
+  END_CARD_SECONDS,
+  PHYSICS_HZ,
+  POINT_INTERVAL,
+  RESPAWN_SECONDS,
+  SCORE_LIMIT,
+  TEAM_DECLA,
+  TEAM_RED,
+  type Team,
+  WORLD_SIZE,
+} from '../rules/constants.js';
+import { BOT_NAMES, createBrain, stepBot } from './bots.js';
+import { Character, type CharacterView, type PlayerInput } from './character.js';
+import { stepProjectiles, stepShooting } from './combat.js';
+import { awardPlanetPoints, stepConquest } from './conquest.js';
+import type { SimEvent } from './events.js';
+import { type InterestView, type ViewRect, viewFor } from './interest.js';
+import { stepCharacter } from './physics.js';
+import { Rng } from './prng.js';
+import type { Projectile, ProjectileView } from './projectile.js';
+import { fillBots, joinHuman, leaveHuman, smallerTeam } from './roster.js';
+import { spawnCharacter } from './spawn.js';
+import { generateWorld, type World } from './world.js';
+
+/** Options of {@link createSimulation}; every field has a decla.red default. */
+export interface SimulationOptions {
+  /** World and gameplay seed (uint32). @defaultValue 1 */
+  seed?: number;
+  /** Radius of the generated disc. @defaultValue 8000 */
+  worldSize?: number;
+  /** @defaultValue 1000 */
+  scoreLimit?: number;
+  /** Fixed physics rate. @defaultValue 200 */
+  stepHz?: number;
+  /** Bots kept in the room when no human plays; each human replaces one. @defaultValue 0 */
+  botCount?: number;
+  /** @defaultValue 6 */
+  endCardSeconds?: number;
+  /** @defaultValue 5 */
+  respawnSeconds?: number;
+}
+
+/** Round progress. */
+export interface RoundState {
+  number: number;
+  phase: 'playing' | 'ended';
+  winner: Team | -1;
+  /** Seconds left on the end card. */
+  endsIn: number;
+  /** Seed of the current world. */
+  seed: number;
+}
+
+/**
+ * The deterministic decla.red simulation: same options and same input sequence (at the same
+ * ticks) give bit-identical state. Colyseus-free; the server copies its state into the schema.
+ */
+export class Simulation {
+  readonly options: Required<SimulationOptions>;
+  readonly rng: Rng;
+  world: World;
+  readonly characters: Character[] = [];
+  readonly byId = new Map<string, Character>();
+  readonly projectiles: Projectile[] = [];
+  /** Scores by team index. */
+  readonly scores: [number, number] = [0, 0];
+  readonly round: RoundState;
+  /** Steps run so far. */
+  tick = 0;
+  nextProjectileId = 1;
+  /** Seconds per step. */
+  readonly dt: number;
+  private readonly stepNs: number;
+  private accumulatorNs = 0;
+  private readonly pointSteps: number;
+  private botSerial = 0;
+  private events: SimEvent[] = [];
+  private counts: Int32Array;
+
+  constructor(options: SimulationOptions = {}) {
+    this.options = {
+      seed: (options.seed ?? 1) >>> 0,
+      worldSize: options.worldSize ?? WORLD_SIZE,
+      scoreLimit: options.scoreLimit ?? SCORE_LIMIT,
+      stepHz: options.stepHz ?? PHYSICS_HZ,
+      botCount: options.botCount ?? 0,
+      endCardSeconds: options.endCardSeconds ?? END_CARD_SECONDS,
+      respawnSeconds: options.respawnSeconds ?? RESPAWN_SECONDS,
+    };
+    this.rng = new Rng(this.options.seed);
+    this.stepNs = Math.round(1e9 / this.options.stepHz);
+    this.dt = this.stepNs / 1e9;
+    this.pointSteps = Math.max(1, Math.round(POINT_INTERVAL / this.dt));
+    const worldSeed = this.rng.nextUint32();
+    this.world = generateWorld(worldSeed, this.options.worldSize);
+    this.counts = new Int32Array(this.world.planets.length * 2);
+    this.round = { number: 1, phase: 'playing', winner: -1, endsIn: 0, seed: worldSeed };
+    fillBots(this);
+  }
+
+  /** Seconds simulated so far. */
+  get time(): number {
+    return this.tick * this.dt;
+  }
+
+  /** Adds a character and spawns it at once; `team` omitted = the smaller team. */
+  addPlayer(id: string, name: string, team?: Team, isBot = false): CharacterView {
+    if (this.byId.has(id)) throw new Error(`game-core: player "${id}" already exists; remove it first.`);
+    const ch = new Character(id, name, team ?? smallerTeam(this), isBot);
+    if (isBot) ch.bot = createBrain(this);
+    this.characters.push(ch);
+    this.byId.set(id, ch);
+    spawnCharacter(this, ch);
+    return ch;
+  }
+
+  /** Adds a bot named "🤖 " + a preset name to `team` (default: the smaller team). */
+  addBot(team?: Team): CharacterView {
+    const n = this.botSerial++;
+    const name = BOT_NAME_PREFIX + (BOT_NAMES[n % BOT_NAMES.length] as string);
+    return this.addPlayer(`bot-${n}`, name, team, true);
+  }
+
+  /** Removes a character (its projectiles keep flying). Returns whether it existed. */
+  removePlayer(id: string): boolean {
+    const ch = this.byId.get(id);
+    if (ch === undefined) return false;
+    this.byId.delete(id);
+    this.characters.splice(this.characters.indexOf(ch), 1);
+    return true;
+  }
+
+  /** A human joins the smaller team, replacing one of its bots; bots are then rebalanced. */
+  joinHuman(id: string, name: string): CharacterView {
+    return joinHuman(this, id, name);
+  }
+
+  /** A human leaves; bots refill up to the configured count. */
+  leaveHuman(id: string): boolean {
+    return leaveHuman(this, id);
+  }
+
+  /** Keeps max(0, botCount − humans) bots, adding to / removing from the teams to balance them. */
+  fillBots(): void {
+    fillBots(this);
+  }
+
+  /** Sets a player's input (kept until replaced). Unknown ids and bots are ignored. */
+  setInput(id: string, input: PlayerInput): void {
+    const ch = this.byId.get(id);
+    if (ch !== undefined && !ch.isBot) ch.setInput(input);
+  }
+
+  /** Read-only lookup. */
+  character(id: string): CharacterView | undefined {
+    return this.byId.get(id);
+  }
+
+  /** Projectiles in flight (read-only view). */
+  get projectileViews(): readonly ProjectileView[] {
+    return this.projectiles;
+  }
+
+  /** What a client with the given view rectangle should receive (see {@link viewFor}). */
+  viewFor(rect: ViewRect): InterestView {
+    return viewFor(this, rect);
+  }
+
+  /** @internal Records an event of the current step. */
+  emit(event: SimEvent): void {
+    this.events.push(event);
+  }
+
+  /**
+   * Runs every fixed step due after `elapsedMs` more milliseconds. Time is accumulated in integer
+   * nanoseconds, so the chunking of the elapsed time never changes the result.
+   */
+  advance(elapsedMs: number): SimEvent[] {
+    if (Number.isFinite(elapsedMs) && elapsedMs > 0) this.accumulatorNs += Math.round(elapsedMs * 1e6);
+    const out: SimEvent[] = [];
+    while (this.accumulatorNs >= this.stepNs) {
+      this.accumulatorNs -= this.stepNs;
+      for (const e of this.step()) out.push(e);
+    }
+    return out;
+  }
+
+  /** Runs exactly one fixed step and returns its events. */
+  step(): SimEvent[] {
+    this.events = [];
+    const dt = this.dt;
+    if (this.round.phase === 'ended') {
+      this.round.endsIn -= dt;
+      if (this.round.endsIn <= 0) this.startRound();
+    } else {
+      this.stepPlaying(dt);
+    }
+    this.tick++;
+    return this.events;
+  }
+
+  private stepPlaying(dt: number): void {
+    for (const ch of this.characters) if (ch.bot !== null) stepBot(this, ch, dt);
+    for (const ch of this.characters) {
+      if (ch.alive) {
+        stepCharacter(this.world, ch, dt);
+        stepShooting(this, ch, dt);
+      } else {
+        ch.respawnIn -= dt;
+        if (ch.respawnIn <= 0) spawnCharacter(this, ch);
+      }
+    }
+    stepProjectiles(this, dt);
+    stepConquest(this, dt, this.counts);
+    if ((this.tick + 1) % this.pointSteps === 0) awardPlanetPoints(this);
+    const limit = this.options.scoreLimit;
+    if (this.scores[TEAM_DECLA] >= limit || this.scores[TEAM_RED] >= limit) {
+      const winner = this.scores[TEAM_RED] > this.scores[TEAM_DECLA] ? TEAM_RED : TEAM_DECLA;
+      this.round.phase = 'ended';
+      this.round.winner = winner;
+      this.round.endsIn = this.options.endCardSeconds;
+      this.emit({ type: 'roundEnd', tick: this.tick, winner, scores: [this.scores[0], this.scores[1]] });
+    }
+  }
+
+  /** New world, scores and statistics reset, everyone respawned. */
+  private startRound(): void {
+    const seed = this.rng.nextUint32();
+    this.world = generateWorld(seed, this.options.worldSize);
+    this.counts = new Int32Array(this.world.planets.length * 2);
+    this.projectiles.length = 0;
+    this.scores[0] = 0;
+    this.scores[1] = 0;
+    this.round.number++;
+    this.round.phase = 'playing';
+    this.round.winner = -1;
+    this.round.endsIn = 0;
+    this.round.seed = seed;
+    this.emit({ type: 'roundStart', tick: this.tick, round: this.round.number, seed });
+    for (const ch of this.characters) {
+      ch.kills = 0;
+      ch.deaths = 0;
+      ch.alive = false;
+      ch.nearby.length = 0;
+      if (ch.bot !== null) ch.bot = createBrain(this);
+    }
+    for (const ch of this.characters) spawnCharacter(this, ch);
+  }
+}
+
+/** Creates a simulation with a generated world (and `botCount` bots). */
+export function createSimulation(options: SimulationOptions = {}): Simulation {
+  return new Simulation(options);
+}

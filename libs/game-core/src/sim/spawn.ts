@@ -1,0 +1,82 @@
+import {
+  MAX_ENERGY,
+  MAX_HEALTH,
+  RESPAWN_SPIRAL_STEP,
+  RESPAWN_SPIRAL_TRIES,
+  RESPAWN_SPIRAL_TURN,
+} from '../rules/constants.js';
+import { planetSdf } from '../sdf/planet.js';
+import type { Character } from './character.js';
+import { gravityAt } from './physics.js';
+import type { Simulation } from './simulation.js';
+import type { Planet } from './world.js';
+
+/** Extra clearance around each circle of a spawning character. */
+const SPAWN_CLEARANCE = 10;
+/** No other living character's frame within this distance. */
+const SPAWN_PERSONAL_SPACE = 150;
+const scratch: Planet[] = [];
+const g = { x: 0, y: 0 };
+
+function isFree(sim: Simulation, self: Character, x: number, y: number, angle: number): boolean {
+  sim.world.planetIndex.query(x - 200, y - 200, x + 200, y + 200, scratch);
+  const c = Math.cos(angle);
+  const s = Math.sin(angle);
+  for (const b of self.circles) {
+    const bx = x + c * b.ox - s * b.oy;
+    const by = y + s * b.ox + c * b.oy;
+    for (const p of scratch) if (planetSdf(p, bx, by) < b.r + SPAWN_CLEARANCE) return false;
+  }
+  for (const other of sim.characters) {
+    if (other === self || !other.alive) continue;
+    if (Math.hypot(other.x - x, other.y - y) < SPAWN_PERSONAL_SPACE) return false;
+  }
+  return true;
+}
+
+function uprightAngle(sim: Simulation, x: number, y: number): number {
+  sim.world.planetIndex.query(x - 200, y - 200, x + 200, y + 200, scratch);
+  gravityAt(scratch, x, y, g);
+  return g.x === 0 && g.y === 0 ? 0 : Math.atan2(g.x, -g.y);
+}
+
+/**
+ * Places `ch` alive near a random living teammate (or, with none, just above a random planet),
+ * searching outward on an Archimedean spiral for the first spot where all three circles are clear.
+ */
+export function spawnCharacter(sim: Simulation, ch: Character): void {
+  const mates = sim.characters.filter((o) => o.alive && o.team === ch.team && o !== ch);
+  let ax: number;
+  let ay: number;
+  const mate = mates.length > 0 ? mates[sim.rng.int(mates.length)] : undefined;
+  if (mate !== undefined) {
+    ax = mate.x;
+    ay = mate.y;
+  } else {
+    const planets = sim.world.planets;
+    const planet = planets[sim.rng.int(planets.length)] as Planet;
+    const a = sim.rng.next() * Math.PI * 2;
+    ax = planet.x + Math.cos(a) * (planet.boundRadius + 120);
+    ay = planet.y + Math.sin(a) * (planet.boundRadius + 120);
+  }
+  let x = ax;
+  let y = ay;
+  for (let i = 1; i <= RESPAWN_SPIRAL_TRIES; i++) {
+    const a = i * RESPAWN_SPIRAL_TURN;
+    const r = 100 + (i * RESPAWN_SPIRAL_STEP * RESPAWN_SPIRAL_TURN) / (Math.PI * 2);
+    const cx = ax + Math.cos(a) * r;
+    const cy = ay + Math.sin(a) * r;
+    if (isFree(sim, ch, cx, cy, uprightAngle(sim, cx, cy))) {
+      x = cx;
+      y = cy;
+      break;
+    }
+  }
+  ch.placeAt(x, y, uprightAngle(sim, x, y));
+  ch.alive = true;
+  ch.health = MAX_HEALTH;
+  ch.energy = MAX_ENERGY;
+  ch.respawnIn = 0;
+  ch.shotCooldown = 0;
+  sim.emit({ type: 'respawn', tick: sim.tick, id: ch.id, x, y });
+}
