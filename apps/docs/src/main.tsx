@@ -1,11 +1,11 @@
 import { StrictMode } from 'react';
 import { createRoot } from 'react-dom/client';
+import { App } from './App.js';
+import './style.css';
 
-function App() {
-  return <h1>three-sdf2d</h1>;
-}
-
-createRoot(document.getElementById('root')!).render(
+const root = document.getElementById('root');
+if (!root) throw new Error('docs: #root is missing from index.html');
+createRoot(root).render(
   <StrictMode>
     <App />
   </StrictMode>,

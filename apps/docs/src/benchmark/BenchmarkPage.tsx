@@ -1,0 +1,3 @@
+export function BenchmarkPage() {
+  return <h1>Benchmark</h1>;
+}

@@ -1,0 +1,20 @@
+import customShapes from './custom-shapes.md';
+import gettingStartedReact from './getting-started-react.md';
+import gettingStartedThree from './getting-started-three.md';
+import hosting from './hosting.md';
+import performance from './performance.md';
+
+/** A Markdown guide, rendered to HTML at build time. */
+export interface Guide {
+  readonly id: string;
+  readonly title: string;
+  readonly html: string;
+}
+
+export const guides: readonly Guide[] = [
+  { id: 'three', title: 'Getting started: three.js', html: gettingStartedThree },
+  { id: 'react', title: 'Getting started: React', html: gettingStartedReact },
+  { id: 'custom', title: 'Custom shapes and lights', html: customShapes },
+  { id: 'performance', title: 'Performance tuning', html: performance },
+  { id: 'hosting', title: 'Hosting the game server', html: hosting },
+];

@@ -1,0 +1,71 @@
+import { useEffect, useRef, useState } from 'react';
+import { CodeBlock } from '../CodeBlock.js';
+import type { DemoEntry } from '../demos/registry.js';
+import { resetReady, signalReady } from '../ready.js';
+import { numberParam } from '../router.js';
+
+/** Frames that must be complete (no shader still compiling) before the page reports ready. */
+const READY_AFTER_FRAMES = 3;
+
+function stageSize(): { width: number; height: number } {
+  // `?w=320&h=200` pins the size (browser tests on a software GPU); otherwise fit the column.
+  const width = numberParam('w') ?? Math.min(800, Math.max(280, window.innerWidth - 320));
+  return { width, height: numberParam('h') ?? Math.round(width * 0.6) };
+}
+
+/** Runs one demo beside its source. */
+export function DemoPage({ demo }: { demo: DemoEntry }) {
+  const stage = useRef<HTMLDivElement>(null);
+  const [source, setSource] = useState('');
+  const [status, setStatus] = useState('loading…');
+  const [size] = useState(stageSize);
+
+  useEffect(() => {
+    let stop: (() => void) | undefined;
+    let cancelled = false;
+    let complete = 0;
+    let last = performance.now();
+    let smoothed = 0;
+    resetReady();
+    void Promise.all([demo.load(), demo.source()]).then(([module, raw]) => {
+      if (cancelled || !stage.current) return;
+      setSource(raw.default);
+      stop = module.default({
+        container: stage.current,
+        width: size.width,
+        height: size.height,
+        drawn(isComplete = true) {
+          const now = performance.now();
+          smoothed = smoothed === 0 ? now - last : smoothed * 0.9 + (now - last) * 0.1;
+          last = now;
+          if (isComplete && ++complete === READY_AFTER_FRAMES) signalReady();
+          if (complete % 30 === 1) setStatus(`${smoothed.toFixed(1)} ms per frame`);
+        },
+      });
+    });
+    return () => {
+      cancelled = true;
+      stop?.();
+    };
+  }, [demo, size]);
+
+  return (
+    <article className="demo">
+      <header>
+        <h1>{demo.title}</h1>
+        <p>{demo.summary}</p>
+      </header>
+      <div className="demo-grid">
+        <figure>
+          <div ref={stage} className="demo-stage" style={{ width: size.width, height: size.height }} />
+          <figcaption aria-live="polite">{status}</figcaption>
+        </figure>
+        <CodeBlock
+          code={source}
+          language={demo.file.endsWith('.tsx') ? 'tsx' : 'ts'}
+          title={`apps/docs/src/demos/${demo.file}`}
+        />
+      </div>
+    </article>
+  );
+}
