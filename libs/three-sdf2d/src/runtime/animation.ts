@@ -23,7 +23,7 @@ export interface AnimationOptions {
    * @defaultValue 0.1
    */
   maxDelta?: number;
-  /** Called with the real frame duration after each tick (e.g. a {@link QualityAutoscaler}). */
+  /** Called with the real frame duration after each tick (e.g. a `QualityAutoscaler`). */
   frameListener?: FrameTimeListener;
   /** @defaultValue `globalThis.requestAnimationFrame` */
   requestFrame?: (callback: (timestamp: number) => void) => number;

@@ -13,6 +13,7 @@ export {
   type QualityAutoscalerOptions,
   type QualityChangeReason,
 } from './autoscaler.js';
+export { createNoiseTexture, type NoiseTexture, type NoiseTextureOptions } from './noise-texture.js';
 export {
   createQualityLadder,
   type QualityLadder,

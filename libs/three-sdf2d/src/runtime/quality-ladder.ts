@@ -1,7 +1,7 @@
 /** Resolution scales of the two passes, each relative to the canvas (1 = full resolution). */
 export interface QualityScales {
-  readonly distanceRenderScale: number;
-  readonly lightsRenderScale: number;
+  readonly distanceScale: number;
+  readonly lightsScale: number;
 }
 
 /**
@@ -56,11 +56,11 @@ export function createQualityLadder(options: QualityLadderOptions = {}): {
     ...options,
   };
   const at = (n: number): QualityScales => ({
-    distanceRenderScale: round(clamp(o.startDistance * o.distanceRatio ** n, o.minDistance, o.maxDistance)),
-    lightsRenderScale: round(clamp(o.startLights * o.lightsRatio ** n, o.minLights, o.maxLights)),
+    distanceScale: round(clamp(o.startDistance * o.distanceRatio ** n, o.minDistance, o.maxDistance)),
+    lightsScale: round(clamp(o.startLights * o.lightsRatio ** n, o.minLights, o.maxLights)),
   });
   const same = (a: QualityScales, b: QualityScales): boolean =>
-    a.distanceRenderScale === b.distanceRenderScale && a.lightsRenderScale === b.lightsRenderScale;
+    a.distanceScale === b.distanceScale && a.lightsScale === b.lightsScale;
 
   const down: QualityScales[] = [];
   for (let n = -1; n > -64; n--) {
@@ -82,5 +82,5 @@ export function createQualityLadder(options: QualityLadderOptions = {}): {
  * about their pixel count. Fixed overheads make real ratios smaller, so jumps stay conservative.
  */
 export function relativeCost(s: QualityScales): number {
-  return 0.5 * s.distanceRenderScale ** 2 + 0.5 * s.lightsRenderScale ** 2;
+  return 0.5 * s.distanceScale ** 2 + 0.5 * s.lightsScale ** 2;
 }

@@ -10,7 +10,7 @@ import { defaultModel, frameMs, lcg, simulate } from './frame-model.js';
  */
 function baselineChanges(seconds: number, load: number, seed: number): number {
   const rand = lcg(seed);
-  let s: QualityScales = { distanceRenderScale: 0.33, lightsRenderScale: 1 };
+  let s: QualityScales = { distanceScale: 0.33, lightsScale: 1 };
   let now = 0;
   let windowStart = 0;
   let interval = 500;
@@ -27,18 +27,15 @@ function baselineChanges(seconds: number, load: number, seed: number): number {
     const before = s;
     if (fps >= 35)
       s = {
-        distanceRenderScale: clamp(s.distanceRenderScale + 0.1, 0.1),
-        lightsRenderScale: clamp(s.lightsRenderScale + 0.1, 0.2),
+        distanceScale: clamp(s.distanceScale + 0.1, 0.1),
+        lightsScale: clamp(s.lightsScale + 0.1, 0.2),
       };
     else if (fps <= 25)
       s = {
-        distanceRenderScale: clamp(s.distanceRenderScale / 1.25, 0.1),
-        lightsRenderScale: clamp(s.lightsRenderScale / 1.5, 0.2),
+        distanceScale: clamp(s.distanceScale / 1.25, 0.1),
+        lightsScale: clamp(s.lightsScale / 1.5, 0.2),
       };
-    if (
-      before.distanceRenderScale !== s.distanceRenderScale ||
-      before.lightsRenderScale !== s.lightsRenderScale
-    ) {
+    if (before.distanceScale !== s.distanceScale || before.lightsScale !== s.lightsScale) {
       changes++;
     }
     samples = [];

@@ -20,9 +20,9 @@ function expectSettled(a: QualityAutoscaler, load: number): void {
 describe('createQualityLadder', () => {
   it('follows sdf-2d: starts at 0.33 / 1, spans the clamps, gets dearer each level', () => {
     const { ladder, startLevel } = createQualityLadder();
-    expect(ladder[startLevel]).toEqual({ distanceRenderScale: 0.33, lightsRenderScale: 1 });
-    expect(ladder[0]).toEqual({ distanceRenderScale: 0.1, lightsRenderScale: 0.2 });
-    expect(ladder[ladder.length - 1]).toEqual({ distanceRenderScale: 1, lightsRenderScale: 1 });
+    expect(ladder[startLevel]).toEqual({ distanceScale: 0.33, lightsScale: 1 });
+    expect(ladder[0]).toEqual({ distanceScale: 0.1, lightsScale: 0.2 });
+    expect(ladder[ladder.length - 1]).toEqual({ distanceScale: 1, lightsScale: 1 });
     for (let i = 1; i < ladder.length; i++) {
       expect(relativeCost(ladder[i] as never)).toBeGreaterThan(relativeCost(ladder[i - 1] as never));
     }
@@ -33,7 +33,7 @@ describe('QualityAutoscaler', () => {
   it('applies the start scales and then converges under a constant heavy load', () => {
     const applied: unknown[] = [];
     const a = new QualityAutoscaler({ apply: (s) => applied.push(s) });
-    expect(applied).toEqual([{ distanceRenderScale: 0.33, lightsRenderScale: 1 }]);
+    expect(applied).toEqual([{ distanceScale: 0.33, lightsScale: 1 }]);
     const run = simulate(a, 30, () => 1);
     expect(run.changes.length).toBeGreaterThan(0);
     expect(run.changes.at(-1)?.t ?? 99).toBeLessThan(10);
@@ -127,7 +127,7 @@ describe('QualityAutoscaler', () => {
     const reasons: string[] = [];
     a.addEventListener('change', (e) => reasons.push(e.reason));
     a.setLevel(0);
-    expect(a.scales).toEqual({ distanceRenderScale: 0.1, lightsRenderScale: 0.2 });
+    expect(a.scales).toEqual({ distanceScale: 0.1, lightsScale: 0.2 });
     a.setLevel(99);
     expect(a.level).toBe(a.ladder.length - 1);
     expect(reasons).toEqual(['manual', 'manual']);
@@ -137,8 +137,8 @@ describe('QualityAutoscaler', () => {
 describe('QualityAutoscaler behind vsync', () => {
   it('retries a failed level above a vsync-capped one on a doubling timer', () => {
     const ladder = [
-      { distanceRenderScale: 0.5, lightsRenderScale: 0.5 },
-      { distanceRenderScale: 1, lightsRenderScale: 1 },
+      { distanceScale: 0.5, lightsScale: 0.5 },
+      { distanceScale: 1, lightsScale: 1 },
     ];
     const a = new QualityAutoscaler({ ladder, startLevel: 1 });
     const probes: number[] = [];

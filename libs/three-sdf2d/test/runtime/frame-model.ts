@@ -27,7 +27,7 @@ export const defaultModel: FrameModel = {
 
 /** Noise-free frame time at `scales` under `load`, times `jitterFactor`. */
 export function frameMs(m: FrameModel, s: QualityScales, load: number, jitterFactor = 1): number {
-  const pixels = m.distanceWeight * s.distanceRenderScale ** 2 + m.lightsWeight * s.lightsRenderScale ** 2;
+  const pixels = m.distanceWeight * s.distanceScale ** 2 + m.lightsWeight * s.lightsScale ** 2;
   return Math.max(m.vsyncMs, (m.overheadMs + load * m.fullMs * pixels) * jitterFactor);
 }
 

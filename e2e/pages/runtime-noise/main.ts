@@ -1,0 +1,104 @@
+// Renders GPU noise textures and reports their texel statistics; the canvas shows one of them.
+import * as THREE from 'three';
+import { FullScreenQuad } from 'three/addons/postprocessing/Pass.js';
+import { createNoiseTexture, type NoiseTexture } from '../../../libs/three-sdf2d/src/runtime/index.js';
+
+const renderer = new THREE.WebGLRenderer({ antialias: false });
+renderer.setPixelRatio(1);
+renderer.setSize(256, 256);
+renderer.outputColorSpace = THREE.LinearSRGBColorSpace;
+document.body.appendChild(renderer.domElement);
+
+/** Red channel of every texel, 0–1, row-major. */
+function texels(noise: NoiseTexture): Float32Array {
+  const { width, height } = noise.renderTarget;
+  const bytes = new Uint8Array(width * height * 4);
+  renderer.readRenderTargetPixels(noise.renderTarget, 0, 0, width, height, bytes);
+  const out = new Float32Array(width * height);
+  for (let i = 0; i < out.length; i++) out[i] = (bytes[i * 4] ?? 0) / 255;
+  return out;
+}
+
+function stats(values: Float32Array, size: number) {
+  let sum = 0;
+  let min = 1;
+  let max = 0;
+  for (const v of values) {
+    sum += v;
+    min = Math.min(min, v);
+    max = Math.max(max, v);
+  }
+  const mean = sum / values.length;
+  let variance = 0;
+  for (const v of values) variance += (v - mean) ** 2;
+  // Seamless tiling: the step across the wrap (last column → first) looks like an ordinary step.
+  let inner = 0;
+  let wrap = 0;
+  for (let y = 0; y < size; y++) {
+    const row = y * size;
+    for (let x = 0; x < size - 1; x++) inner += Math.abs((values[row + x + 1] ?? 0) - (values[row + x] ?? 0));
+    wrap += Math.abs((values[row] ?? 0) - (values[row + size - 1] ?? 0));
+  }
+  return {
+    mean,
+    std: Math.sqrt(variance / values.length),
+    min,
+    max,
+    meanStep: inner / (size * (size - 1)),
+    meanWrapStep: wrap / size,
+  };
+}
+
+function difference(a: Float32Array, b: Float32Array): number {
+  let d = 0;
+  for (let i = 0; i < a.length; i++) d += Math.abs((a[i] ?? 0) - (b[i] ?? 0));
+  return d / a.length;
+}
+
+const noise = createNoiseTexture(renderer, { size: 128, scale: 15, amplitude: 1 });
+const base = texels(noise);
+const other = createNoiseTexture(renderer, { size: 128, scale: 15, amplitude: 1, seed: 7 });
+const flat = createNoiseTexture(renderer, { size: 64, amplitude: 0 });
+const fine = createNoiseTexture(renderer, { size: 128, scale: 40, amplitude: 1 });
+
+// Show the texture tiled 2×2 so a seam would be visible in the screenshot.
+const show = new FullScreenQuad(
+  new THREE.ShaderMaterial({
+    glslVersion: THREE.GLSL3,
+    uniforms: { map: { value: noise.texture } },
+    vertexShader: 'out vec2 vUv; void main() { vUv = uv; gl_Position = vec4(position.xy, 0.0, 1.0); }',
+    fragmentShader:
+      'uniform sampler2D map; in vec2 vUv; out vec4 c; void main() { c = vec4(texture(map, vUv * 2.0).rrr, 1.0); }',
+  }),
+);
+const draw = () => {
+  renderer.setRenderTarget(null);
+  show.render(renderer);
+};
+draw();
+
+Object.assign(window, {
+  __noise: {
+    base: stats(base, 128),
+    fine: stats(texels(fine), 128),
+    flat: stats(texels(flat), 64),
+    seedDifference: difference(base, texels(other)),
+  },
+  /** Loses and restores the context, then reports how far the texels moved from before. */
+  __loseAndRestore: async () => {
+    const ext = renderer.getContext().getExtension('WEBGL_lose_context');
+    if (!ext) throw new Error('no WEBGL_lose_context');
+    const canvas = renderer.domElement;
+    const restored = new Promise((resolve) =>
+      canvas.addEventListener('webglcontextrestored', resolve, { once: true }),
+    );
+    ext.loseContext();
+    await new Promise((r) => setTimeout(r, 50));
+    ext.restoreContext();
+    await restored;
+    await new Promise((r) => setTimeout(r, 0));
+    draw();
+    return difference(base, texels(noise));
+  },
+  __ready: true,
+});
