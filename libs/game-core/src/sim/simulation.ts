@@ -167,6 +167,17 @@ export class Simulation {
     return viewFor(this, rect);
   }
 
+  /**
+   * Replaces the world (tests, tools, editors); planets keep their ownership, characters their
+   * places. New rounds still generate worlds from the seed.
+   */
+  setWorld(world: World): void {
+    this.world = world;
+    this.counts = new Int32Array(world.planets.length * 2);
+    for (const ch of this.characters) ch.queryX = Number.POSITIVE_INFINITY;
+    for (const p of this.projectiles) p.queryX = Number.POSITIVE_INFINITY;
+  }
+
   /** @internal Records an event of the current step. */
   emit(event: SimEvent): void {
     this.events.push(event);

@@ -1,0 +1,52 @@
+import { describe, expect, test } from 'vitest';
+import { TEAM_DECLA, TEAM_RED } from '../src/rules/constants.js';
+import { createSimulation, type Simulation } from '../src/sim/simulation.js';
+import { snapshot } from './helpers.js';
+
+function scripted(seed: number, chunkMs: number, totalMs: number, twist = 0): Simulation {
+  const sim = createSimulation({ seed, botCount: 6 });
+  sim.addPlayer('a', 'alice', TEAM_DECLA);
+  sim.addPlayer('b', 'bob', TEAM_RED);
+  for (let t = 0; t < totalMs; t += chunkMs) {
+    // Inputs change every 100 ms of simulated time, identically for every chunking.
+    if (t % 100 === 0) {
+      const k = t / 100 + twist;
+      sim.setInput('a', {
+        move: { x: Math.cos(k), y: Math.sin(k) },
+        aim: { x: 1, y: k % 3 },
+        shoot: k % 2 === 0,
+      });
+      sim.setInput('b', { move: { x: -1, y: 0.3 }, aim: { x: Math.sin(k), y: 1 }, shoot: true });
+    }
+    sim.advance(chunkMs);
+  }
+  return sim;
+}
+
+describe('determinism', () => {
+  test('same seed and inputs → identical state', () => {
+    const a = scripted(11, 100, 3000);
+    const b = scripted(11, 100, 3000);
+    expect(a.tick).toBe(600);
+    expect(snapshot(b)).toBe(snapshot(a));
+    expect(a.projectiles.length + a.characters.filter((c) => c.energy < 80).length).toBeGreaterThan(0);
+  });
+
+  test('1 ms chunks and 100 ms chunks give identical results', () => {
+    const fine = scripted(12, 1, 2000);
+    const coarse = scripted(12, 100, 2000);
+    expect(fine.tick).toBe(coarse.tick);
+    expect(snapshot(fine)).toBe(snapshot(coarse));
+  });
+
+  test('fractional chunks accumulate without drift', () => {
+    const sim = createSimulation({ seed: 1 });
+    for (let i = 0; i < 300; i++) sim.advance(1000 / 60);
+    expect(sim.tick).toBe(1000);
+  });
+
+  test('different inputs or seeds diverge', () => {
+    expect(snapshot(scripted(13, 100, 1000, 1))).not.toBe(snapshot(scripted(13, 100, 1000)));
+    expect(snapshot(scripted(14, 100, 1000))).not.toBe(snapshot(scripted(13, 100, 1000)));
+  });
+});
