@@ -1,9 +1,9 @@
-import { existsSync } from 'node:fs';
 import { matchMaker } from '@colyseus/core';
 import { ROOM_NAME } from '@decla-red/game-core';
-import express from 'express';
+import type express from 'express';
 import type { RoomMetadata } from '../room/metadata.js';
 import { gameMetrics } from './metrics.js';
+import { serveStatic, staticRoots } from './static.js';
 
 /** One room in the lobby listing (`GET /rooms`, `GET /rooms/stream`). */
 export interface RoomListing {
@@ -47,9 +47,9 @@ export async function listRooms(): Promise<RoomListing[]> {
 
 /** Options of {@link installRoutes}. */
 export interface RouteOptions {
-  /** Built game client served at `/`, or null. */
+  /** Built game client served at `/` (default: apps/game/dist of this workspace). */
   gameDir: string | null;
-  /** Built docs served at `/docs/`, or null. */
+  /** Built docs served at `/docs/` (default: apps/docs/dist). */
   docsDir: string | null;
   /** Name reported by `/state` and `/health`. */
   serverName: string;
@@ -108,10 +108,11 @@ export function installRoutes(app: express.Application, options: RouteOptions): 
     res.setHeader('Content-Type', metrics.registry.contentType);
     res.send(await metrics.registry.metrics());
   });
-  if (options.docsDir && existsSync(options.docsDir)) {
-    app.use('/docs', express.static(options.docsDir, { index: 'index.html' }));
-  }
-  if (options.gameDir && existsSync(options.gameDir)) {
-    app.use('/', express.static(options.gameDir, { index: 'index.html' }));
-  }
+  const roots = { game: options.gameDir ?? staticRoots.game, docs: options.docsDir ?? staticRoots.docs };
+  // Last: everything else is the game (single-page fallback) or the docs. Colyseus' own routes
+  // (matchmaking) are matched before Express sees the request.
+  app.use((req, res, next) => {
+    if (req.method !== 'GET' && req.method !== 'HEAD') return next();
+    serveStatic(req, res, roots);
+  });
 }

@@ -31,11 +31,15 @@ export function resolveInside(root: string, urlPath: string): string | null {
 }
 
 /** Serves the docs under `/docs/` and the game everywhere else (single-page fallback to index.html). */
-export function serveStatic(req: IncomingMessage, res: ServerResponse): void {
+export function serveStatic(
+  req: IncomingMessage,
+  res: ServerResponse,
+  roots: { game: string; docs: string } = staticRoots,
+): void {
   const url = req.url ?? '/';
   const [root, path] = url.startsWith('/docs')
-    ? [staticRoots.docs, url.slice('/docs'.length) || '/']
-    : [staticRoots.game, url];
+    ? [roots.docs, url.slice('/docs'.length) || '/']
+    : [roots.game, url];
   let file: string | null;
   try {
     file = resolveInside(root, path);

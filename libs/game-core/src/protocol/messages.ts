@@ -24,28 +24,34 @@ export const ServerMessage = {
   welcome: 'welcome',
   /** Directions to living characters outside your view, at the patch rate. */
   directions: 'directions',
-  /** A game event near you (shots, hits, +1) or of global interest (kills, captures, round end). */
-  event: 'event',
+  /**
+   * Game events since the last patch, as an array of game-core `SimEvent`s: those near you (shot,
+   * hit, respawn, point) and those of global interest (kill, captured, roundEnd, roundStart).
+   */
+  events: 'events',
   /** The server dropped one of your messages; `reason` says why. At most one per second. */
   rejected: 'rejected',
 } as const;
 /** One of {@link ServerMessage}'s values. */
 export type ServerMessageName = (typeof ServerMessage)[keyof typeof ServerMessage];
 
-/** Options passed to `client.joinOrCreate(ROOM_NAME, options)`. */
+/**
+ * Options passed to `client.joinOrCreate(ROOM_NAME, options)`. Not `name`: Colyseus merges join
+ * options into room options, where `name` is the room's name.
+ */
 export interface JoinOptions {
   /** Player name, 1–20 characters after trimming; control characters are rejected. */
-  name: string;
+  playerName: string;
 }
 
-/** Payload of {@link ClientMessage.input}. Movement is a direction, aim a world-space point. */
+/** Payload of {@link ClientMessage.input}. Movement and aim are directions in world axes. */
 export interface InputMessage {
   /** Client's counter, echoed nowhere yet; lets a client drop stale acks later. Unsigned 32-bit. */
   seq: number;
   /** Walk direction, each axis in [-1, 1] (world axes: +x right, +y up). */
   moveX: number;
   moveY: number;
-  /** World-space point the character aims at; within ±1e6 units. */
+  /** Aim direction (any length, normalised by the server; a zero vector keeps the last aim), ±1e6. */
   aimX: number;
   aimY: number;
   /** True while the trigger is held. */

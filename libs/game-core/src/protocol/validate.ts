@@ -1,10 +1,8 @@
+import { NAME_MAX_LENGTH } from '../rules/constants.js';
 import type { ClientStatsMessage, InputMessage, JoinOptions, ViewMessage } from './messages.js';
 
 /** Result of validating untrusted input: the cleaned value, or why it was refused. */
 export type Validated<T> = { ok: true; value: T } | { ok: false; error: string };
-
-/** Longest player name, in characters (code points). */
-export const MAX_NAME_LENGTH = 20;
 
 const ok = <T>(value: T): Validated<T> => ({ ok: true, value });
 const fail = <T>(error: string): Validated<T> => ({ ok: false, error });
@@ -52,16 +50,16 @@ export function validateName(name: unknown): Validated<string> {
   if (typeof name !== 'string') return fail('name must be a string');
   const trimmed = name.trim();
   const length = [...trimmed].length;
-  if (length < 1 || length > MAX_NAME_LENGTH) return fail(`name must be 1–${MAX_NAME_LENGTH} characters`);
+  if (length < 1 || length > NAME_MAX_LENGTH) return fail(`name must be 1–${NAME_MAX_LENGTH} characters`);
   if (FORBIDDEN_IN_NAME.test(trimmed)) return fail('name must not contain control characters');
   return ok(trimmed);
 }
 
-/** Validates join options; only `name` is read. */
+/** Validates join options; only `playerName` is read. */
 export function validateJoinOptions(options: unknown): Validated<JoinOptions> {
-  if (!isRecord(options)) return fail('join options must be an object with a name');
-  const name = validateName(options['name']);
-  return name.ok ? ok({ name: name.value }) : fail(name.error);
+  if (!isRecord(options)) return fail('join options must be an object with a playerName');
+  const name = validateName(options['playerName']);
+  return name.ok ? ok({ playerName: name.value }) : fail(`playerName: ${name.error}`);
 }
 
 /** Validates an {@link InputMessage}; extra keys are ignored. */

@@ -2,7 +2,7 @@ import { MapSchema, Schema, type, view } from '@colyseus/schema';
 import { CharacterState, LampState, PlanetState, PlayerInfo, ProjectileState } from './entities.js';
 
 /** Round and score, shared by every client. */
-export class RoundState extends Schema {
+export class RoundStatus extends Schema {
   /** Counts up from 1 in the room's lifetime. */
   @type('uint16') number = 1;
   /** `'playing'` or `'ended'` (end card, a new world follows). */
@@ -25,7 +25,7 @@ export class RoundState extends Schema {
  * Maps are keyed by entity id.
  */
 export class GameState extends Schema {
-  @type(RoundState) round = new RoundState();
+  @type(RoundStatus) round = new RoundStatus();
   @type({ map: PlayerInfo }) players = new MapSchema<PlayerInfo>();
   @view() @type({ map: CharacterState }) characters = new MapSchema<CharacterState>();
   @view() @type({ map: ProjectileState }) projectiles = new MapSchema<ProjectileState>();

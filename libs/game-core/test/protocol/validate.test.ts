@@ -24,7 +24,10 @@ describe('validateName', () => {
   });
 
   it('reads join options', () => {
-    expect(validateJoinOptions({ name: 'Bo', extra: 1 })).toEqual({ ok: true, value: { name: 'Bo' } });
+    expect(validateJoinOptions({ playerName: 'Bo', extra: 1 })).toEqual({
+      ok: true,
+      value: { playerName: 'Bo' },
+    });
     expect(validateJoinOptions(null).ok).toBe(false);
     expect(validateJoinOptions([]).ok).toBe(false);
   });

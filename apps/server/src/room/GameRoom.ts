@@ -1,0 +1,296 @@
+import { type Client, CloseCode, ErrorCode, Room, type RoomException, ServerError } from '@colyseus/core';
+import type { Schema } from '@colyseus/schema';
+import {
+  ClientMessage,
+  clampViewArea,
+  createSimulation,
+  GameState,
+  ServerMessage,
+  type SimEvent,
+  type Simulation,
+  type ViewRect,
+  validateClientStats,
+  validateInput,
+  validateJoinOptions,
+  validateView,
+  type WelcomeMessage,
+} from '@decla-red/game-core';
+import {
+  type GameRoomOptions,
+  type ResolvedRoomOptions,
+  resolveRoomOptions,
+} from '../config/room-options.js';
+import { gameMetrics } from '../http/metrics.js';
+import { directionsFor, eventsFor } from './fanout.js';
+import { metadataChanged, type RoomMetadata, roomMetadata } from './metadata.js';
+import { ClientBudget } from './rate-limit.js';
+import { Session } from './session.js';
+import { SimClock } from './sim-clock.js';
+import { StateSync } from './state-sync.js';
+
+/** Colyseus' hard per-client message cap; far above honest traffic (inputs ≤ 60/s). */
+const MAX_MESSAGES_PER_SECOND = 240;
+
+/**
+ * The decla.red room: thin glue between Colyseus and the game-core {@link Simulation}. The
+ * simulation runs on fixed steps (its own accumulator); the schema is synced and each client's
+ * StateView updated at the patch rate; input is validated and rate-limited before it reaches the
+ * simulation.
+ *
+ * @example
+ * ```ts
+ * import { defineServer, defineRoom } from '@colyseus/core';
+ * import { GameRoom } from '@decla-red/server';
+ * const server = defineServer({ rooms: { 'decla.red': defineRoom(GameRoom, { botCount: 8 }) } });
+ * ```
+ */
+export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }> {
+  override state = new GameState();
+  /** The simulation this room runs (read it in tests and tools, do not mutate). */
+  sim!: Simulation;
+  /** Resolved options of this room. */
+  config!: ResolvedRoomOptions;
+  /** Timing of the fixed steps (for metrics and the benchmark). */
+  readonly stepClock = new SimClock();
+  private sync!: StateSync;
+  private readonly sessions = new Map<string, Session>();
+  private pending: SimEvent[] = [];
+  private patches = 0;
+  private readonly metrics = gameMetrics();
+  private lastMetadata: RoomMetadata | undefined;
+  private lastBots = 0;
+
+  override onCreate(options: GameRoomOptions): void {
+    this.config = resolveRoomOptions(options);
+    const { seed, worldSize, scoreLimit, botCount, physicsRate, patchRate } = this.config;
+    this.maxClients = this.config.playerLimit;
+    this.patchRate = 1000 / patchRate;
+    this.maxMessagesPerSecond = MAX_MESSAGES_PER_SECOND;
+    this.sim = createSimulation({ seed, worldSize, scoreLimit, botCount, stepHz: physicsRate });
+    this.sync = new StateSync(this.state, this.sim);
+    this.sync.sync();
+    this.metrics.rooms.inc();
+    this.refreshMetadata();
+    // The timer only decides how many fixed steps are due; never less often than the patch rate.
+    const tickMs = Math.min(1000 / 60, 1000 / patchRate);
+    this.setSimulationInterval((deltaMs) => this.tick(deltaMs), tickMs);
+    this.onMessage(ClientMessage.input, (client, message) => this.handle(client, 'input', message));
+    this.onMessage(ClientMessage.view, (client, message) => this.handle(client, 'view', message));
+    this.onMessage(ClientMessage.clientStats, (client, message) =>
+      this.handle(client, 'clientStats', message),
+    );
+    this.onMessage('*', (client, type) => this.reject(client, String(type), 'unknown message type'));
+  }
+
+  override onJoin(client: Client, options: unknown): void {
+    const join = validateJoinOptions(options);
+    if (!join.ok) throw new ServerError(ErrorCode.APPLICATION_ERROR, `decla.red: ${join.error}`);
+    const character = this.sim.joinHuman(client.sessionId, join.value.playerName);
+    const session = new Session(client.sessionId, client, (kind, bytes) =>
+      this.metrics.sentBytes.inc({ kind }, bytes),
+    );
+    this.sessions.set(client.sessionId, session);
+    this.metrics.clients.inc();
+    this.sync.sync();
+    this.updateInterest(session);
+    this.welcome(session, character.team);
+    this.refreshMetadata();
+  }
+
+  override onDrop(client: Client): void {
+    const session = this.sessions.get(client.sessionId);
+    if (!session) return;
+    session.connected = false;
+    this.metrics.clients.dec();
+    // Stand still while away; the character stays in the world and keeps team and score.
+    this.sim.setInput(session.id, { move: { x: 0, y: 0 }, aim: { x: 0, y: 0 }, shoot: false });
+    const player = this.state.players.get(session.id);
+    if (player) player.connected = false;
+    if (this.config.reconnectSeconds > 0) this.allowReconnection(client, this.config.reconnectSeconds);
+  }
+
+  override onReconnect(client: Client): void {
+    const session = this.sessions.get(client.sessionId);
+    if (!session) return;
+    session.bind(client);
+    this.metrics.clients.inc();
+    const player = this.state.players.get(session.id);
+    if (player) player.connected = true;
+    this.updateInterest(session);
+    this.welcome(session, this.sim.character(session.id)?.team ?? 0);
+  }
+
+  override onLeave(client: Client): void {
+    const session = this.sessions.get(client.sessionId);
+    if (!session) return;
+    if (session.connected) this.metrics.clients.dec();
+    session.interest.dispose();
+    this.sessions.delete(client.sessionId);
+    this.sim.leaveHuman(client.sessionId);
+    this.sync.sync();
+    this.refreshMetadata();
+  }
+
+  override onDispose(): void {
+    this.metrics.rooms.dec();
+    this.metrics.bots.dec(this.lastBots);
+    for (const session of this.sessions.values()) {
+      if (session.connected) this.metrics.clients.dec();
+      session.interest.dispose();
+    }
+    this.sessions.clear();
+  }
+
+  override onUncaughtException(error: RoomException, methodName: string): void {
+    // Keep the room alive whatever a handler threw; the error is logged, never rethrown.
+    console.error(`decla.red room ${this.roomId}: ${methodName} failed:`, error.cause ?? error);
+  }
+
+  /** Runs the fixed steps due after `deltaMs` of wall time. Paused while nobody is connected. */
+  private tick(deltaMs: number): void {
+    // Nothing accumulates while paused: the world resumes where it stopped.
+    if (this.sessions.size === 0) return;
+    const events = this.stepClock.run(this.sim, deltaMs, this.metrics);
+    for (const event of events) this.pending.push(event);
+  }
+
+  /** Patch-rate work: mirror the simulation, move each view, fan out events and directions. */
+  override onBeforePatch(): void {
+    this.sync.sync();
+    const events = this.pending;
+    this.pending = [];
+    const sendDirections = this.patches++ % 2 === 0;
+    for (const session of this.sessions.values()) {
+      if (!session.connected) continue;
+      const { rect, offscreen } = this.updateInterest(session);
+      const mine = eventsFor(this.sim, events, rect, session.id);
+      if (mine.length > 0) session.client.send(ServerMessage.events, mine);
+      if (sendDirections) {
+        const team = this.sim.character(session.id)?.team ?? 0;
+        session.client.send(ServerMessage.directions, directionsFor(offscreen, team));
+      }
+    }
+    this.refreshMetadata();
+  }
+
+  /** The client's view rectangle: its bounded size around its own character. */
+  viewRectOf(session: Session): ViewRect {
+    const self = this.sim.character(session.id);
+    return clampViewArea({
+      x: self?.x ?? 0,
+      y: self?.y ?? 0,
+      width: session.interest.width,
+      height: session.interest.height,
+    });
+  }
+
+  private updateInterest(session: Session) {
+    const rect = this.viewRectOf(session);
+    const seen = this.sim.viewFor(rect);
+    const { characters, projectiles, planets, lamps } = this.state;
+    const next = new Set<Schema>();
+    const own = characters.get(session.id);
+    if (own) next.add(own);
+    for (const c of seen.characters) {
+      const entry = characters.get(c.id);
+      if (entry) next.add(entry);
+    }
+    for (const p of seen.projectiles) {
+      const entry = projectiles.get(String(p.id));
+      if (entry) next.add(entry);
+    }
+    for (const p of seen.planets) {
+      const entry = planets.get(String(p.id));
+      if (entry) next.add(entry);
+    }
+    for (const l of seen.lamps) {
+      const entry = lamps.get(String(l.id));
+      if (entry) next.add(entry);
+    }
+    session.interest.update(next);
+    return { rect, offscreen: seen.offscreen };
+  }
+
+  private welcome(session: Session, team: number): void {
+    const rect = this.viewRectOf(session);
+    const message: WelcomeMessage = {
+      characterId: session.id,
+      team,
+      viewWidth: rect.width,
+      viewHeight: rect.height,
+      physicsRate: this.config.physicsRate,
+      patchRate: this.config.patchRate,
+    };
+    session.client.send(ServerMessage.welcome, message);
+  }
+
+  /** Validates and applies one client message; anything wrong is dropped, never thrown. */
+  private handle(client: Client, type: 'input' | 'view' | 'clientStats', message: unknown): void {
+    const session = this.sessions.get(client.sessionId);
+    if (!session) return;
+    if (!session.budget.allow(type, Date.now())) {
+      this.reject(client, type, 'rate limit');
+      return;
+    }
+    if (type === 'input') {
+      const input = validateInput(message);
+      if (!input.ok) {
+        this.reject(client, type, input.error);
+        return;
+      }
+      const { moveX, moveY, aimX, aimY, shoot } = input.value;
+      this.sim.setInput(session.id, { move: { x: moveX, y: moveY }, aim: { x: aimX, y: aimY }, shoot });
+    } else if (type === 'view') {
+      const view = validateView(message);
+      if (!view.ok) {
+        this.reject(client, type, view.error);
+        return;
+      }
+      // Bounded once here, so asking for a larger view than the fair one never widens the interest.
+      const bounded = clampViewArea({ x: 0, y: 0, ...view.value });
+      session.interest.width = bounded.width;
+      session.interest.height = bounded.height;
+    } else {
+      const stats = validateClientStats(message);
+      if (!stats.ok) {
+        this.reject(client, type, stats.error);
+        return;
+      }
+      this.metrics.clientFps.observe(stats.value.fps);
+      this.metrics.clientDistanceScale.observe(stats.value.distanceScale);
+      this.metrics.clientLightsScale.observe(stats.value.lightsScale);
+    }
+  }
+
+  /** Counts a dropped message, tells the client (at most once a second), drops persistent abusers. */
+  private reject(client: Client, type: string, reason: string): void {
+    const session = this.sessions.get(client.sessionId);
+    this.metrics.rejectedMessages.inc({ reason: reason === 'rate limit' ? 'rate_limit' : 'invalid' });
+    if (!session) return;
+    session.budget.strikes++;
+    const now = Date.now();
+    if (now - session.lastRejectedAt >= 1000) {
+      session.lastRejectedAt = now;
+      client.send(ServerMessage.rejected, { type: type.slice(0, 40), reason });
+    }
+    if (session.budget.strikes > ClientBudget.maxStrikes) client.leave(CloseCode.WITH_ERROR);
+  }
+
+  /** Persists the lobby listing when something shown there changed. */
+  private refreshMetadata(): void {
+    const bots = this.sim.characters.filter((c) => c.isBot).length;
+    this.metrics.bots.inc(bots - this.lastBots);
+    this.lastBots = bots;
+    const next = roomMetadata({
+      name: this.config.name,
+      bots,
+      round: this.sim.round.number,
+      phase: this.sim.round.phase,
+      scores: this.sim.scores,
+      scoreLimit: this.config.scoreLimit,
+    });
+    if (!metadataChanged(this.lastMetadata, next)) return;
+    this.lastMetadata = next;
+    void this.setMetadata(next);
+  }
+}

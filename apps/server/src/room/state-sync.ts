@@ -1,0 +1,166 @@
+import {
+  CharacterState,
+  type CharacterView,
+  encodePlanetShape,
+  type GameState,
+  LampState,
+  PlanetState,
+  PlayerInfo,
+  ProjectileState,
+  type ProjectileView,
+  type Simulation,
+} from '@decla-red/game-core';
+
+const clampInt = (value: number, min: number, max: number) => Math.max(min, Math.min(max, Math.round(value)));
+
+/** Writes one character's view into its schema; values are quantised so unchanged ones send nothing. */
+export function writeCharacter(target: CharacterState, c: CharacterView): void {
+  target.team = c.team;
+  target.alive = c.alive;
+  target.health = clampInt(c.health, 0, 255);
+  target.energy = clampInt(c.energy, 0, 255);
+  target.x = c.x;
+  target.y = c.y;
+  target.vx = clampInt(c.vx, -32768, 32767);
+  target.vy = clampInt(c.vy, -32768, 32767);
+  target.angle = c.angle;
+  target.respawnIn = c.alive ? 0 : clampInt(Math.ceil(c.respawnIn), 0, 255);
+  // Circles in the character frame: rotate (circle − origin) by −angle.
+  const cos = Math.cos(c.angle);
+  const sin = Math.sin(c.angle);
+  const local = (i: 0 | 1 | 2): [number, number] => {
+    const circle = c.circles[i];
+    const dx = circle.x - c.x;
+    const dy = circle.y - c.y;
+    return [clampInt(dx * cos + dy * sin, -128, 127), clampInt(-dx * sin + dy * cos, -128, 127)];
+  };
+  [target.c0x, target.c0y] = local(0);
+  [target.c1x, target.c1y] = local(1);
+  [target.c2x, target.c2y] = local(2);
+}
+
+/** Writes one projectile's view into its schema. */
+export function writeProjectile(target: ProjectileState, p: ProjectileView): void {
+  target.team = p.team;
+  target.x = p.x;
+  target.y = p.y;
+  target.vx = clampInt(p.vx, -32768, 32767);
+  target.vy = clampInt(p.vy, -32768, 32767);
+  target.strength = clampInt(p.strength, 0, 255);
+}
+
+/**
+ * Mirrors a {@link Simulation} into a {@link GameState}: creates, updates and deletes map entries
+ * so the schema holds exactly the simulation's entities. Called at the patch rate, not per step.
+ */
+export class StateSync {
+  private worldSeed = -1;
+  private worldRound = -1;
+
+  constructor(
+    readonly state: GameState,
+    readonly sim: Simulation,
+  ) {}
+
+  /** Brings every field up to date; returns true when a new world replaced the planets and lamps. */
+  sync(): boolean {
+    const rebuilt = this.syncWorld();
+    this.syncRound();
+    this.syncCharacters();
+    this.syncProjectiles();
+    return rebuilt;
+  }
+
+  private syncWorld(): boolean {
+    const { sim, state } = this;
+    const world = sim.world;
+    for (const planet of world.planets) {
+      const entry = state.planets.get(String(planet.id));
+      if (entry) entry.ownership = planet.ownership;
+    }
+    if (world.seed === this.worldSeed && sim.round.number === this.worldRound) return false;
+    this.worldSeed = world.seed;
+    this.worldRound = sim.round.number;
+    state.planets.clear();
+    state.lamps.clear();
+    for (const planet of world.planets) {
+      const entry = new PlanetState();
+      entry.id = String(planet.id);
+      entry.x = planet.x;
+      entry.y = planet.y;
+      entry.radius = planet.radius;
+      entry.shape = encodePlanetShape(planet);
+      entry.ownership = planet.ownership;
+      state.planets.set(entry.id, entry);
+    }
+    for (const lamp of world.lamps) {
+      const entry = new LampState();
+      entry.id = String(lamp.id);
+      entry.x = lamp.x;
+      entry.y = lamp.y;
+      entry.color = lamp.color;
+      entry.intensity = lamp.intensity;
+      state.lamps.set(entry.id, entry);
+    }
+    return true;
+  }
+
+  private syncRound(): void {
+    const { round } = this.state;
+    const simRound = this.sim.round;
+    round.number = simRound.number;
+    round.phase = simRound.phase;
+    round.winner = simRound.phase === 'ended' ? simRound.winner : -1;
+    round.nextRoundIn = simRound.phase === 'ended' ? clampInt(Math.ceil(simRound.endsIn), 0, 255) : 0;
+    round.seed = simRound.seed >>> 0;
+    round.worldSize = this.sim.world.size;
+    const [decla, red] = this.sim.scores;
+    round.scoreDecla = Math.floor(decla ?? 0);
+    round.scoreRed = Math.floor(red ?? 0);
+  }
+
+  private syncCharacters(): void {
+    const { state } = this;
+    const seen = new Set<string>();
+    for (const c of this.sim.characters) {
+      seen.add(c.id);
+      let entry = state.characters.get(c.id);
+      if (!entry) {
+        entry = new CharacterState();
+        entry.id = c.id;
+        state.characters.set(c.id, entry);
+      }
+      writeCharacter(entry, c);
+      let info = state.players.get(c.id);
+      if (!info) {
+        info = new PlayerInfo();
+        info.id = c.id;
+        state.players.set(c.id, info);
+      }
+      info.name = c.name;
+      info.team = c.team;
+      info.isBot = c.isBot;
+      info.kills = clampInt(c.kills, 0, 65535);
+      info.deaths = clampInt(c.deaths, 0, 65535);
+    }
+    for (const id of [...state.characters.keys()]) if (!seen.has(id)) state.characters.delete(id);
+    for (const id of [...state.players.keys()]) if (!seen.has(id)) state.players.delete(id);
+  }
+
+  private syncProjectiles(): void {
+    const { state } = this;
+    const seen = new Set<string>();
+    for (const p of this.sim.projectiles) {
+      const id = String(p.id);
+      seen.add(id);
+      let entry = state.projectiles.get(id);
+      if (!entry) {
+        entry = new ProjectileState();
+        entry.id = id;
+        state.projectiles.set(id, entry);
+      }
+      writeProjectile(entry, p);
+    }
+    for (const id of [...state.projectiles.keys()]) if (!seen.has(id)) state.projectiles.delete(id);
+  }
+}
