@@ -1,0 +1,47 @@
+import { expect, test, waitForReady } from '../support/docs-server.js';
+
+// Every page the sidebar links to (guides, the home page, the benchmark) plus the API reference
+// loads without console errors; demos have their own spec that also checks their pixels.
+
+test('home page lists every guide and demo in the navigation', async ({ page, docs }) => {
+  await page.goto(docs.url(''));
+  await waitForReady(page);
+  await expect(page.locator('h1').first()).toHaveText('three-sdf2d');
+  const links = await page
+    .locator('nav a[href^="#/"]')
+    .evaluateAll((as) => as.map((a) => a.getAttribute('href')));
+  expect(links.filter((l) => l?.startsWith('#/guide/')).length).toBeGreaterThanOrEqual(5);
+  expect(links.filter((l) => l?.startsWith('#/demo/')).length).toBeGreaterThanOrEqual(7);
+  expect(links).toContain('#/benchmark');
+});
+
+test('every guide loads and has a heading', async ({ page, docs }) => {
+  await page.goto(docs.url(''));
+  await waitForReady(page);
+  const guides = await page
+    .locator('nav a[href^="#/guide/"]')
+    .evaluateAll((as) => as.map((a) => a.getAttribute('href') ?? ''));
+  for (const href of guides) {
+    // A fresh load per guide so each one starts from an empty console and its own URL.
+    await page.goto(docs.url(href));
+    await waitForReady(page);
+    await expect(page.locator('article h1'), href).toHaveCount(1);
+    expect(await page.locator('article').innerText(), href).toMatch(/\w{20}/);
+  }
+});
+
+test('unknown routes show a not-found page', async ({ page, docs }) => {
+  await page.goto(docs.url('#/no/such/page'));
+  await expect(page.locator('h1')).toHaveText('Not found');
+});
+
+test('the API reference is part of the site and covers both libraries', async ({ page, docs }) => {
+  await page.goto(docs.url('api/index.html'));
+  await expect(page).toHaveTitle(/three-sdf2d/);
+  const modules = page.locator('a[href*="three-sdf2d"], a[href*="react-sdf2d"]');
+  await expect(modules.first()).toBeVisible();
+  for (const name of ['three-sdf2d', 'react-sdf2d']) {
+    await page.goto(docs.url(`api/modules/${name}.html`));
+    await expect(page.locator('h1')).toContainText(name);
+  }
+});
