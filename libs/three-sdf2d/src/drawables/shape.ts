@@ -1,0 +1,50 @@
+import { Color, type ColorRepresentation, type Vector2 } from 'three';
+import type { ShapeDescriptor } from './descriptor.js';
+
+/** Colour options shared by every shape. */
+export interface ShapeColorOptions {
+  /** Fixed colour. @defaultValue white */
+  color?: ColorRepresentation;
+  /** Fixed opacity of the colour (0–1). @defaultValue 1 */
+  opacity?: number;
+  /** Palette entry to use instead of `color`; −1 means "use `color`". @defaultValue −1 */
+  paletteIndex?: number;
+}
+
+/**
+ * Base class of every drawable shape. Fields are public and mutable (no allocation needed to move a
+ * shape); the renderer reads them at every `render()`.
+ */
+export abstract class Shape {
+  /** The shape type: GLSL, property layout, lower bound. */
+  abstract readonly descriptor: ShapeDescriptor<this>;
+  /** Fixed colour, used when `paletteIndex < 0`. */
+  color: Color;
+  opacity: number;
+  /** Palette entry (0 … paletteSize − 1), or −1 for the fixed `color`. */
+  paletteIndex: number;
+  /** Hidden shapes are skipped on the CPU. */
+  visible = true;
+
+  constructor(options: ShapeColorOptions = {}) {
+    this.color = new Color(options.color ?? 0xffffff);
+    this.opacity = options.opacity ?? 1;
+    this.paletteIndex = options.paletteIndex ?? -1;
+  }
+
+  /** A lower bound of the distance from world point `p` to this shape (never above the truth). */
+  lowerBound(p: Vector2): number {
+    return this.descriptor.lowerBound(this, p);
+  }
+}
+
+/** Distance from `p` to the segment a–b (CPU helper for lower bounds). */
+export function segmentDistance(p: Vector2, a: Vector2, b: Vector2): number {
+  const ex = b.x - a.x;
+  const ey = b.y - a.y;
+  const wx = p.x - a.x;
+  const wy = p.y - a.y;
+  const ee = ex * ex + ey * ey;
+  const t = ee > 0 ? Math.min(1, Math.max(0, (wx * ex + wy * ey) / ee)) : 0;
+  return Math.hypot(wx - ex * t, wy - ey * t);
+}

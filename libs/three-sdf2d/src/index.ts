@@ -1,0 +1,56 @@
+/**
+ * three-sdf2d: 2D signed-distance-field scenes with soft shadows, rendered by three.js.
+ * @see ../API.md
+ */
+export { ViewTransform } from './coordinates.js';
+export {
+  RotatedRectangle,
+  RoundedBox,
+  rotatedRectangleDescriptor,
+  roundedBoxDescriptor,
+} from './drawables/boxes.js';
+export {
+  Circle,
+  ColorfulCircle,
+  circleDescriptor,
+  Hexagon,
+  hexagonDescriptor,
+  META_CIRCLE_SMOOTHING,
+  MetaCircle,
+  metaCircleDescriptor,
+} from './drawables/circles.js';
+export {
+  type CombineMode,
+  defineShape,
+  type PropertyKind,
+  type PropertySpec,
+  type ShapeDescriptor,
+  type ShapeDescriptorInput,
+} from './drawables/descriptor.js';
+export {
+  NoisyPolygon,
+  type NoisyPolygonOptions,
+  noisyPolygonDescriptor,
+  Polygon,
+  polygonDescriptor,
+} from './drawables/polygons.js';
+export {
+  Capsule,
+  capsuleDescriptor,
+  Droplet,
+  dropletDescriptor,
+  InvertedTunnel,
+  invertedTunnelDescriptor,
+} from './drawables/segments.js';
+export { Shape, type ShapeColorOptions } from './drawables/shape.js';
+export { defineLight, Light, type LightDescriptor, type LightDescriptorInput } from './lights/descriptor.js';
+export { CircleLight, circleLightDescriptor, Flashlight, flashlightDescriptor } from './lights/lights.js';
+export { type Drawable, SdfRenderer, type SdfRendererEventMap } from './renderer.js';
+export { SdfPass } from './sdf-pass.js';
+export {
+  defaultSettings,
+  type SdfFrameStats,
+  type SdfRendererOptions,
+  type SdfSettings,
+} from './settings.js';
+export { createValueNoiseTexture } from './textures.js';

@@ -1,0 +1,73 @@
+import type { Color, Vector2 } from 'three';
+import type { ViewTransform } from './coordinates.js';
+import type { PropertyLayout } from './drawables/descriptor.js';
+import type { Shape } from './drawables/shape.js';
+
+type Values = Record<string, unknown>;
+
+/**
+ * Writes one object's properties (after its reserved slot 0) into `out` at float offset `base`.
+ * Positions become view-space here, in float64, before the float32 store: no precision is lost at
+ * any distance from the origin.
+ */
+export function packProperties(
+  layout: ReadonlyArray<PropertyLayout>,
+  object: object,
+  view: ViewTransform,
+  out: Float32Array,
+  base: number,
+): void {
+  const values = object as Values;
+  const cx = view.bottomLeft.x + 0.5 * view.size.x;
+  const cy = view.bottomLeft.y + 0.5 * view.size.y;
+  const o = base + 4;
+  for (const p of layout) {
+    const value = values[p.name];
+    if (p.kind === 'float') {
+      out[o + p.offset] = value as number;
+    } else if (p.kind === 'color') {
+      const c = value as Color;
+      out[o + p.offset] = c.r;
+      out[o + p.offset + 1] = c.g;
+      out[o + p.offset + 2] = c.b;
+    } else {
+      const list = p.isArray ? (value as Vector2[]) : [value as Vector2];
+      const dx = p.kind === 'position' ? cx : 0;
+      const dy = p.kind === 'position' ? cy : 0;
+      for (let k = 0; k < p.count; k++) {
+        const v = list[k] ?? list[list.length - 1]!;
+        out[o + p.offset + 2 * k] = v.x - dx;
+        out[o + p.offset + 2 * k + 1] = v.y - dy;
+      }
+    }
+  }
+}
+
+/** Slot 0 of a shape: RGBA, or (paletteIndex, 0, 0, −1) for palette colours. */
+export function packShapeColor(shape: Shape, out: Float32Array, base: number): void {
+  if (shape.paletteIndex >= 0) {
+    out[base] = shape.paletteIndex;
+    out[base + 1] = 0;
+    out[base + 2] = 0;
+    out[base + 3] = -1;
+  } else {
+    out[base] = shape.color.r;
+    out[base + 1] = shape.color.g;
+    out[base + 2] = shape.color.b;
+    out[base + 3] = shape.opacity;
+  }
+}
+
+/** Distance from a point to an axis-aligned rectangle (0 inside). */
+export function distanceToRect(x: number, y: number, x0: number, y0: number, x1: number, y1: number): number {
+  const dx = Math.max(x0 - x, 0, x - x1);
+  const dy = Math.max(y0 - y, 0, y - y1);
+  return Math.hypot(dx, dy);
+}
+
+/** Light fade near the cut-off: 1 up to half the cut-off distance from the view, 0 at it. */
+export function lightFade(distanceToView: number, cutoff: number): number {
+  if (cutoff <= 0) return distanceToView <= 0 ? 1 : 0;
+  const t = Math.min(1, Math.max(0, (distanceToView - 0.5 * cutoff) / (0.5 * cutoff)));
+  return 1 - t * t * (3 - 2 * t);
+}

@@ -1,0 +1,134 @@
+import { Color, type Texture } from 'three';
+import type { ShapeDescriptor } from './drawables/descriptor.js';
+import type { LightDescriptor } from './lights/descriptor.js';
+
+/** Settings that may change every frame (cheap ones) or occasionally (marked "recompiles"). */
+export interface SdfSettings {
+  /** Render at the device pixel ratio given to `setSize`. @defaultValue false */
+  enableHighDpiRendering: boolean;
+  /** The view is cut into `tileMultiplier × tileMultiplier` tiles; 1 = a single tile. @defaultValue 8 */
+  tileMultiplier: number;
+  /** Swap solid and empty: objects become holes in a solid world. @defaultValue false */
+  isWorldInverted: boolean;
+  /** Lights farther than this from the view (world units) are culled; they fade out before it. @defaultValue 400 */
+  lightCutoffDistance: number;
+  /** Resolution of the distance field relative to the output (0.05–1). Cheap to change. @defaultValue 0.5 */
+  distanceScale: number;
+  /** Resolution of the lighting pass relative to the output (0.05–1). Cheap to change. @defaultValue 1 */
+  lightsScale: number;
+  /** Linear RGB ambient light. @defaultValue (0.25, 0.15, 0.25) */
+  ambientLight: Color;
+  /** Linear RGB background (lit like the floor). @defaultValue white */
+  backgroundColor: Color;
+  /** Background alpha; below 1 the SDF image blends over what is already in the target. @defaultValue 1 */
+  backgroundOpacity: number;
+  /** Palette entries (linear RGB); uploaded to a texture when it changes, so editing per frame is fine. */
+  palette: Color[];
+  /** Named textures sampled by shapes (`noiseTexture` for NoisyPolygon / InvertedTunnel). */
+  textures: Record<string, Texture>;
+  /** Light fraction reaching the inside of objects. @defaultValue 0.75 */
+  lightPenetrationRatio: number;
+  /** Sphere-trace steps per light (8–32); recompiles the lighting shader. @defaultValue 16 */
+  shadowTraceCount: number;
+  /** Interleaved-gradient-noise dithering of the output, removes banding. @defaultValue true */
+  dithering: boolean;
+  /**
+   * The memoised field is clamped to ±this (world units); objects farther than it from a tile are
+   * not uploaded to it. Larger is softer/longer shadow traces but more objects per tile.
+   * `0` = automatic: 1/16 of the view diagonal (sdf-2d's half tile diagonal at 8×8 tiles).
+   * @defaultValue 0
+   */
+  fieldClampDistance: number;
+  /** Maximum quad-tree splits of an over-full tile before it is drawn in chunks. @defaultValue 2 */
+  maxTileSplits: number;
+}
+
+/** Constructor options of {@link SdfRenderer}. */
+export interface SdfRendererOptions {
+  /** Shape types to compile up front (built-ins are registered on first use too). */
+  shapes?: ShapeDescriptor[];
+  /** Light types to support; default CircleLight and Flashlight. Fixed after construction. */
+  lights?: LightDescriptor[];
+  /** Palette texture width. @defaultValue 256 */
+  paletteSize?: number;
+  /** Initial settings. */
+  settings?: Partial<SdfSettings>;
+  /** CSS size of the output; default the renderer's drawing-buffer size ÷ pixel ratio. */
+  width?: number;
+  height?: number;
+  pixelRatio?: number;
+}
+
+/** Per-frame numbers, a plain object refreshed by every `render()` (read it, do not keep it). */
+export interface SdfFrameStats {
+  /** Visible shapes submitted. */
+  shapes: number;
+  /** Lights after culling / total visible lights. */
+  lightsDrawn: number;
+  lightsCulled: number;
+  /** Tiles of the grid, and leaf tiles after splitting. */
+  tiles: number;
+  tilesDrawn: number;
+  splitTiles: number;
+  /** Tiles that had to be drawn in several depth-combined chunks. */
+  chunkedTiles: number;
+  /** Mean and max objects uploaded per leaf tile. */
+  averageObjectsPerTile: number;
+  maxObjectsPerTile: number;
+  /** Draw calls of this frame (distance tiles + lighting + blits). */
+  drawCalls: number;
+  /** Compiled / still compiling distance variants. */
+  variantsReady: number;
+  variantsPending: number;
+  /** Effective resolutions in pixels. */
+  distanceWidth: number;
+  distanceHeight: number;
+  lightsWidth: number;
+  lightsHeight: number;
+  /** CPU time spent in render(), ms. */
+  cpuMs: number;
+}
+
+/** The defaults (sdf-2d's, plus the new ones). */
+export function defaultSettings(): SdfSettings {
+  return {
+    enableHighDpiRendering: false,
+    tileMultiplier: 8,
+    isWorldInverted: false,
+    lightCutoffDistance: 400,
+    distanceScale: 0.5,
+    lightsScale: 1,
+    ambientLight: new Color(0.25, 0.15, 0.25),
+    backgroundColor: new Color(1, 1, 1),
+    backgroundOpacity: 1,
+    palette: [],
+    textures: {},
+    lightPenetrationRatio: 0.75,
+    shadowTraceCount: 16,
+    dithering: true,
+    fieldClampDistance: 0,
+    maxTileSplits: 2,
+  };
+}
+
+export function emptyStats(): SdfFrameStats {
+  return {
+    shapes: 0,
+    lightsDrawn: 0,
+    lightsCulled: 0,
+    tiles: 0,
+    tilesDrawn: 0,
+    splitTiles: 0,
+    chunkedTiles: 0,
+    averageObjectsPerTile: 0,
+    maxObjectsPerTile: 0,
+    drawCalls: 0,
+    variantsReady: 0,
+    variantsPending: 0,
+    distanceWidth: 0,
+    distanceHeight: 0,
+    lightsWidth: 0,
+    lightsHeight: 0,
+    cpuMs: 0,
+  };
+}
