@@ -1,0 +1,64 @@
+/** A room in the lobby listing, as the server's `GET /rooms` and `/rooms/stream` send it. */
+export interface RoomListing {
+  roomId: string;
+  name: string;
+  players: number;
+  playerLimit: number;
+  bots: number;
+  round: number;
+  phase: string;
+  roundProgress: number;
+  locked: boolean;
+}
+
+function isListing(value: unknown): value is RoomListing {
+  if (typeof value !== 'object' || value === null) return false;
+  const v = value as Record<string, unknown>;
+  return (
+    typeof v['roomId'] === 'string' &&
+    typeof v['players'] === 'number' &&
+    typeof v['playerLimit'] === 'number'
+  );
+}
+
+/** Parses a listing body, dropping malformed entries (the feed is untrusted input). */
+export function parseListings(body: unknown): RoomListing[] {
+  if (!Array.isArray(body)) return [];
+  return body.filter(isListing).map((room) => ({
+    roomId: room.roomId,
+    name: typeof room.name === 'string' ? room.name : 'decla.red',
+    players: room.players,
+    playerLimit: room.playerLimit,
+    bots: typeof room.bots === 'number' ? room.bots : 0,
+    round: typeof room.round === 'number' ? room.round : 1,
+    phase: room.phase === 'ended' ? 'ended' : 'playing',
+    roundProgress: typeof room.roundProgress === 'number' ? room.roundProgress : 0,
+    locked: room.locked === true,
+  }));
+}
+
+/** Label of the round phase on a room card, e.g. "round 3 · 45 %" or "round 3 · ending". */
+export function phaseLabel(room: RoomListing): string {
+  return room.phase === 'ended'
+    ? `round ${room.round} · ending`
+    : `round ${room.round} · ${Math.round(room.roundProgress)} %`;
+}
+
+/**
+ * Quick play's choice: the open room with the most humans (company is the point), ties to the one
+ * whose round has furthest to go; null when every room is full, so the caller creates one.
+ */
+export function bestRoom(rooms: readonly RoomListing[]): RoomListing | null {
+  let best: RoomListing | null = null;
+  for (const room of rooms) {
+    if (room.locked || room.players >= room.playerLimit) continue;
+    if (
+      !best ||
+      room.players > best.players ||
+      (room.players === best.players && room.roundProgress < best.roundProgress)
+    ) {
+      best = room;
+    }
+  }
+  return best;
+}
