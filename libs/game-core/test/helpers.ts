@@ -1,5 +1,5 @@
 import { GRAVITY_RANGE } from '../src/rules/constants.js';
-import { planetOutline } from '../src/sdf/planet.js';
+import { planetSdf } from '../src/sdf/planet.js';
 import type { Character } from '../src/sim/character.js';
 import type { Simulation } from '../src/sim/simulation.js';
 import { StaticIndex } from '../src/sim/spatial.js';
@@ -12,13 +12,18 @@ export function body(sim: Simulation, id: string): Character {
   return ch;
 }
 
-/** The surface point of a planet in direction angle (radians). */
+/** The surface point of a planet in direction angle (radians), by bisection along the ray. */
 export function surfacePoint(planet: Planet, angle: number): { x: number; y: number } {
-  const segments = 3600;
-  const i = Math.round(((angle / (Math.PI * 2)) * segments + segments) % segments);
-  const p = planetOutline(planet, segments)[i % segments];
-  if (p === undefined) throw new Error('no outline');
-  return p;
+  const ux = Math.cos(angle);
+  const uy = Math.sin(angle);
+  let lo = 0;
+  let hi = planet.boundRadius;
+  for (let k = 0; k < 50; k++) {
+    const mid = (lo + hi) / 2;
+    if (planetSdf(planet, planet.x + ux * mid, planet.y + uy * mid) < 0) lo = mid;
+    else hi = mid;
+  }
+  return { x: planet.x + ux * lo, y: planet.y + uy * lo };
 }
 
 /** Places a character upright on a planet, feet just above the surface at `angle`. */
