@@ -1,8 +1,10 @@
 import { defineProject } from 'vitest/config';
 
 // Colyseus crashes Vitest's default forks pool: run in threads.
+// Node-side modules resolve through the SSR conditions; `source` first so game-core runs from src.
 export default defineProject({
   resolve: { conditions: ['source'] },
+  ssr: { resolve: { conditions: ['source', 'node', 'import', 'default'], externalConditions: ['source'] } },
   test: {
     include: ['src/**/*.test.ts', 'test/**/*.test.ts'],
     pool: 'threads',

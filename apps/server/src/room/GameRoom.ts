@@ -85,7 +85,7 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
   override onJoin(client: Client, options: unknown): void {
     const join = validateJoinOptions(options);
     if (!join.ok) throw new ServerError(ErrorCode.APPLICATION_ERROR, `decla.red: ${join.error}`);
-    const character = this.sim.joinHuman(client.sessionId, join.value.playerName);
+    this.sim.joinHuman(client.sessionId, join.value.playerName);
     const session = new Session(client.sessionId, client, (kind, bytes) =>
       this.metrics.sentBytes.inc({ kind }, bytes),
     );
@@ -93,7 +93,6 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     this.metrics.clients.inc();
     this.sync.sync();
     this.updateInterest(session);
-    this.welcome(session, character.team);
     this.refreshMetadata();
   }
 
@@ -117,7 +116,6 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     const player = this.state.players.get(session.id);
     if (player) player.connected = true;
     this.updateInterest(session);
-    this.welcome(session, this.sim.character(session.id)?.team ?? 0);
   }
 
   override onLeave(client: Client): void {
@@ -143,6 +141,8 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
 
   override onUncaughtException(error: RoomException, methodName: string): void {
     // Keep the room alive whatever a handler threw; the error is logged, never rethrown.
+    // Refused joins (ServerError) are the client's problem, not the server's.
+    if (error.cause instanceof ServerError) return;
     console.error(`decla.red room ${this.roomId}: ${methodName} failed:`, error.cause ?? error);
   }
 
@@ -162,6 +162,9 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     const sendDirections = this.patches++ % 2 === 0;
     for (const session of this.sessions.values()) {
       if (!session.connected) continue;
+      // Sent with the first patch, not in onJoin, so a client's handlers registered right after
+      // `joinOrCreate` resolves still see it.
+      if (session.needsWelcome) this.welcome(session);
       const { rect, offscreen } = this.updateInterest(session);
       const mine = eventsFor(this.sim, events, rect, session.id);
       if (mine.length > 0) session.client.send(ServerMessage.events, mine);
@@ -211,11 +214,12 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     return { rect, offscreen: seen.offscreen };
   }
 
-  private welcome(session: Session, team: number): void {
+  private welcome(session: Session): void {
+    session.needsWelcome = false;
     const rect = this.viewRectOf(session);
     const message: WelcomeMessage = {
       characterId: session.id,
-      team,
+      team: this.sim.character(session.id)?.team ?? 0,
       viewWidth: rect.width,
       viewHeight: rect.height,
       physicsRate: this.config.physicsRate,

@@ -18,6 +18,8 @@ export class Session {
   readonly budget = new ClientBudget();
   readonly sent: SentBytes = { patch: 0, message: 0 };
   connected = true;
+  /** The `welcome` message is due (after joining and after every reconnection). */
+  needsWelcome = true;
   /** When the last `rejected` notice went out (ms), to send at most one per second. */
   lastRejectedAt = Number.NEGATIVE_INFINITY;
 
@@ -36,6 +38,7 @@ export class Session {
   bind(client: Client): void {
     this.client = client;
     this.connected = true;
+    this.needsWelcome = true;
     client.view = this.interest.reset();
     const raw = client.raw.bind(client);
     client.raw = (data, options, cb) => {
