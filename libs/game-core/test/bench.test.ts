@@ -29,14 +29,18 @@ describe('bench scenario', () => {
   });
 
   // Timing figures only when asked (BENCH=1): CI machines are too noisy for a hard limit.
-  test.runIf(process.env.BENCH === '1')('32 players + 32 bots step time', () => {
-    for (const projectiles of [0, 100, 300]) {
-      const { median, p99, cpuMean, scenario } = measure(32, 32, projectiles, 4000);
-      const alive = scenario.sim.characters.filter((c) => c.alive).length;
-      console.log(
-        `32+32 chars (${alive} alive), ${projectiles} projectiles, ${scenario.sim.world.planets.length} planets: median ${median.toFixed(3)} ms, p99 ${p99.toFixed(3)} ms, mean CPU ${cpuMean.toFixed(3)} ms`,
-      );
-      expect(median).toBeLessThan(2);
-    }
-  }, 120000);
+  test.runIf(process.env.BENCH === '1')(
+    '32 players + 32 bots step time',
+    () => {
+      for (const projectiles of [0, 100, 300]) {
+        const { median, p99, cpuMean, scenario } = measure(32, 32, projectiles, 4000);
+        const alive = scenario.sim.characters.filter((c) => c.alive).length;
+        console.log(
+          `32+32 chars (${alive} alive), ${projectiles} projectiles, ${scenario.sim.world.planets.length} planets: median ${median.toFixed(3)} ms, p99 ${p99.toFixed(3)} ms, mean CPU ${cpuMean.toFixed(3)} ms`,
+        );
+        expect(median).toBeLessThan(2);
+      }
+    },
+    120000,
+  );
 });
