@@ -45,6 +45,15 @@ describe('determinism', () => {
     expect(sim.tick).toBe(1000);
   });
 
+  test('a stall longer than maxCatchUpMs is clipped instead of replayed', () => {
+    const sim = createSimulation({ seed: 1, maxCatchUpMs: 500 });
+    sim.advance(10_000);
+    expect(sim.tick).toBe(100);
+    sim.advance(2.5);
+    sim.advance(2.5);
+    expect(sim.tick).toBe(101);
+  });
+
   test('different inputs or seeds diverge', () => {
     expect(snapshot(scripted(13, 100, 1000, 1))).not.toBe(snapshot(scripted(13, 100, 1000)));
     expect(snapshot(scripted(14, 100, 1000))).not.toBe(snapshot(scripted(13, 100, 1000)));

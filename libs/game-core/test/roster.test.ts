@@ -1,5 +1,6 @@
 import { describe, expect, test } from 'vitest';
 import { TEAM_DECLA, TEAM_RED } from '../src/rules/constants.js';
+import { planetSdf } from '../src/sdf/planet.js';
 import { smallerTeam, teamCounts } from '../src/sim/roster.js';
 import { createSimulation } from '../src/sim/simulation.js';
 
@@ -39,6 +40,17 @@ describe('team balancing', () => {
     expect(teamCounts(sim)).toEqual([2, 2]);
     expect(teamCounts(sim, 'bots')).toEqual([2, 1]);
     expect(sim.leaveHuman('nobody')).toBe(false);
+  });
+
+  test('spawns find free space: clear of planets and of each other', () => {
+    const sim = createSimulation({ seed: 6, botCount: 40 });
+    for (const ch of sim.characters) {
+      for (const c of ch.circles) {
+        for (const p of sim.world.planets) expect(planetSdf(p, c.x, c.y)).toBeGreaterThan(c.r);
+      }
+      for (const o of sim.characters)
+        if (o !== ch) expect(Math.hypot(o.x - ch.x, o.y - ch.y)).toBeGreaterThan(149);
+    }
   });
 
   test('new players without a team go to the smaller team; names are clipped to 20', () => {

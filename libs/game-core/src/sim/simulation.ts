@@ -39,6 +39,13 @@ export interface SimulationOptions {
   endCardSeconds?: number;
   /** @defaultValue 5 */
   respawnSeconds?: number;
+  /**
+   * Longest stretch one `advance` call catches up; time beyond it is dropped so a stalled server
+   * does not spiral into ever longer catch-ups. Below it, chunking never changes results.
+   * The server should pass e.g. 1000; tests and tools advance long stretches at once.
+   * @defaultValue Infinity (no limit)
+   */
+  maxCatchUpMs?: number;
 }
 
 /** Round progress. */
@@ -87,6 +94,7 @@ export class Simulation {
       botCount: options.botCount ?? 0,
       endCardSeconds: options.endCardSeconds ?? END_CARD_SECONDS,
       respawnSeconds: options.respawnSeconds ?? RESPAWN_SECONDS,
+      maxCatchUpMs: options.maxCatchUpMs ?? Number.POSITIVE_INFINITY,
     };
     this.rng = new Rng(this.options.seed);
     this.stepNs = Math.round(1e9 / this.options.stepHz);
@@ -189,6 +197,8 @@ export class Simulation {
    */
   advance(elapsedMs: number): SimEvent[] {
     if (Number.isFinite(elapsedMs) && elapsedMs > 0) this.accumulatorNs += Math.round(elapsedMs * 1e6);
+    const cap = this.options.maxCatchUpMs * 1e6;
+    if (this.accumulatorNs > cap) this.accumulatorNs = Math.round(cap);
     const out: SimEvent[] = [];
     while (this.accumulatorNs >= this.stepNs) {
       this.accumulatorNs -= this.stepNs;
