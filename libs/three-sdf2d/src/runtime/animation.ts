@@ -10,6 +10,15 @@ export interface AnimationFrame {
   readonly frame: number;
   /** True when `rawDelta` was clamped: the tab was hidden or the page stalled. */
   readonly resumed: boolean;
+  /** True when the page was hidden at some point since the previous tick. */
+  readonly wasHidden: boolean;
+}
+
+/** The part of `Document` the loop uses to notice a hidden tab. */
+export interface VisibilitySource {
+  readonly hidden: boolean;
+  addEventListener(type: 'visibilitychange', listener: () => void): void;
+  removeEventListener(type: 'visibilitychange', listener: () => void): void;
 }
 
 /** Returning `false` stops the loop; anything else (including `undefined`) keeps it going. */
@@ -31,13 +40,15 @@ export interface AnimationOptions {
   cancelFrame?: (handle: number) => void;
   /** Clock in milliseconds. @defaultValue `performance.now` */
   now?: () => number;
+  /** Where hidden-tab changes come from. @defaultValue `globalThis.document` when present */
+  visibility?: VisibilitySource;
 }
 
 /** Receives real frame durations; {@link QualityAutoscaler} implements it. */
 export interface FrameTimeListener {
   /** `frameMs` is the real duration of the last frame; `nowMs` the current clock. */
   addFrame(frameMs: number, nowMs: number): void;
-  /** The measurement window is no longer representative (tab was hidden, loop restarted). */
+  /** The measurement window is no longer representative (the tab was hidden). */
   discardWindow(nowMs: number): void;
 }
 
@@ -69,6 +80,13 @@ export function runAnimation(callback: AnimationCallback, options: AnimationOpti
   const cancelFrame = options.cancelFrame ?? ((id) => globalThis.cancelAnimationFrame(id));
   const now = options.now ?? (() => performance.now());
   const listener = options.frameListener;
+  const visibility: VisibilitySource | undefined =
+    options.visibility ?? (typeof document === 'undefined' ? undefined : document);
+  let hiddenSinceLastTick = visibility?.hidden ?? false;
+  const onVisibility = (): void => {
+    if (visibility?.hidden) hiddenSinceLastTick = true;
+  };
+  visibility?.addEventListener('visibilitychange', onVisibility);
 
   let running = true;
   let handle = 0;
@@ -84,6 +102,7 @@ export function runAnimation(callback: AnimationCallback, options: AnimationOpti
     if (!running) return;
     running = false;
     cancelFrame(handle);
+    visibility?.removeEventListener('visibilitychange', onVisibility);
     resolveFinished();
   };
 
@@ -93,18 +112,21 @@ export function runAnimation(callback: AnimationCallback, options: AnimationOpti
     const rawDelta = last === undefined ? 0 : Math.max(0, (t - last) / 1000);
     const resumed = rawDelta > maxDelta;
     const delta = Math.min(rawDelta, maxDelta);
+    const wasHidden = hiddenSinceLastTick;
+    hiddenSinceLastTick = visibility?.hidden ?? false;
     last = t;
     time += delta;
     if (listener) {
-      // A clamped gap is not a frame the GPU spent: keep it out of the statistics.
-      if (resumed) listener.discardWindow(t);
+      // A hidden-tab gap is not a frame the GPU spent: keep it out of the statistics. Slow frames
+      // (longer than maxDelta) are real, though, and must reach the autoscaler.
+      if (wasHidden) listener.discardWindow(t);
       else if (frame > 0) listener.addFrame(rawDelta * 1000, t);
     }
     // Schedule first so a throwing callback does not silently kill the loop on the next tick.
     handle = requestFrame(tick);
     let keepGoing: unknown;
     try {
-      keepGoing = callback({ time, delta, rawDelta, frame, resumed });
+      keepGoing = callback({ time, delta, rawDelta, frame, resumed, wasHidden });
     } catch (error) {
       stop();
       throw error;

@@ -40,7 +40,10 @@ export interface QualityAutoscalerOptions {
   maxInterval?: number;
   /** Fewest frames a window needs before deciding. @defaultValue 5 */
   minSamples?: number;
-  /** Frames ignored after a change (targets are reallocated, the GPU catches up). @defaultValue 2 */
+  /**
+   * Frames ignored at the start (shader compilation) and after each change (targets are
+   * reallocated, the GPU catches up). @defaultValue 2
+   */
   settleFrames?: number;
   /** Levels from cheapest to most expensive. @defaultValue {@link createQualityLadder}() */
   ladder?: QualityLadder;
@@ -72,8 +75,8 @@ interface FailedLevel {
 /** A retried failed level waits this long at first (ms); each repeated failure doubles it. */
 const FIRST_RETRY_MS = 5000;
 const MAX_RETRY_MS = 160_000;
-/** Fall of the load index that counts as a load drop (well above p90 noise). */
-const LOAD_DROP_RATIO = 1.25;
+/** Fall of the load index that counts as a load drop (well above browser frame-time noise). */
+const LOAD_DROP_RATIO = 1.5;
 
 /**
  * Trades the distance and lights render scales for frame rate.
@@ -136,6 +139,7 @@ export class QualityAutoscaler
     const start = options.startLevel ?? (options.ladder ? this.ladder.length - 1 : defaults.startLevel);
     this.currentLevel = Math.min(this.ladder.length - 1, Math.max(0, start));
     this.interval = this.minInterval;
+    this.settle = this.settleFrames;
     this.apply?.(this.scales);
   }
 

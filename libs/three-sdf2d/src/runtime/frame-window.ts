@@ -40,9 +40,15 @@ export class FrameWindow {
     for (let i = 0; i < this.samples.length; i++) {
       if ((this.ends[i] ?? 0) > sinceMs) this.sorted.push(this.samples[i] ?? 0);
     }
-    const n = this.sorted.length;
-    if (n === 0) return Number.NaN;
+    if (this.sorted.length === 0) return Number.NaN;
     this.sorted.sort((a, b) => a - b);
+    // Isolated stalls (shader compilation, GC, a debugger) longer than 4× the median are dropped
+    // when they are under a fifth of the window; p90 of a short window would otherwise be one stall.
+    const median = this.sorted[Math.floor(this.sorted.length / 2)] ?? 0;
+    let n = this.sorted.length;
+    let stalls = 0;
+    while (stalls < n && (this.sorted[n - 1 - stalls] ?? 0) > 4 * median) stalls++;
+    if (stalls <= 0.2 * n) n -= stalls;
     const rank = Math.min(n - 1, Math.max(0, Math.ceil(p * n) - 1));
     return this.sorted[rank] ?? Number.NaN;
   }

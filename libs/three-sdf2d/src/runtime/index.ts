@@ -6,6 +6,7 @@ export {
   type AnimationOptions,
   type FrameTimeListener,
   runAnimation,
+  type VisibilitySource,
 } from './animation.js';
 export {
   QualityAutoscaler,

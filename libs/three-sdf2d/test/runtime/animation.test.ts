@@ -89,18 +89,51 @@ describe('runAnimation', () => {
     expect(s.pendingCount).toBe(0);
   });
 
-  it('feeds real frame times to the listener and discards clamped gaps', () => {
+  it('feeds every real frame time to the listener, slow ones too, and discards hidden-tab gaps', () => {
     const s = fakeScheduler();
     const log: string[] = [];
     const listener: FrameTimeListener = {
       addFrame: (ms) => log.push(`frame ${ms}`),
       discardWindow: () => log.push('discard'),
     };
-    runAnimation(() => true, { ...s, frameListener: listener });
+    const doc = fakeVisibility();
+    const frames: AnimationFrame[] = [];
+    runAnimation((f) => void frames.push(f), { ...s, frameListener: listener, visibility: doc });
     s.step(20);
     s.step(25);
-    s.step(5000);
+    s.step(400); // a slow frame: clamped for the animation, but real for the statistics
+    doc.set(true);
+    doc.set(false);
+    s.step(5000); // the tab was hidden meanwhile
     s.step(20);
-    expect(log).toEqual(['frame 25', 'discard', 'frame 20']);
+    expect(log).toEqual(['frame 25', 'frame 400', 'discard', 'frame 20']);
+    expect(frames.map((f) => f.wasHidden)).toEqual([false, false, false, true, false]);
+    expect(frames.map((f) => f.resumed)).toEqual([false, false, true, true, false]);
+  });
+
+  it('stops listening for visibility changes when stopped', () => {
+    const s = fakeScheduler();
+    const doc = fakeVisibility();
+    const loop = runAnimation(() => true, { ...s, visibility: doc });
+    expect(doc.listeners).toBe(1);
+    loop.stop();
+    expect(doc.listeners).toBe(0);
   });
 });
+
+function fakeVisibility() {
+  const listeners = new Set<() => void>();
+  const doc = {
+    hidden: false,
+    addEventListener: (_: 'visibilitychange', l: () => void) => void listeners.add(l),
+    removeEventListener: (_: 'visibilitychange', l: () => void) => void listeners.delete(l),
+    set(hidden: boolean) {
+      doc.hidden = hidden;
+      for (const l of listeners) l();
+    },
+    get listeners() {
+      return listeners.size;
+    },
+  };
+  return doc;
+}

@@ -105,7 +105,7 @@ describe('QualityAutoscaler', () => {
     }
   });
 
-  it('makes its first decision after about 500 ms and ignores discarded windows', () => {
+  it('makes its first decision after about 500 ms, ignores stalls and discarded windows', () => {
     const a = new QualityAutoscaler();
     const times: number[] = [];
     let now = 0;
@@ -114,7 +114,7 @@ describe('QualityAutoscaler', () => {
       now += 100; // 10 fps: far too slow
       a.addFrame(100, now);
     }
-    expect(times[0]).toBe(500);
+    expect(times[0]).toBe(700); // two settle frames, then a 500 ms window
     const level = a.level;
     a.discardWindow();
     now += 30_000;
@@ -156,5 +156,18 @@ describe('QualityAutoscaler behind vsync', () => {
     expect(probes.length).toBeLessThanOrEqual(6);
     const gaps = probes.slice(1).map((t, i) => t - (probes[i] ?? 0));
     for (let i = 1; i < gaps.length; i++) expect(gaps[i] ?? 0).toBeGreaterThan((gaps[i - 1] ?? 0) * 1.5);
+  });
+});
+
+describe('FrameWindow', () => {
+  it('drops isolated stalls from the percentile but not a real slowdown', async () => {
+    const { FrameWindow } = await import('../../src/runtime/frame-window.js');
+    const w = new FrameWindow();
+    let now = 0;
+    for (const ms of [1300, 600, 90, 88, 91, 87, 90, 89, 92, 88, 90]) w.add(ms, (now += ms));
+    expect(w.percentile(0.9)).toBe(92); // the largest of the nine ordinary frames
+    const slow = new FrameWindow();
+    for (const ms of [20, 20, 20, 200, 200, 200, 200, 200]) slow.add(ms, (now += ms));
+    expect(slow.percentile(0.9)).toBe(200);
   });
 });
