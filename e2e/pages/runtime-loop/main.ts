@@ -7,7 +7,7 @@ import {
   QualityAutoscaler,
   type QualityAutoscalerEventMap,
   runAnimation,
-} from '../../../libs/three-sdf2d/src/runtime/index.js';
+} from 'three-sdf2d';
 
 const width = 320;
 const height = 240;

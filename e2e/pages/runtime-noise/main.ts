@@ -1,7 +1,7 @@
 // Renders GPU noise textures and reports their texel statistics; the canvas shows one of them.
 import * as THREE from 'three';
 import { FullScreenQuad } from 'three/addons/postprocessing/Pass.js';
-import { createNoiseTexture, type NoiseTexture } from '../../../libs/three-sdf2d/src/runtime/index.js';
+import { createNoiseTexture, type NoiseTexture } from 'three-sdf2d';
 
 const renderer = new THREE.WebGLRenderer({ antialias: false });
 renderer.setPixelRatio(1);

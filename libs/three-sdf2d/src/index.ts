@@ -54,3 +54,4 @@ export {
   type SdfSettings,
 } from './settings.js';
 export { createValueNoiseTexture } from './textures.js';
+export * from './runtime/index.js';
