@@ -17,7 +17,7 @@ export class CoreStepper implements Stepper {
   constructor(worldSeed: number, worldSize: number, team: 0 | 1, stepHz = 200) {
     // A score limit nobody reaches keeps the private round from ending.
     this.sim = createSimulation({ seed: 1, worldSize, stepHz, scoreLimit: 1e9, botCount: 0 });
-    this.sim.world = CoreStepper.worldFor(worldSeed, worldSize);
+    this.sim.setWorld(CoreStepper.worldFor(worldSeed, worldSize));
     this.sim.addPlayer(SELF, 'self', team, false);
     const body = this.sim.byId.get(SELF);
     if (!body) throw new Error('decla.red: prediction character missing');

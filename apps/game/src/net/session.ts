@@ -1,0 +1,244 @@
+import { Client, CloseCode, type Room } from '@colyseus/sdk';
+import {
+  ClientMessage,
+  type DirectionsMessage,
+  GameState,
+  type JoinOptions,
+  ROOM_NAME,
+  ServerMessage,
+  type SimEvent,
+  type WelcomeMessage,
+} from '@decla-red/game-core';
+import type { GameStore } from '../store/game-store.js';
+import { emptyFrame, type FrameState } from '../world/frame.js';
+import { CoreStepper } from './core-stepper.js';
+import { buildFrame } from './frame-builder.js';
+import { Predictor } from './predictor.js';
+import { SnapshotBuffer } from './snapshot-buffer.js';
+import {
+  characterSample,
+  playersRecord,
+  projectileSample,
+  roundInfo,
+  STEP_KEYS,
+  sameRound,
+  sameSelf,
+} from './state-reader.js';
+import { WorldModel } from './world-model.js';
+
+/** What the controls want this frame; aim is a world-space direction. */
+export interface ControlInput {
+  moveX: number;
+  moveY: number;
+  aimX: number;
+  aimY: number;
+  shoot: boolean;
+}
+
+/** Receives game events (sound, vibration, pop-ups). */
+export type EventListener = (events: readonly SimEvent[], selfId: string) => void;
+
+/**
+ * One joined room: Colyseus connection, automatic reconnection, snapshot buffer for remote
+ * entities, prediction for the own character, and the store updates the HUD reads. Rendering code
+ * calls {@link update} once per animation frame and draws {@link frame}.
+ */
+export class GameSession {
+  readonly buffer = new SnapshotBuffer({ stepKeys: STEP_KEYS });
+  readonly world = new WorldModel();
+  readonly frame: FrameState = emptyFrame();
+  selfId: string;
+  team = 0;
+  /** Smoothed round trip, ms (starts at a typical value until the first ping). */
+  rtt = 100;
+  predictor: Predictor | null = null;
+  private stepperKey = '';
+  private readonly eventListeners = new Set<EventListener>();
+  private directions: DirectionsMessage = { allies: [], enemies: [] };
+  private timers: ReturnType<typeof setInterval>[] = [];
+  private lastInputKey = '';
+  private lastInputAt = 0;
+  private seq = 0;
+  private viewKey = '';
+  private leaving = false;
+  private lastAim = { x: 1, y: 0 };
+
+  private constructor(
+    readonly room: Room<unknown, GameState>,
+    private readonly store: GameStore,
+  ) {
+    this.selfId = room.sessionId;
+    room.reconnection.minUptime = 1000;
+    room.reconnection.maxRetries = 8;
+    room.reconnection.maxDelay = 3000;
+    room.onStateChange((state) => this.onPatch(state));
+    room.onMessage(ServerMessage.welcome, (m: WelcomeMessage) => {
+      this.selfId = m.characterId;
+      this.team = m.team;
+    });
+    room.onMessage(ServerMessage.directions, (m: DirectionsMessage) => {
+      this.directions = m;
+    });
+    room.onMessage(ServerMessage.events, (events: SimEvent[]) => {
+      if (!Array.isArray(events)) return;
+      for (const listener of this.eventListeners) listener(events, this.selfId);
+    });
+    room.onMessage(ServerMessage.rejected, () => {
+      // Rejections are counted by the server; nothing for the player to do.
+    });
+    room.onDrop(() => store.getState().patch({ connection: 'reconnecting' }));
+    room.onReconnect(() => {
+      this.buffer.clear();
+      this.predictor?.stop();
+      this.viewKey = '';
+      store.getState().patch({ connection: 'connected' });
+    });
+    room.onLeave((code) => this.onLeave(code));
+    this.timers.push(setInterval(() => this.measureRtt(), 2000));
+    this.measureRtt();
+    store.getState().patch({ connection: 'connected', screen: 'game' });
+  }
+
+  /** Joins a room (by id) or the best one (`null`: join or create) and switches to the game. */
+  static async join(
+    serverUrl: string,
+    name: string,
+    roomId: string | null,
+    store: GameStore,
+  ): Promise<GameSession> {
+    store.getState().patch({ connection: 'connecting', lobbyMessage: null });
+    try {
+      const client = new Client(serverUrl);
+      const options: JoinOptions = { playerName: name };
+      const room = roomId
+        ? await client.joinById<GameState>(roomId, options, GameState)
+        : await client.joinOrCreate<GameState>(ROOM_NAME, options, GameState);
+      return new GameSession(room, store);
+    } catch (error) {
+      store.getState().patch({
+        connection: 'idle',
+        screen: 'lobby',
+        lobbyMessage: `Could not join: ${error instanceof Error ? error.message : String(error)}`,
+      });
+      throw error;
+    }
+  }
+
+  /** Subscribes to game events; returns the unsubscribe function. */
+  onEvents(listener: EventListener): () => void {
+    this.eventListeners.add(listener);
+    return () => this.eventListeners.delete(listener);
+  }
+
+  /** Leaves on purpose (settings → leave). */
+  leave(): void {
+    this.leaving = true;
+    void this.room.leave(true);
+    this.dispose();
+    this.store.getState().resetGame();
+    this.store.getState().patch({ screen: 'lobby', connection: 'idle' });
+  }
+
+  /** Tells the server how much world the window shows (it bounds it to the fair view). */
+  sendView(width: number, height: number): void {
+    const key = `${Math.round(width)}x${Math.round(height)}`;
+    if (key === this.viewKey) return;
+    this.viewKey = key;
+    this.room.send(ClientMessage.view, { width: Math.round(width), height: Math.round(height) });
+  }
+
+  /** Frame-rate report for the server's metrics. */
+  sendStats(fps: number, distanceScale: number, lightsScale: number): void {
+    const clamp = (v: number, max: number) => Math.min(max, Math.max(0, Number.isFinite(v) ? v : 0));
+    this.room.send(ClientMessage.clientStats, {
+      fps: clamp(fps, 1000),
+      distanceScale: clamp(distanceScale, 4),
+      lightsScale: clamp(lightsScale, 4),
+    });
+  }
+
+  /** Advances prediction, sends input when it changed (or every 200 ms), rebuilds {@link frame}. */
+  update(now: number, input: ControlInput, viewWidth: number, viewHeight: number): FrameState {
+    if (Math.hypot(input.aimX, input.aimY) > 1e-6) this.lastAim = { x: input.aimX, y: input.aimY };
+    const move = { moveX: input.moveX, moveY: input.moveY, aimX: this.lastAim.x, aimY: this.lastAim.y };
+    const key = `${move.moveX.toFixed(2)},${move.moveY.toFixed(2)},${move.aimX.toFixed(2)},${move.aimY.toFixed(2)},${input.shoot}`;
+    if (key !== this.lastInputKey || now - this.lastInputAt > 200) {
+      this.lastInputKey = key;
+      this.lastInputAt = now;
+      this.seq = (this.seq + 1) >>> 0;
+      this.room.send(ClientMessage.input, { seq: this.seq, ...move, shoot: input.shoot });
+    }
+    this.predictor?.advance(now, { ...move, shoot: false });
+    return buildFrame(this, now, viewWidth, viewHeight, this.directions, this.lastAim);
+  }
+
+  private onPatch(state: GameState): void {
+    const now = performance.now();
+    const store = this.store.getState();
+    const remote = new Map<string, Record<string, number>>();
+    let self: (typeof state.characters extends { get(k: string): infer V } ? V : never) | undefined;
+    state.characters.forEach((c, id) => {
+      if (id === this.selfId) self = c;
+      else remote.set(`c:${id}`, characterSample(c));
+    });
+    state.projectiles.forEach((p, id) => {
+      remote.set(`p:${id}`, projectileSample(p));
+    });
+    this.buffer.push(now, remote);
+    this.world.update(state.planets.values(), state.lamps.values());
+
+    const round = state.round;
+    const key = `${round.seed}:${round.worldSize}:${this.team}`;
+    if (key !== this.stepperKey && round.seed !== 0) {
+      this.stepperKey = key;
+      const team = this.team === 1 ? 1 : 0;
+      this.predictor = new Predictor(new CoreStepper(round.seed, round.worldSize, team));
+    }
+    if (self && this.predictor) {
+      if (self.alive) this.predictor.reconcile(now, self, this.rtt);
+      else this.predictor.stop();
+    }
+
+    const nextRound = roundInfo(round);
+    if (!sameRound(store.round, nextRound)) store.patch({ round: nextRound });
+    const players = playersRecord(store.players, state.players.values());
+    if (players !== store.players) store.patch({ players });
+    const nextSelf = {
+      id: this.selfId,
+      team: self?.team ?? this.team,
+      alive: self?.alive ?? false,
+      health: self?.health ?? 0,
+      respawnIn: self?.respawnIn ?? 0,
+    };
+    if (!sameSelf(store.self, nextSelf)) store.patch({ self: nextSelf });
+  }
+
+  /** Own character's last authoritative state (for the camera while dead). */
+  serverSelf() {
+    return this.room.state?.characters?.get(this.selfId);
+  }
+
+  private measureRtt(): void {
+    this.room.ping((ms) => {
+      if (Number.isFinite(ms) && ms >= 0) this.rtt = this.rtt * 0.7 + ms * 0.3;
+    });
+  }
+
+  private onLeave(code: number): void {
+    this.dispose();
+    if (this.leaving) return;
+    const store = this.store.getState();
+    store.resetGame();
+    const message =
+      code === CloseCode.FAILED_TO_RECONNECT
+        ? 'Connection lost and could not be restored. Join again to keep playing.'
+        : `You left the room (code ${code}).`;
+    store.patch({ screen: 'lobby', connection: 'idle', lobbyMessage: message });
+  }
+
+  private dispose(): void {
+    for (const timer of this.timers) clearInterval(timer);
+    this.timers = [];
+    this.eventListeners.clear();
+  }
+}

@@ -1,0 +1,143 @@
+import type { PlayerEntry, RoundInfo, SelfInfo } from '../store/game-store.js';
+import type { Sample } from './snapshot-buffer.js';
+
+/** The fields of the schema's CharacterState this reads (structural, so tests need no Colyseus). */
+export interface CharacterEntry {
+  readonly id: string;
+  readonly team: number;
+  readonly alive: boolean;
+  readonly health: number;
+  readonly x: number;
+  readonly y: number;
+  readonly vx: number;
+  readonly vy: number;
+  readonly angle: number;
+  readonly c0x: number;
+  readonly c0y: number;
+  readonly c1x: number;
+  readonly c1y: number;
+  readonly c2x: number;
+  readonly c2y: number;
+  readonly respawnIn: number;
+}
+
+export interface ProjectileEntry {
+  readonly id: string;
+  readonly team: number;
+  readonly x: number;
+  readonly y: number;
+  readonly vx: number;
+  readonly vy: number;
+  readonly strength: number;
+}
+
+export interface PlayerInfoEntry {
+  readonly id: string;
+  readonly name: string;
+  readonly team: number;
+  readonly isBot: boolean;
+  readonly kills: number;
+  readonly deaths: number;
+}
+
+export interface RoundEntry {
+  readonly number: number;
+  readonly phase: string;
+  readonly winner: number;
+  readonly nextRoundIn: number;
+  readonly scoreDecla: number;
+  readonly scoreRed: number;
+  readonly scoreLimit: number;
+}
+
+/** Interpolatable sample of a remote character; booleans as 0/1 (they step, never blend). */
+export function characterSample(c: CharacterEntry): Sample {
+  return {
+    team: c.team,
+    alive: c.alive ? 1 : 0,
+    health: c.health,
+    x: c.x,
+    y: c.y,
+    vx: c.vx,
+    vy: c.vy,
+    angle: c.angle,
+    c0x: c.c0x,
+    c0y: c.c0y,
+    c1x: c.c1x,
+    c1y: c.c1y,
+    c2x: c.c2x,
+    c2y: c.c2y,
+  };
+}
+
+export function projectileSample(p: ProjectileEntry): Sample {
+  return { team: p.team, x: p.x, y: p.y, vx: p.vx, vy: p.vy, strength: p.strength };
+}
+
+/** Fields of a sample that step instead of blending. */
+export const STEP_KEYS = ['team', 'alive', 'health', 'strength'] as const;
+
+export function roundInfo(r: RoundEntry): RoundInfo {
+  return {
+    number: r.number,
+    phase: r.phase === 'ended' ? 'ended' : 'playing',
+    winner: r.winner,
+    nextRoundIn: r.nextRoundIn,
+    scores: [r.scoreDecla, r.scoreRed],
+    scoreLimit: r.scoreLimit,
+  };
+}
+
+export function sameRound(a: RoundInfo, b: RoundInfo): boolean {
+  return (
+    a.number === b.number &&
+    a.phase === b.phase &&
+    a.winner === b.winner &&
+    a.nextRoundIn === b.nextRoundIn &&
+    a.scores[0] === b.scores[0] &&
+    a.scores[1] === b.scores[1] &&
+    a.scoreLimit === b.scoreLimit
+  );
+}
+
+export function sameSelf(a: SelfInfo, b: SelfInfo): boolean {
+  return (
+    a.id === b.id &&
+    a.team === b.team &&
+    a.alive === b.alive &&
+    a.health === b.health &&
+    a.respawnIn === b.respawnIn
+  );
+}
+
+/**
+ * The players record for the store, reusing the previous object (and entries) when nothing changed,
+ * so selectors see the same reference and the scoreboard does not re-render on every patch.
+ */
+export function playersRecord(
+  previous: Readonly<Record<string, PlayerEntry>>,
+  players: Iterable<PlayerInfoEntry>,
+): Readonly<Record<string, PlayerEntry>> {
+  const next: Record<string, PlayerEntry> = {};
+  let changed = false;
+  let count = 0;
+  for (const p of players) {
+    count++;
+    const old = previous[p.id];
+    if (
+      old &&
+      old.name === p.name &&
+      old.team === p.team &&
+      old.kills === p.kills &&
+      old.deaths === p.deaths &&
+      old.isBot === p.isBot
+    ) {
+      next[p.id] = old;
+    } else {
+      changed = true;
+      next[p.id] = { id: p.id, name: p.name, team: p.team, isBot: p.isBot, kills: p.kills, deaths: p.deaths };
+    }
+  }
+  if (!changed && count === Object.keys(previous).length) return previous;
+  return next;
+}
