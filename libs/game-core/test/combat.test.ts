@@ -128,6 +128,22 @@ describe('damage, death and respawn', () => {
     expect(d).toBeLessThan(800);
   });
 
+  test('a kill by a projectile whose shooter has left still scores for its team', () => {
+    const { sim, planet } = arena();
+    sim.addPlayer('victim', 'victim', TEAM_DECLA);
+    const victim = body(sim, 'victim');
+    standOn(victim, planet, Math.PI / 2);
+    victim.health = 5;
+    sim.projectiles.push(
+      new Projectile(9, 'gone', TEAM_RED, victim.head.x - 200, victim.head.y, 2500, 0, 20, 30),
+    );
+    const kills = sim.advance(200).filter((e) => e.type === 'kill');
+    expect(kills).toEqual([
+      expect.objectContaining({ killerId: 'gone', victimId: 'victim', team: TEAM_RED }),
+    ]);
+    expect(sim.scores).toEqual([0, POINTS_PER_KILL]);
+  });
+
   test('no friendly fire: teammates are not hurt and projectiles pass through them', () => {
     const { sim, aim } = duel(TEAM_DECLA);
     const events: SimEvent[] = [];

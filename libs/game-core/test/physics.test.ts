@@ -77,6 +77,15 @@ describe('walking on planets', () => {
     expect(ch.vy).toBeCloseTo(0, 6);
   });
 
+  test('a character caught inside a planet is pushed out along the normal', () => {
+    const { sim, planet, ch } = oneCharacter();
+    ch.placeAt(0, 960, 0); // feet 40 units deep, head partly inside
+    sim.step();
+    sim.step();
+    for (const c of ch.circles) expect(planetSdf(planet, c.x, c.y)).toBeGreaterThan(c.r - 1);
+    expect(ch.y).toBeGreaterThan(1000);
+  });
+
   test('a character flying into a planet stops at its surface', () => {
     const { sim, planet, ch } = oneCharacter();
     ch.placeAt(-1700, 0, 0);

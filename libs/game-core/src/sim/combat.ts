@@ -11,6 +11,7 @@ import {
   PROJECTILE_SPEED,
   SHOT_ENERGY_FRACTION,
   SHOT_INTERVAL,
+  type Team,
 } from '../rules/constants.js';
 import type { Character, CircleBody } from './character.js';
 import { refreshNearby, type TraceResult, traceCircle } from './collide.js';
@@ -66,8 +67,17 @@ function findTarget(sim: Simulation, p: Projectile): Character | null {
   return null;
 }
 
-/** Applies damage; on death scores the kill and starts the respawn timer. */
-export function damage(sim: Simulation, target: Character, amount: number, attackerId: string): void {
+/**
+ * Applies damage; on death scores the kill for `attackerTeam` (the shooter may have left since)
+ * and starts the respawn timer.
+ */
+export function damage(
+  sim: Simulation,
+  target: Character,
+  amount: number,
+  attackerId: string,
+  attackerTeam: Team,
+): void {
   target.health -= amount;
   if (target.health > 0) return;
   target.health = 0;
@@ -77,9 +87,8 @@ export function damage(sim: Simulation, target: Character, amount: number, attac
   target.planetId = -1;
   const killer = sim.byId.get(attackerId);
   if (killer !== undefined) killer.kills++;
-  const team = killer?.team ?? (target.team === 0 ? 1 : 0);
-  sim.scores[team] += POINTS_PER_KILL;
-  sim.emit({ type: 'kill', tick: sim.tick, killerId: attackerId, victimId: target.id, team });
+  sim.scores[attackerTeam] += POINTS_PER_KILL;
+  sim.emit({ type: 'kill', tick: sim.tick, killerId: attackerId, victimId: target.id, team: attackerTeam });
 }
 
 /**
@@ -124,7 +133,7 @@ export function stepProjectiles(sim: Simulation, dt: number): void {
         x: p.x,
         y: p.y,
       });
-      damage(sim, target, amount, p.ownerId);
+      damage(sim, target, amount, p.ownerId, p.team);
     }
   }
   // Compact in place, keeping order (deterministic and allocation-free).
