@@ -1,7 +1,7 @@
 // Renders named scenes with three-sdf2d and reads them back; tests drive it via window.sdfTest.
 import * as THREE from 'three';
-import { type SdfSettings, SdfRenderer } from 'three-sdf2d';
-import { scenes } from './scenes.js';
+import { circleLightDescriptor, flashlightDescriptor, type SdfSettings, SdfRenderer } from 'three-sdf2d';
+import { discLightDescriptor, scenes } from './scenes.js';
 
 const width = 320;
 const height = 200;
@@ -30,7 +30,10 @@ async function render(name: string, options: RenderOptions = {}) {
   const make = scenes[name];
   if (!make) throw new Error(`unknown scene ${name}`);
   const scene = make();
-  const sdf = new SdfRenderer(renderer, { settings: { ...scene.settings, ...options.settings } });
+  const sdf = new SdfRenderer(renderer, {
+    settings: { ...scene.settings, ...options.settings },
+    lights: [circleLightDescriptor, flashlightDescriptor, discLightDescriptor],
+  });
   const offset = options.offset ?? 0;
   for (const d of scene.drawables) {
     for (const value of Object.values(d)) {

@@ -107,7 +107,7 @@ export const scenes: Record<string, () => Scene> = {
     settings: { ambientLight: new THREE.Color(0, 0, 0) },
   }),
   gradient: () => ({
-    drawables: [new CircleLight(V(0, 100), 0xffffff, 150)],
+    drawables: [new CircleLight(V(-60, 100), 0xffffff, 200)],
     settings: { ambientLight: new THREE.Color(0, 0, 0) },
   }),
   manyCircles: () => {

@@ -41,7 +41,7 @@ export class ColorfulCircle extends Circle {
 }
 
 /** Blend reach of {@link MetaCircle}'s smooth union, in world units. */
-export const META_CIRCLE_SMOOTHING = 32;
+export const META_CIRCLE_SMOOTHING = 16;
 
 /** Descriptor of {@link MetaCircle}: circles merged by an exponential smooth union. */
 export const metaCircleDescriptor = defineShape<MetaCircle>({

@@ -101,7 +101,8 @@ ${declarations}
 void main() {
   vec2 p = vPos;
   float d = u_solid > 0.5 ? -u_clamp : u_clamp;
-  vec4 color = u_solid > 0.5 ? sdfColor(u_solidColor) : vec4(0.0);
+  // Far from everything the field is the clamp value and the colour the wall colour (inverted worlds).
+  vec4 color = sdfColor(u_solidColor);
   ${parts.map(loop).join('\n  ')}
   d = clamp(d, -u_clamp, u_clamp);
   outColor = color;

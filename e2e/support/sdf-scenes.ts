@@ -1,0 +1,54 @@
+import type { Page } from '@playwright/test';
+
+/** What the sdf-scenes page returns for one render (RGBA, top row first). */
+export interface SceneImage {
+  width: number;
+  height: number;
+  data: number[];
+  stats: Record<string, number>;
+}
+
+export interface SceneOptions {
+  settings?: Record<string, unknown>;
+  offset?: number;
+  show?: boolean;
+  paletteAfter?: [number, number, number][];
+}
+
+/** Renders a named scene of e2e/pages/sdf-scenes in the page and returns its pixels. */
+export function renderScene(page: Page, name: string, options: SceneOptions = {}): Promise<SceneImage> {
+  return page.evaluate(
+    ([n, o]) =>
+      (
+        window as unknown as { sdfTest: { render(n: string, o: SceneOptions): Promise<SceneImage> } }
+      ).sdfTest.render(n, o),
+    [name, options] as const,
+  );
+}
+
+/** Pixel at world point (x, y) of the 320×200 test world (y-up). */
+export function world(image: SceneImage, x: number, y: number): [number, number, number] {
+  const px = Math.min(image.width - 1, Math.floor(x));
+  const py = Math.min(image.height - 1, Math.floor(image.height - y));
+  const i = (py * image.width + px) * 4;
+  return [image.data[i]!, image.data[i + 1]!, image.data[i + 2]!];
+}
+
+export const isRed = ([r, g, b]: number[]) => r! > 150 && g! < 90 && b! < 90;
+export const brightness = ([r, g, b]: number[]) => (r! + g! + b!) / 3;
+
+/** Largest channel difference and share of pixels differing by more than `tolerance`. */
+export function compareImages(a: SceneImage, b: SceneImage, tolerance = 2): { max: number; share: number } {
+  let max = 0;
+  let over = 0;
+  for (let i = 0; i < a.data.length; i += 4) {
+    const d = Math.max(
+      Math.abs(a.data[i]! - b.data[i]!),
+      Math.abs(a.data[i + 1]! - b.data[i + 1]!),
+      Math.abs(a.data[i + 2]! - b.data[i + 2]!),
+    );
+    max = Math.max(max, d);
+    if (d > tolerance) over++;
+  }
+  return { max, share: over / (a.data.length / 4) };
+}
