@@ -4,7 +4,7 @@ import { defineProject } from 'vitest/config';
 // Node-side modules resolve through the SSR conditions; `source` first so game-core runs from src.
 export default defineProject({
   resolve: { conditions: ['source'] },
-  ssr: { resolve: { conditions: ['source', 'node', 'import', 'default'], externalConditions: ['source'] } },
+  ssr: { resolve: { conditions: ['source'] } },
   test: {
     include: ['src/**/*.test.ts', 'test/**/*.test.ts'],
     pool: 'threads',

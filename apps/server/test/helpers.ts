@@ -56,7 +56,8 @@ export async function until(predicate: () => boolean, timeoutMs = 5000, what = '
 
 /** A point at least `clearance` from every planet's surface (no gravity there beyond 800). */
 export function emptySpot(sim: Simulation, clearance = 1500): { x: number; y: number } {
-  for (let r = 0; r < sim.world.size; r += 250) {
+  // Past the rim of the world if need be: nothing is generated out there.
+  for (let r = 0; r < sim.world.size + 8000; r += 250) {
     for (let a = 0; a < Math.PI * 2; a += 0.3) {
       const x = Math.cos(a) * r;
       const y = Math.sin(a) * r;

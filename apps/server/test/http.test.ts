@@ -1,0 +1,72 @@
+import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
+import { createGameRoom, join, startTestGame, type TestGame, until } from './helpers.js';
+
+let t: TestGame;
+
+beforeAll(async () => {
+  t = await startTestGame({ botCount: 2, name: 'Test arena' });
+});
+afterEach(async () => t.colyseus.cleanup());
+afterAll(async () => t.game.close());
+
+async function text(path: string): Promise<string> {
+  const response = await fetch(`${t.url}${path}`);
+  expect(response.status).toBe(200);
+  return response.text();
+}
+
+describe('HTTP endpoints', () => {
+  it('lists rooms with name, players/limit and round progress, and reports health and state', async () => {
+    const room = await createGameRoom();
+    await join(t, room, { playerName: 'lister' });
+    await until(() => room.metadata?.bots === 1, 2000, 'metadata');
+    const rooms = JSON.parse(await text('/rooms')) as Array<Record<string, unknown>>;
+    const listed = rooms.find((r) => r['roomId'] === room.roomId);
+    expect(listed).toMatchObject({ name: 'Test arena', players: 1, playerLimit: 16, bots: 1, round: 1 });
+    expect(listed?.['roundProgress']).toBeTypeOf('number');
+    expect(JSON.parse(await text('/health'))).toMatchObject({ ok: true, name: 'Test arena' });
+    expect(JSON.parse(await text('/state'))).toMatchObject({
+      name: 'Test arena',
+      players: 1,
+      playerLimit: 16,
+    });
+  });
+
+  it('streams listing updates as server-sent events', async () => {
+    const controller = new AbortController();
+    const response = await fetch(`${t.url}/rooms/stream`, { signal: controller.signal });
+    expect(response.headers.get('content-type')).toContain('text/event-stream');
+    const reader = response.body?.getReader();
+    if (!reader) throw new Error('no body');
+    const first = new TextDecoder().decode((await reader.read()).value);
+    expect(first).toMatch(/^event: rooms\ndata: \[/);
+    const room = await createGameRoom();
+    await join(t, room, { playerName: 'streamed' });
+    let seen = '';
+    while (!seen.includes(room.roomId)) seen += new TextDecoder().decode((await reader.read()).value);
+    controller.abort();
+  });
+
+  it('exports Prometheus metrics, including client-reported frame rates', async () => {
+    const room = await createGameRoom();
+    const a = await join(t, room, { playerName: 'fps' });
+    a.client.send('clientStats', { fps: 57, distanceScale: 0.5, lightsScale: 1 });
+    a.client.send('clientStats', { fps: 'fast', distanceScale: 0.5, lightsScale: 1 });
+    await until(() => a.rejected.length > 0, 2000, 'rejected stats');
+    const body = await text('/metrics');
+    expect(body).toMatch(/^decla_rooms \d+/m);
+    expect(body).toMatch(/^decla_clients [1-9]/m);
+    expect(body).toMatch(/^decla_physics_step_seconds_count [1-9]/m);
+    expect(body).toMatch(/^decla_sent_bytes_total\{kind="patch"\} [1-9]/m);
+    expect(body).toMatch(/^decla_client_fps_bucket\{le="60"\} 1$/m);
+    expect(body).toMatch(/^decla_client_fps_count 1$/m);
+    expect(body).toMatch(/^decla_rejected_messages_total\{reason="invalid"\} [1-9]/m);
+  });
+
+  it('serves the game client or a clear not-built message at /', async () => {
+    const response = await fetch(`${t.url}/`);
+    expect([200, 404]).toContain(response.status);
+    if (response.status === 404) expect(await response.text()).toMatch(/not built/);
+    else expect(response.headers.get('content-type')).toContain('text/html');
+  });
+});
