@@ -6,7 +6,7 @@ export * from './events.js';
 export * from './interest.js';
 export { gravityAt } from './physics.js';
 export * from './prng.js';
-export type { ProjectileView } from './projectile.js';
+export { Projectile, type ProjectileView } from './projectile.js';
 export * from './roster.js';
 export * from './simulation.js';
 export { StaticIndex } from './spatial.js';
