@@ -1,6 +1,6 @@
 export * from './bench.js';
 export * from './bots.js';
-export type { CharacterView, CircleView, PlayerInput } from './character.js';
+export { Character, type CharacterView, CircleBody, type CircleView, type PlayerInput } from './character.js';
 export * from './conquest.js';
 export * from './events.js';
 export * from './interest.js';
