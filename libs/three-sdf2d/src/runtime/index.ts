@@ -14,6 +14,7 @@ export {
   type QualityAutoscalerOptions,
   type QualityChangeReason,
 } from './autoscaler.js';
+export { type ContextLossEventMap, ContextLossHandler, type Rebuildable } from './context-loss.js';
 export { createNoiseTexture, type NoiseTexture, type NoiseTextureOptions } from './noise-texture.js';
 export {
   createQualityLadder,
