@@ -26,7 +26,7 @@ test('every guide loads and has a heading', async ({ page, docs }) => {
     await page.goto(docs.url(href));
     await waitForReady(page);
     await expect(page.locator('article h1'), href).toHaveCount(1);
-    expect(await page.locator('article').innerText(), href).toMatch(/\w{20}/);
+    expect(await page.locator('article').textContent(), href).toMatch(/\w{20}/);
   }
 });
 

@@ -15,4 +15,71 @@ export interface DemoEntry {
   readonly source: () => Promise<{ default: string }>;
 }
 
-export const demos: readonly DemoEntry[] = [];
+export const demos: readonly DemoEntry[] = [
+  {
+    id: 'tunnel',
+    title: 'Tunnel',
+    file: 'tunnel.ts',
+    summary: 'A winding cave carved out of rock with InvertedTunnel; three lights travel through it.',
+    beyond: false,
+    load: () => import('./tunnel.js'),
+    source: () => import('./tunnel.ts?raw'),
+  },
+  {
+    id: 'metaballs',
+    title: 'Metaballs',
+    file: 'metaballs.ts',
+    summary: 'MetaCircles melt into each other with a smooth union as they drift past two lights.',
+    beyond: false,
+    load: () => import('./metaballs.js'),
+    source: () => import('./metaballs.ts?raw'),
+  },
+  {
+    id: 'rain',
+    title: 'Rain',
+    file: 'rain.ts',
+    summary: 'A hundred and sixty Droplets fall in the wind past a flickering lamp.',
+    beyond: false,
+    load: () => import('./rain.js'),
+    source: () => import('./rain.ts?raw'),
+  },
+  {
+    id: 'blob',
+    title: 'Blob',
+    file: 'blob.ts',
+    summary:
+      'A soft character made of MetaCircles walks through the night, sweeping a Flashlight over the rocks.',
+    beyond: false,
+    load: () => import('./blob.js'),
+    source: () => import('./blob.ts?raw'),
+  },
+  {
+    id: 'thousands',
+    title: 'Thousands of objects',
+    file: 'thousands.ts',
+    summary:
+      'Five thousand palette-coloured circles in a spinning galaxy. Crowded tiles are split and drawn in chunks instead of dropping objects.',
+    beyond: true,
+    load: () => import('./thousands.js'),
+    source: () => import('./thousands.ts?raw'),
+  },
+  {
+    id: 'many-lights',
+    title: 'Many lights',
+    file: 'many-lights.ts',
+    summary:
+      'Sixty-four lights (32 circle lights, 32 flashlights) each casting soft shadows between the pillars.',
+    beyond: true,
+    load: () => import('./many-lights.js'),
+    source: () => import('./many-lights.ts?raw'),
+  },
+  {
+    id: 'custom-light',
+    title: 'Custom light',
+    file: 'custom-light.ts',
+    summary: 'A colour-wheel light defined with defineLight and twelve lines of GLSL; shadows come for free.',
+    beyond: true,
+    load: () => import('./custom-light.js'),
+    source: () => import('./custom-light.ts?raw'),
+  },
+];
