@@ -39,6 +39,8 @@ export interface SdfRendererEventMap {
   compiled: object;
   /** Just before a frame's GL work starts (GPU timers hook here). */
   beforerender: object;
+  /** The distance pass was submitted and the lighting pass is next (per-pass GPU timers). */
+  afterdistance: object;
   /** A frame was submitted; `stats` is the renderer's live stats object. */
   render: { stats: SdfFrameStats };
 }
@@ -235,6 +237,7 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     this.distance.resize(outW * dScale, outH * dScale);
 
     this.drawDistance();
+    this.dispatchEvent({ type: 'afterdistance' });
 
     const l = this.lighting;
     const u = l.uniforms;
