@@ -1,10 +1,7 @@
 import { type ReactNode, type Ref, useImperativeHandle, useLayoutEffect, useMemo, useRef } from 'react';
-import type { Light, Shape } from 'three-sdf2d';
 import { useSdfLayer } from '../context.js';
+import type { Drawable } from '../drawable.js';
 import { applyChangedProps, type DrawableFieldProps } from '../props/apply-props.js';
-
-/** Anything the SDF layer draws: a shape or a light from three-sdf2d (built-in or user-defined). */
-export type Drawable = Shape | Light;
 
 /** Props of a component made by {@link createSdfComponent}: the drawable's fields, plus `ref`. */
 export type SdfComponentProps<T extends Drawable, Extra = object> = DrawableFieldProps<T> &

@@ -1,0 +1,57 @@
+/**
+ * react-sdf2d: @react-three/fiber components for three-sdf2d — 2D signed-distance-field scenes with
+ * soft shadows, written as JSX.
+ * @see ../README.md
+ */
+export {
+  Capsule,
+  Circle,
+  CircleLight,
+  ColorfulCircle,
+  Droplet,
+  Flashlight,
+  Hexagon,
+  InvertedTunnel,
+  MetaCircle,
+  NoisyPolygon,
+  type NoisyPolygonProps,
+  Polygon,
+  type PolygonProps,
+  RotatedRectangle,
+  RoundedBox,
+} from './components/builtins.js';
+export {
+  createSdfComponent,
+  type SdfComponent,
+  type SdfComponentOptions,
+  type SdfComponentProps,
+} from './components/create-sdf-component.js';
+export { SdfLayer, type SdfLayerProps } from './components/SdfLayer.js';
+export { SdfScene, type SdfSceneProps } from './components/SdfScene.js';
+export type { SdfSettingsProp } from './components/settings-props.js';
+export { SdfLayerContext } from './context.js';
+export type { Drawable } from './drawable.js';
+export { readInsights, type SdfInsights, useSdfInsights } from './hooks/insights.js';
+export {
+  type SdfQualityCallbacks,
+  type SdfQualityChange,
+  type SdfQualityState,
+  useSdfQuality,
+} from './hooks/quality.js';
+export {
+  type CoordinateConverter,
+  useDisplayToWorld,
+  useSdfLayerController,
+  useSdfRenderer,
+  useSdfTexture,
+  useWorldToDisplay,
+} from './hooks/renderer.js';
+export { SdfLayerController, type SdfLayerControllerOptions } from './layer/controller.js';
+export { FrameClock, type FrameSink } from './layer/frame-clock.js';
+export { resolveViewArea, type SdfViewArea } from './layer/view-area.js';
+export {
+  type DrawableFieldProps,
+  type FieldInput,
+  toVector2,
+  type Vector2Input,
+} from './props/apply-props.js';

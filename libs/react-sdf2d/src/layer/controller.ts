@@ -1,0 +1,212 @@
+import {
+  type Camera,
+  type Scene,
+  SRGBColorSpace,
+  Vector2,
+  type WebGLRenderer,
+  WebGLRenderTarget,
+} from 'three';
+import {
+  QualityAutoscaler,
+  type QualityAutoscalerOptions,
+  type Drawable as SdfDrawable,
+  SdfRenderer,
+  type SdfRendererOptions,
+  type SdfSettings,
+} from 'three-sdf2d';
+import type { Drawable } from '../drawable.js';
+import { FrameClock } from './frame-clock.js';
+import { resolveViewArea, type SdfViewArea } from './view-area.js';
+
+/** Options of {@link SdfLayerController}; fixed for its lifetime (a change needs a new controller). */
+export interface SdfLayerControllerOptions {
+  /** Shape and light types, palette size: three-sdf2d's constructor options. */
+  renderer?: Omit<SdfRendererOptions, 'settings' | 'width' | 'height' | 'pixelRatio'>;
+  /** Initial settings. */
+  settings?: Partial<SdfSettings>;
+  /**
+   * Trade render scales for frame rate with three-sdf2d's QualityAutoscaler (its options, or true for
+   * its defaults). It only learns from continuous frames, never from `frameloop="demand"` gaps.
+   * @defaultValue true
+   */
+  autoscale?: boolean | Omit<QualityAutoscalerOptions, 'apply'>;
+  /** Asks the host loop for a frame (r3f's `invalidate`); called after anything visible changed. */
+  invalidate?: () => void;
+}
+
+const bottomLeft = new Vector2();
+const viewSize = new Vector2();
+
+/**
+ * The React-free core of `<SdfLayer>`: owns one {@link SdfRenderer} (and, in texture mode, its render
+ * target), keeps its size and view area, and draws a frame on request. Components only forward props.
+ * `dispose()` is idempotent, so StrictMode's mount → unmount → mount cannot free twice.
+ */
+export class SdfLayerController {
+  /** The three-sdf2d renderer; mutate `settings` or call its methods freely. */
+  readonly sdf: SdfRenderer;
+  /** The quality autoscaler, or null when `autoscale` is false. */
+  readonly autoscaler: QualityAutoscaler | null;
+  /** Frame timing of the rendered frames (for insights). */
+  readonly clock: FrameClock;
+  private readonly requestFrame: () => void;
+  private view: SdfViewArea | undefined;
+  private cssWidth = 1;
+  private cssHeight = 1;
+  private pixelRatio = 1;
+  private target: WebGLRenderTarget | null = null;
+  private disposed = false;
+  private readonly onCompiled = (): void => this.invalidate();
+
+  constructor(
+    readonly gl: WebGLRenderer,
+    options: SdfLayerControllerOptions = {},
+  ) {
+    this.sdf = new SdfRenderer(gl, { ...options.renderer, settings: { ...options.settings } });
+    this.requestFrame = options.invalidate ?? (() => {});
+    const autoscale = options.autoscale ?? true;
+    this.autoscaler = autoscale
+      ? new QualityAutoscaler({
+          ...(autoscale === true ? {} : autoscale),
+          apply: (scales) => this.setSettings(scales),
+        })
+      : null;
+    this.clock = new FrameClock(this.autoscaler);
+    // Variants compile in the background; with frameloop="demand" nobody else would redraw.
+    this.sdf.addEventListener('compiled', this.onCompiled);
+  }
+
+  /** Whether {@link dispose} ran. */
+  get isDisposed(): boolean {
+    return this.disposed;
+  }
+
+  /** Requests a frame from the host loop. */
+  invalidate(): void {
+    if (!this.disposed) this.requestFrame();
+  }
+
+  add(drawable: Drawable): void {
+    this.sdf.add(drawable as SdfDrawable); // see Drawable: a type-only adapter
+    this.invalidate();
+  }
+
+  remove(drawable: Drawable): void {
+    this.sdf.remove(drawable as SdfDrawable);
+    this.invalidate();
+  }
+
+  /** Merges settings and requests a frame. */
+  setSettings(settings: Partial<SdfSettings>): void {
+    this.sdf.setSettings(settings);
+    this.invalidate();
+  }
+
+  /** CSS size of the output and the device pixel ratio. */
+  setSize(width: number, height: number, pixelRatio: number): void {
+    this.cssWidth = width;
+    this.cssHeight = height;
+    this.pixelRatio = pixelRatio;
+    this.sdf.setSize(width, height, pixelRatio);
+    this.applyView();
+  }
+
+  /** The world rectangle to show (see {@link SdfViewArea}); re-resolved on every resize. */
+  setView(view: SdfViewArea | undefined): void {
+    // An inline `view={{ ... }}` is a new object at every render; equal contents change nothing.
+    if (sameView(this.view, view)) return;
+    this.view = view;
+    this.applyView();
+  }
+
+  private applyView(): void {
+    resolveViewArea(this.view, this.cssWidth, this.cssHeight, bottomLeft, viewSize);
+    this.sdf.setViewArea(bottomLeft, viewSize);
+    this.invalidate();
+  }
+
+  /**
+   * The texture mode's target (sRGB, drawing-buffer size), created on first use. Sampling it as
+   * `scene.background` shows the exact SDF colours: three does not tone-map sRGB backgrounds.
+   */
+  get texture(): WebGLRenderTarget['texture'] {
+    return this.ensureTarget().texture;
+  }
+
+  private ensureTarget(): WebGLRenderTarget {
+    const width = Math.max(1, Math.round(this.cssWidth * this.pixelRatio));
+    const height = Math.max(1, Math.round(this.cssHeight * this.pixelRatio));
+    if (!this.target) {
+      this.target = new WebGLRenderTarget(width, height, { colorSpace: SRGBColorSpace, depthBuffer: false });
+      this.target.texture.name = 'react-sdf2d.layer';
+    } else if (this.target.width !== width || this.target.height !== height) {
+      this.target.setSize(width, height);
+    }
+    return this.target;
+  }
+
+  /**
+   * Records a rendered frame for the clock and the autoscaler. `continuous` is false when the host
+   * only renders on demand, so idle gaps are not mistaken for slow frames.
+   */
+  recordFrame(nowMs: number, continuous: boolean): void {
+    this.clock.tick(nowMs, continuous);
+  }
+
+  /** Draws the SDF scene into the canvas (honouring the renderer's viewport). */
+  renderToScreen(): void {
+    if (!this.disposed) this.sdf.render(null);
+  }
+
+  /** Draws the SDF scene into {@link texture}. */
+  renderToTexture(): void {
+    if (!this.disposed) this.sdf.render(this.ensureTarget());
+  }
+
+  /**
+   * Draws the three.js scene over what is in the canvas (the SDF image): colour is kept, depth is
+   * cleared, so meshes sit on top of the 2D layer. `scene.background` would hide it and is skipped.
+   */
+  renderSceneOver(scene: Scene, camera: Camera): void {
+    const gl = this.gl;
+    const autoClear = gl.autoClear;
+    const background = scene.background;
+    gl.autoClear = false;
+    scene.background = null;
+    gl.clearDepth();
+    gl.render(scene, camera);
+    scene.background = background;
+    gl.autoClear = autoClear;
+  }
+
+  /** Frees the SDF renderer and the texture target; safe to call twice. */
+  dispose(): void {
+    if (this.disposed) return;
+    this.disposed = true;
+    this.sdf.removeEventListener('compiled', this.onCompiled);
+    this.sdf.dispose();
+    this.target?.dispose();
+    this.target = null;
+  }
+}
+
+function sameValue(a: unknown, b: unknown): boolean {
+  if (Object.is(a, b)) return true;
+  if (typeof a !== 'object' || typeof b !== 'object' || a === null || b === null) return false;
+  const x = a as Record<string, unknown>;
+  const y = b as Record<string, unknown>;
+  return (
+    Array.isArray(a) === Array.isArray(b) &&
+    (Array.isArray(a) ? ['0', '1'] : ['x', 'y']).every((k) => Object.is(x[k], y[k]))
+  );
+}
+
+/** Compares two view areas field by field (vectors by component): a cheap test at every render. */
+function sameView(a: SdfViewArea | undefined, b: SdfViewArea | undefined): boolean {
+  if (a === b) return true;
+  if (!a || !b) return false;
+  const x = a as Record<string, unknown>;
+  const y = b as Record<string, unknown>;
+  const keys = Object.keys(x);
+  return keys.length === Object.keys(y).length && keys.every((k) => sameValue(x[k], y[k]));
+}
