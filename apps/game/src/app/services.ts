@@ -1,0 +1,53 @@
+import { SoundEngine } from '../audio/sound-engine.js';
+import { resolveServerUrl } from '../lobby/server-url.js';
+import { GameSession } from '../net/session.js';
+import { createGameStore, type GameStore } from '../store/game-store.js';
+
+/** Long-lived objects of the client (one per page), shared through React context. */
+export interface Services {
+  readonly store: GameStore;
+  readonly sound: SoundEngine;
+  readonly serverUrl: string;
+  session: GameSession | null;
+  /** Joins a room by id, or quick-plays with null; resolves when joined (errors land in the store). */
+  join(roomId: string | null): Promise<void>;
+  leave(): void;
+}
+
+export function createServices(pageUrl: string, envServerUrl: string | undefined): Services {
+  const store = createGameStore();
+  const sound = new SoundEngine();
+  const services: Services = {
+    store,
+    sound,
+    serverUrl: resolveServerUrl(pageUrl, envServerUrl),
+    session: null,
+    async join(roomId) {
+      if (services.session || store.getState().connection === 'connecting') return;
+      try {
+        services.session = await GameSession.join(services.serverUrl, store.getState().name, roomId, store);
+        const unsubscribe = store.subscribe((state) => {
+          if (state.screen === 'lobby' && services.session) {
+            services.session = null;
+            unsubscribe();
+          }
+        });
+      } catch {
+        services.session = null;
+      }
+    },
+    leave() {
+      services.session?.leave();
+      services.session = null;
+    },
+  };
+  const applySound = () => {
+    const { sound: on, music } = store.getState().settings;
+    sound.configure(on, music);
+  };
+  applySound();
+  store.subscribe((state, previous) => {
+    if (state.settings !== previous.settings) applySound();
+  });
+  return services;
+}

@@ -1,0 +1,36 @@
+import type { FrameState } from '../world/frame.js';
+import type { Services } from './services.js';
+
+/** Frame statistics the game screen records for tests and the benchmark. */
+export const renderStats = { frames: 0, lastFrameMs: 0, frameTimes: [] as number[] };
+
+/**
+ * `window.__game`: read-only access to the store and the current frame for browser tests, plus
+ * `dropConnection()` to simulate a network drop. Harmless in production (no secrets, no cheats).
+ */
+export interface GameTestHook {
+  state(): ReturnType<Services['store']['getState']>;
+  frame(): FrameState | null;
+  selfId(): string | null;
+  rtt(): number;
+  stats: typeof renderStats;
+  dropConnection(): void;
+  serverUrl: string;
+}
+
+export function installTestHook(services: Services): void {
+  const hook: GameTestHook = {
+    state: () => services.store.getState(),
+    frame: () => services.session?.frame ?? null,
+    selfId: () => services.session?.selfId ?? null,
+    rtt: () => services.session?.rtt ?? 0,
+    stats: renderStats,
+    dropConnection: () => {
+      // Closing the socket without the leave handshake is what a network drop looks like.
+      const transport = services.session?.room.connection.transport as { ws?: WebSocket } | undefined;
+      transport?.ws?.close(4010);
+    },
+    serverUrl: services.serverUrl,
+  };
+  (window as unknown as { __game: GameTestHook }).__game = hook;
+}

@@ -1,0 +1,55 @@
+import { useCallback, useEffect, useState } from 'react';
+import { useServices } from '../app/services-context.js';
+import { useGameStore } from '../store/context.js';
+import { LandingBackground } from './LandingBackground.js';
+import { NameField, useNameValid } from './NameField.js';
+import { RoomList } from './RoomList.js';
+import { watchRooms } from './room-feed.js';
+import { bestRoom, type RoomListing } from './rooms.js';
+
+/** Landing page: background, name, live rooms, join and quick play. */
+export function Lobby() {
+  const services = useServices();
+  const [rooms, setRooms] = useState<RoomListing[] | null>(null);
+  const [feedError, setFeedError] = useState<string | null>(null);
+  const message = useGameStore((s) => s.lobbyMessage);
+  const connecting = useGameStore((s) => s.connection === 'connecting');
+  const nameValid = useNameValid();
+  const canJoin = nameValid && !connecting;
+
+  useEffect(() => watchRooms(services.serverUrl, setRooms, setFeedError), [services.serverUrl]);
+
+  const join = (roomId: string | null) => {
+    services.sound.unlock();
+    services.sound.click();
+    void services.join(roomId);
+  };
+  const quickPlay = () => join(bestRoom(rooms ?? [])?.roomId ?? null);
+  const onFirstFrame = useCallback(() => {
+    (window as unknown as { __ready?: boolean }).__ready = true;
+  }, []);
+
+  return (
+    <main className="lobby">
+      <LandingBackground onFirstFrame={onFirstFrame} />
+      <section className="lobby-panel" aria-labelledby="lobby-title">
+        <h1 id="lobby-title" className="title">
+          <span className="title-decla">decla</span>.<span className="title-red">red</span>
+        </h1>
+        <p className="tagline">Two teams. Many planets. Hold them.</p>
+        <NameField />
+        <button type="button" className="quick-play" disabled={!canJoin} onClick={quickPlay}>
+          {connecting ? 'Joining…' : 'Quick play'}
+        </button>
+        {message && (
+          <p className="lobby-message" role="status">
+            {message}
+          </p>
+        )}
+        <h2 className="rooms-title">Rooms</h2>
+        {feedError && <p className="field-error">{feedError}</p>}
+        <RoomList rooms={rooms} canJoin={canJoin} onJoin={(id) => join(id)} />
+      </section>
+    </main>
+  );
+}
