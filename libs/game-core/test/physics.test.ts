@@ -97,3 +97,26 @@ describe('walking on planets', () => {
     expect(ch.planetId).toBe(0);
   });
 });
+
+describe('characters are solid to each other', () => {
+  test('two characters walking into each other stop with their circles apart', () => {
+    const sim = createSimulation({ seed: 3 });
+    const planet = regularPlanet(0, 0, 0, 1000, 64);
+    sim.setWorld(customWorld([planet]));
+    sim.addPlayer('a', 'a', TEAM_DECLA);
+    sim.addPlayer('b', 'b', TEAM_DECLA);
+    const a = body(sim, 'a');
+    const b = body(sim, 'b');
+    a.placeAt(30000, 30000, 0);
+    b.placeAt(30300, 30000, 0);
+    sim.setInput('a', { move: { x: 1, y: 0 }, aim: { x: 1, y: 0 }, shoot: false });
+    sim.setInput('b', { move: { x: -1, y: 0 }, aim: { x: 1, y: 0 }, shoot: false });
+    sim.advance(1000);
+    for (const ca of a.circles) {
+      for (const cb of b.circles)
+        expect(Math.hypot(ca.x - cb.x, ca.y - cb.y)).toBeGreaterThan(ca.r + cb.r - 2);
+    }
+    expect(Math.abs(a.vx - b.vx)).toBeLessThan(50);
+    expect(b.x - a.x).toBeGreaterThan(40); // pressed together (springs give), never through
+  });
+});

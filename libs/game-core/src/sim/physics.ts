@@ -52,7 +52,7 @@ function wrapAngle(a: number): number {
 }
 
 /** Recomputes the frame origin and mean velocity from the circles (rigid fit of the rest shape). */
-function syncFrame(ch: Character): void {
+export function syncFrame(ch: Character): void {
   const [a, b, c] = ch.circles;
   const s = Math.sin(ch.angle);
   const co = Math.cos(ch.angle);

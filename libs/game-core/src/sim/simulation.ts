@@ -14,6 +14,7 @@ import { BOT_NAMES, createBrain, stepBot } from './bots.js';
 import { Character, type CharacterView, type PlayerInput } from './character.js';
 import { stepProjectiles, stepShooting } from './combat.js';
 import { awardPlanetPoints, stepConquest } from './conquest.js';
+import { separateCharacters } from './contacts.js';
 import type { SimEvent } from './events.js';
 import { type InterestView, type ViewRect, viewFor } from './interest.js';
 import { stepCharacter } from './physics.js';
@@ -232,6 +233,7 @@ export class Simulation {
         if (ch.respawnIn <= 0) spawnCharacter(this, ch);
       }
     }
+    separateCharacters(this.characters);
     stepProjectiles(this, dt);
     stepConquest(this, dt, this.counts);
     if ((this.tick + 1) % this.pointSteps === 0) awardPlanetPoints(this);
