@@ -20,6 +20,8 @@ import type { Planet, World } from './world.js';
 const MEAN_OFFSET_Y = HEAD_OFFSET_Y / 3;
 const trace: TraceResult = { x: 0, y: 0, t: 0, hit: false, nx: 0, ny: 0 };
 const gravity = { x: 0, y: 0 };
+/** Spring force per circle (x, y interleaved), reused every step. */
+const springForce = new Float64Array(6);
 
 /**
  * Gravity at (x, y) from `planets` into `out`: each planet pulls toward its centre with
@@ -109,36 +111,24 @@ export function stepCharacter(world: World, ch: Character, dt: number): void {
   // Spring targets are measured from the frame fitted to the current circle positions.
   const ox = (circles[0].x + circles[1].x + circles[2].x) / 3 + s * MEAN_OFFSET_Y;
   const oy = (circles[0].y + circles[1].y + circles[2].y) / 3 - co * MEAN_OFFSET_Y;
-  let fx0 = 0;
-  let fy0 = 0;
-  let fx1 = 0;
-  let fy1 = 0;
-  let fx2 = 0;
-  let fy2 = 0;
+  let mfx = 0;
+  let mfy = 0;
   for (let i = 0; i < 3; i++) {
     const b = circles[i] as CircleBody;
     const fx = b.k * (ox + co * b.ox - s * b.oy - b.x);
     const fy = b.k * (oy + s * b.ox + co * b.oy - b.y);
-    if (i === 0) {
-      fx0 = fx;
-      fy0 = fy;
-    } else if (i === 1) {
-      fx1 = fx;
-      fy1 = fy;
-    } else {
-      fx2 = fx;
-      fy2 = fy;
-    }
+    springForce[i * 2] = fx;
+    springForce[i * 2 + 1] = fy;
+    mfx += fx / 3;
+    mfy += fy / 3;
   }
-  const mfx = (fx0 + fx1 + fx2) / 3;
-  const mfy = (fy0 + fy1 + fy2) / 3;
   const ax = gravity.x + ch.moveX * MOVEMENT_FORCE;
   const ay = gravity.y + ch.moveY * MOVEMENT_FORCE;
   const damp = 1 / (1 + CHARACTER_DRAG * dt);
   for (let i = 0; i < 3; i++) {
     const b = circles[i] as CircleBody;
-    const fx = (i === 0 ? fx0 : i === 1 ? fx1 : fx2) - mfx;
-    const fy = (i === 0 ? fy0 : i === 1 ? fy1 : fy2) - mfy;
+    const fx = (springForce[i * 2] as number) - mfx;
+    const fy = (springForce[i * 2 + 1] as number) - mfy;
     b.vx = (b.vx + (ax + fx) * dt) * damp;
     b.vy = (b.vy + (ay + fy) * dt) * damp;
     moveCircle(planets, b, dt);
