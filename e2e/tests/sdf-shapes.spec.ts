@@ -8,17 +8,129 @@ test.beforeEach(async ({ page, preview }) => {
 
 // [scene, points inside (red), points outside (not red)] in world units of the 320×200 view.
 const shapes: [string, [number, number][], [number, number][]][] = [
-  ['circle', [[160, 100], [195, 100], [160, 65]], [[205, 100], [160, 145], [20, 20]]],
+  [
+    'circle',
+    [
+      [160, 100],
+      [195, 100],
+      [160, 65],
+    ],
+    [
+      [205, 100],
+      [160, 145],
+      [20, 20],
+    ],
+  ],
   // The smooth union fills the neck between the two circles a little beyond a plain union.
-  ['metaCircle', [[130, 100], [190, 100], [160, 100], [160, 112]], [[160, 150], [230, 100]]],
-  ['hexagon', [[160, 100], [205, 100], [160, 140]], [[160, 147], [215, 100]]],
-  ['rotatedRectangle', [[160, 100], [190, 130], [130, 70]], [[190, 70], [130, 130]]],
-  ['roundedBox', [[160, 100], [215, 100], [160, 135]], [[218, 138], [225, 100]]],
-  ['capsule', [[100, 100], [160, 115], [235, 100]], [[160, 125], [245, 100]]],
-  ['droplet', [[70, 100], [100, 135], [220, 100]], [[220, 115], [100, 145], [236, 100]]],
-  ['polygon', [[160, 80], [110, 55], [160, 150]], [[110, 150], [230, 60]]],
-  ['noisyPolygon', [[160, 100], [110, 60]], [[160, 175], [40, 100]]],
-  ['ring', [[210, 100], [160, 150], [160, 50]], [[160, 100], [225, 100]]],
+  [
+    'metaCircle',
+    [
+      [130, 100],
+      [190, 100],
+      [160, 100],
+      [160, 112],
+    ],
+    [
+      [160, 150],
+      [230, 100],
+    ],
+  ],
+  [
+    'hexagon',
+    [
+      [160, 100],
+      [205, 100],
+      [160, 140],
+    ],
+    [
+      [160, 147],
+      [215, 100],
+    ],
+  ],
+  [
+    'rotatedRectangle',
+    [
+      [160, 100],
+      [190, 130],
+      [130, 70],
+    ],
+    [
+      [190, 70],
+      [130, 130],
+    ],
+  ],
+  [
+    'roundedBox',
+    [
+      [160, 100],
+      [215, 100],
+      [160, 135],
+    ],
+    [
+      [218, 138],
+      [225, 100],
+    ],
+  ],
+  [
+    'capsule',
+    [
+      [100, 100],
+      [160, 115],
+      [235, 100],
+    ],
+    [
+      [160, 125],
+      [245, 100],
+    ],
+  ],
+  [
+    'droplet',
+    [
+      [70, 100],
+      [100, 135],
+      [220, 100],
+    ],
+    [
+      [220, 115],
+      [100, 145],
+      [236, 100],
+    ],
+  ],
+  [
+    'polygon',
+    [
+      [160, 80],
+      [110, 55],
+      [160, 150],
+    ],
+    [
+      [110, 150],
+      [230, 60],
+    ],
+  ],
+  [
+    'noisyPolygon',
+    [
+      [160, 100],
+      [110, 60],
+    ],
+    [
+      [160, 175],
+      [40, 100],
+    ],
+  ],
+  [
+    'ring',
+    [
+      [210, 100],
+      [160, 150],
+      [160, 50],
+    ],
+    [
+      [160, 100],
+      [225, 100],
+    ],
+  ],
 ];
 
 for (const [scene, inside, outside] of shapes) {
@@ -50,7 +162,9 @@ test('inverted world: objects become holes in red solid', async ({ page }) => {
   expect(isRed(world(image, 300, 190))).toBe(true);
 });
 
-test('colorful circles take per-instance palette colours; palette changes show next frame', async ({ page }) => {
+test('colorful circles take per-instance palette colours; palette changes show next frame', async ({
+  page,
+}) => {
   const first = await renderScene(page, 'colorfulCircle');
   const [lr, lg, lb] = world(first, 100, 100);
   const [rr, rg, rb] = world(first, 220, 100);

@@ -1,6 +1,6 @@
 // Renders named scenes with three-sdf2d and reads them back; tests drive it via window.sdfTest.
 import * as THREE from 'three';
-import { circleLightDescriptor, flashlightDescriptor, type SdfSettings, SdfRenderer } from 'three-sdf2d';
+import { circleLightDescriptor, flashlightDescriptor, SdfRenderer, type SdfSettings } from 'three-sdf2d';
 import { discLightDescriptor, scenes } from './scenes.js';
 
 const width = 320;
@@ -37,7 +37,8 @@ async function render(name: string, options: RenderOptions = {}) {
   const offset = options.offset ?? 0;
   for (const d of scene.drawables) {
     for (const value of Object.values(d)) {
-      if (value instanceof THREE.Vector2 && value !== (d as { direction?: unknown }).direction) withOffset(value, offset);
+      if (value instanceof THREE.Vector2 && value !== (d as { direction?: unknown }).direction)
+        withOffset(value, offset);
       if (Array.isArray(value)) for (const v of value) if (v instanceof THREE.Vector2) withOffset(v, offset);
     }
   }
@@ -56,7 +57,8 @@ async function render(name: string, options: RenderOptions = {}) {
   sdf.dispose();
   // Flip to top-row-first like screenshots.
   const rows: number[] = [];
-  for (let y = height - 1; y >= 0; y--) for (let x = 0; x < width * 4; x++) rows.push(data[y * width * 4 + x]!);
+  for (let y = height - 1; y >= 0; y--)
+    for (let x = 0; x < width * 4; x++) rows.push(data[y * width * 4 + x]!);
   return { width, height, data: rows, stats };
 }
 

@@ -129,7 +129,8 @@ export const scenes: Record<string, () => Scene> = {
       const c = new THREE.Color().setHSL(rnd(), 0.7, 0.5);
       const p = V(rnd() * 320, rnd() * 200);
       if (i % 3 === 0) drawables.push(new Circle(p, 4 + rnd() * 12, { color: c }));
-      else if (i % 3 === 1) drawables.push(new RotatedRectangle(p, V(8 + rnd() * 20, 6 + rnd() * 10), rnd() * 3, { color: c }));
+      else if (i % 3 === 1)
+        drawables.push(new RotatedRectangle(p, V(8 + rnd() * 20, 6 + rnd() * 10), rnd() * 3, { color: c }));
       else drawables.push(new Capsule(p, V(p.x + 20 * rnd(), p.y + 20 * rnd()), 3 + rnd() * 4, { color: c }));
     }
     drawables.push(new CircleLight(V(80, 60), 0xffddaa, 120), new CircleLight(V(250, 150), 0x99bbff, 100));

@@ -46,6 +46,7 @@ export { Shape, type ShapeColorOptions } from './drawables/shape.js';
 export { defineLight, Light, type LightDescriptor, type LightDescriptorInput } from './lights/descriptor.js';
 export { CircleLight, circleLightDescriptor, Flashlight, flashlightDescriptor } from './lights/lights.js';
 export { type Drawable, SdfRenderer, type SdfRendererEventMap } from './renderer.js';
+export * from './runtime/index.js';
 export { SdfPass } from './sdf-pass.js';
 export {
   defaultSettings,
@@ -54,4 +55,3 @@ export {
   type SdfSettings,
 } from './settings.js';
 export { createValueNoiseTexture } from './textures.js';
-export * from './runtime/index.js';

@@ -44,13 +44,20 @@ export interface ShapeDescriptorInput<S> {
 }
 
 /** A compiled description of a shape type, made by {@link defineShape}. */
-export interface ShapeDescriptor<S = unknown> extends Required<Omit<ShapeDescriptorInput<S>, 'combine'>> {
+export interface ShapeDescriptor<S = unknown> {
   readonly kind: 'shape';
+  readonly name: string;
+  readonly properties: Readonly<Record<string, PropertySpec>>;
+  readonly glsl: string;
   readonly combine: CombineMode;
+  readonly textures: readonly string[];
+  readonly steps: readonly number[];
   /** vec4 slots per object, colour included. */
   readonly slots: number;
-  /** Property layout: name → [float offset, component count, array count]. */
+  /** Property layout inside the object's block. */
   readonly layout: ReadonlyArray<PropertyLayout>;
+  /** CPU lower bound (method syntax: a descriptor of a subclass is a descriptor of Shape). */
+  lowerBound(shape: S, p: Vector2): number;
 }
 
 /** Where a property sits in an object's packed vec4 data. */

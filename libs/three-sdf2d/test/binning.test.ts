@@ -1,0 +1,120 @@
+import { Vector2 } from 'three';
+import { describe, expect, it } from 'vitest';
+import { Circle } from '../src/drawables/circles.js';
+import { binTile, gridTiles, quarter, type Rect } from '../src/tiles/binning.js';
+import { planTile } from '../src/tiles/plan.js';
+
+function random(seed: number) {
+  let s = seed;
+  return () => {
+    s = (s * 16807) % 2147483647;
+    return s / 2147483647;
+  };
+}
+
+function circles(n: number, seed = 1, area = 1000, maxR = 30): Circle[] {
+  const rnd = random(seed);
+  return Array.from(
+    { length: n },
+    () => new Circle(new Vector2(rnd() * area, rnd() * area), 1 + rnd() * maxR),
+  );
+}
+
+/** Minimum true distance over a dense sample of the tile. */
+function minDistanceIn(tile: Rect, c: Circle): number {
+  let min = Number.POSITIVE_INFINITY;
+  const p = new Vector2();
+  for (let i = 0; i <= 20; i++) {
+    for (let j = 0; j <= 20; j++) {
+      p.set(tile.x0 + ((tile.x1 - tile.x0) * i) / 20, tile.y0 + ((tile.y1 - tile.y0) * j) / 20);
+      min = Math.min(min, p.distanceTo(c.center) - c.radius);
+    }
+  }
+  return min;
+}
+
+describe('gridTiles', () => {
+  it('covers the area exactly, row by row from the bottom-left', () => {
+    const area = { x0: -10, y0: 5, x1: 310, y1: 205 };
+    const tiles = gridTiles(area, 8, 4);
+    expect(tiles).toHaveLength(32);
+    expect(tiles[0]).toEqual({ x0: -10, y0: 5, x1: 30, y1: 55 });
+    expect(tiles[31]!.x1).toBe(310);
+    expect(tiles[31]!.y1).toBe(205);
+    const areaSum = tiles.reduce((a, t) => a + (t.x1 - t.x0) * (t.y1 - t.y0), 0);
+    expect(areaSum).toBeCloseTo(320 * 200, 6);
+    // Neighbours share edges exactly (no seams or overlaps).
+    expect(tiles[0]!.x1).toBe(tiles[1]!.x0);
+    expect(tiles[0]!.y1).toBe(tiles[8]!.y0);
+  });
+
+  it('quarters a tile into four exact children', () => {
+    const q = quarter({ x0: 0, y0: 0, x1: 4, y1: 2 });
+    expect(q.map((t) => [t.x0, t.y0, t.x1, t.y1])).toEqual([
+      [0, 0, 2, 1],
+      [2, 0, 4, 1],
+      [0, 1, 2, 2],
+      [2, 1, 4, 2],
+    ]);
+  });
+});
+
+describe('binTile', () => {
+  it('keeps every object that comes closer than the clamp distance anywhere in the tile', () => {
+    const objects = circles(400, 3);
+    const clamp = 40;
+    for (const tile of gridTiles({ x0: 0, y0: 0, x1: 1000, y1: 1000 }, 8, 8)) {
+      const kept = new Set(binTile(tile, objects, clamp));
+      objects.forEach((c, i) => {
+        if (!kept.has(i)) expect(minDistanceIn(tile, c)).toBeGreaterThanOrEqual(clamp - 1e-9);
+      });
+      // And it does cull: a tile sees far fewer than all objects.
+      expect(kept.size).toBeLessThan(objects.length / 4);
+    }
+  });
+
+  it('restricts to candidates', () => {
+    const objects = circles(50, 5);
+    const all = binTile({ x0: 0, y0: 0, x1: 1000, y1: 1000 }, objects, 10);
+    expect(all).toHaveLength(50);
+    expect(binTile({ x0: 0, y0: 0, x1: 1000, y1: 1000 }, objects, 10, [3, 7])).toEqual([3, 7]);
+  });
+});
+
+describe('planTile', () => {
+  it('splits over-full tiles and never drops an object', () => {
+    // 300 circles packed into a small corner overflow the largest step (8).
+    const objects = circles(300, 9, 100, 3);
+    const clamp = 5;
+    const tile = { x0: 0, y0: 0, x1: 400, y1: 400 };
+    const leaves = planTile(tile, {
+      objects: [objects],
+      clamp,
+      steps: [[0, 1, 2, 4, 8]],
+      maxSplits: 3,
+      minTileSize: 1,
+    });
+    expect(leaves.length).toBeGreaterThan(1);
+    expect(Math.max(...leaves.map((l) => l.depth))).toBeLessThanOrEqual(3);
+    const area = leaves.reduce((a, l) => a + (l.tile.x1 - l.tile.x0) * (l.tile.y1 - l.tile.y0), 0);
+    expect(area).toBeCloseTo(400 * 400, 6);
+    for (const leaf of leaves) {
+      const kept = new Set(leaf.lists[0]);
+      objects.forEach((c, i) => {
+        if (!kept.has(i)) expect(minDistanceIn(leaf.tile, c)).toBeGreaterThanOrEqual(clamp - 1e-9);
+      });
+      if (leaf.counts[0]! > 8) expect(leaf.ideal).toBeUndefined();
+      else expect(leaf.ideal![0]).toBeGreaterThanOrEqual(leaf.counts[0]!);
+    }
+  });
+
+  it('does not split a tile that fits', () => {
+    const objects = circles(3, 2);
+    const leaves = planTile(
+      { x0: 0, y0: 0, x1: 1000, y1: 1000 },
+      { objects: [objects], clamp: 10, steps: [[0, 1, 2, 4]], maxSplits: 3, minTileSize: 1 },
+    );
+    expect(leaves).toHaveLength(1);
+    expect(leaves[0]!.ideal).toEqual([4]);
+  });
+});
