@@ -80,8 +80,25 @@ export function applyField(target: object, key: string, value: unknown): boolean
 }
 
 /**
- * Applies the props that changed since `previous` (compared with `Object.is`), so a re-render with the
- * same props leaves fields alone that an animation mutated through a ref.
+ * Whether two prop values are equal by value: tuples and vertex lists element-wise, `{ x, y }` by
+ * component, the rest with `Object.is`. Inline `center={[0, 0]}` is a new array at every render.
+ */
+export function samePropValue(a: unknown, b: unknown): boolean {
+  if (Object.is(a, b)) return true;
+  if (Array.isArray(a) && Array.isArray(b)) {
+    return a.length === b.length && a.every((item, i) => samePropValue(item, b[i]));
+  }
+  if (isXY(a) && isXY(b)) return Object.is(a.x, b.x) && Object.is(a.y, b.y);
+  return false;
+}
+
+function isXY(value: unknown): value is { x: unknown; y: unknown } {
+  return typeof value === 'object' && value !== null && !Array.isArray(value) && 'x' in value && 'y' in value;
+}
+
+/**
+ * Applies the props that changed since `previous` (compared by value, see {@link samePropValue}), so
+ * a re-render with the same props leaves fields alone that an animation mutated through a ref.
  * `previous` is updated in place. Undefined props are skipped (the field keeps its value).
  * Returns the number of fields written, or −1 when a field could not be updated in place.
  */
@@ -95,7 +112,7 @@ export function applyChangedProps(
   for (const key of Object.keys(props)) {
     if (skip.has(key)) continue;
     const value = props[key];
-    if (value === undefined || (key in previous && Object.is(previous[key], value))) continue;
+    if (value === undefined || (key in previous && samePropValue(previous[key], value))) continue;
     if (!(key in target))
       throw new TypeError(`react-sdf2d: ${target.constructor.name} has no field "${key}".`);
     if (!applyField(target, key, value)) return -1;

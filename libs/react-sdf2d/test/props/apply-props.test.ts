@@ -1,6 +1,12 @@
 import { Color, Vector2 } from 'three';
 import { describe, expect, test } from 'vitest';
-import { applyChangedProps, applyField, copyVector2, toVector2 } from '../../src/props/apply-props.js';
+import {
+  applyChangedProps,
+  applyField,
+  copyVector2,
+  samePropValue,
+  toVector2,
+} from '../../src/props/apply-props.js';
 
 class Thing {
   readonly descriptor = 'not a prop';
@@ -79,4 +85,22 @@ test('toVector2 allocates, copyVector2 does not', () => {
   const v = toVector2([3, 4]);
   expect(v).toBeInstanceOf(Vector2);
   expect(copyVector2(v, { x: 1, y: 2 })).toBe(v);
+});
+
+test('props compare by value: inline tuples, {x, y} and vertex lists with equal contents are unchanged', () => {
+  expect(samePropValue([1, 2], [1, 2])).toBe(true);
+  expect(samePropValue([1, 2], [1, 3])).toBe(false);
+  expect(samePropValue({ x: 1, y: 2 }, new Vector2(1, 2))).toBe(true);
+  expect(samePropValue([[0, 0], { x: 1, y: 1 }], [[0, 0], { x: 1, y: 1 }])).toBe(true);
+  expect(
+    samePropValue(
+      [[0, 0]],
+      [
+        [0, 0],
+        [1, 1],
+      ],
+    ),
+  ).toBe(false);
+  expect(samePropValue('red', 'red')).toBe(true);
+  expect(samePropValue(NaN, NaN)).toBe(true);
 });
