@@ -15,6 +15,16 @@ import * as api from '../../src/index.js';
 import { Circle, CircleLight, createSdfComponent, Flashlight, Polygon, SdfLayer } from '../../src/index.js';
 import { Capture, create, newProbe, recordRenders } from './harness.js';
 
+interface Refs {
+  handle: CircleShape | null;
+}
+
+function Animated({ label, refs }: { label: string; refs: Refs }) {
+  const ref = useRef<CircleShape>(null);
+  refs.handle = ref.current ?? refs.handle;
+  return <Circle ref={ref} center={[0, 0]} radius={3} visible={label !== 'hidden'} />;
+}
+
 let renders: ReturnType<typeof recordRenders>;
 beforeEach(() => {
   renders = recordRenders();
@@ -51,31 +61,26 @@ describe('built-in components', () => {
   });
 
   test('ref gives the drawable; an animation through it survives re-renders with unchanged props', async () => {
-    let handle: CircleShape | null = null;
-    function Animated({ label }: { label: string }) {
-      const ref = useRef<CircleShape>(null);
-      handle = ref.current ?? handle;
-      return <Circle ref={ref} center={[0, 0]} radius={3} visible={label !== 'hidden'} />;
-    }
+    const refs: Refs = { handle: null };
     const probe = newProbe();
     const r = await create(
       <SdfLayer>
-        <Animated label="a" />
+        <Animated label="a" refs={refs} />
         <Capture probe={probe} />
       </SdfLayer>,
     );
     await r.update(
       <SdfLayer>
-        <Animated label="b" />
+        <Animated label="b" refs={refs} />
         <Capture probe={probe} />
       </SdfLayer>,
     );
     const circle = [...probe.layer!.sdf.shapes][0] as CircleShape;
-    expect(handle).toBe(circle);
+    expect(refs.handle).toBe(circle);
     circle.center.set(50, 60); // what a useFrame animation does
     await r.update(
       <SdfLayer>
-        <Animated label="hidden" />
+        <Animated label="hidden" refs={refs} />
         <Capture probe={probe} />
       </SdfLayer>,
     );
