@@ -176,6 +176,22 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     this.refreshMetadata();
   }
 
+  /** Bytes sent so far to each connected client (patches + messages), for tools and the benchmark. */
+  sentBytesPerClient(): number[] {
+    return [...this.sessions.values()].filter((s) => s.connected).map((s) => s.sent.patch + s.sent.message);
+  }
+
+  /** Bytes sent so far to connected clients, summed by kind (state patches vs messages). */
+  sentBytesByKind(): { patch: number; message: number } {
+    const out = { patch: 0, message: 0 };
+    for (const s of this.sessions.values()) {
+      if (!s.connected) continue;
+      out.patch += s.sent.patch;
+      out.message += s.sent.message;
+    }
+    return out;
+  }
+
   /** The client's view rectangle: its bounded size around its own character. */
   viewRectOf(session: Session): ViewRect {
     const self = this.sim.character(session.id);

@@ -1,0 +1,151 @@
+/**
+ * `pnpm bench:server`: physics-step time against world size, players, bots and projectiles; bytes
+ * per client per second; and a bounded load test of bot clients over real WebSockets on 127.0.0.1
+ * that finds how many rooms of 16 clients this process sustains. Last line: one JSON object.
+ */
+import { matchMaker } from '@colyseus/core';
+import { ROOM_NAME } from '@decla-red/game-core';
+import { GameRoom } from '../src/room/GameRoom.js';
+import { createGameServer } from '../src/server.js';
+import { ClientFleet, type LoadLevel, runLevel } from './load.js';
+import { physicsMatrix } from './physics.js';
+import { table } from './stats.js';
+
+const BUDGET_MS = 4 * 60_000;
+const started = Date.now();
+const left = () => BUDGET_MS - (Date.now() - started);
+const quick = process.argv.includes('--quick');
+
+const [load1] = (await import('node:os')).loadavg();
+console.log(
+  `decla.red server benchmark (bounded to 4 minutes; --quick for a short run); load average ${load1?.toFixed(1)}\n`,
+);
+console.log('physics step time, game-core bench scenario (humans wander and shoot; bots by rule table)');
+const physics = physicsMatrix(quick ? 400 : 1500);
+console.log(
+  table(
+    ['world', 'players', 'bots', 'kept proj.', 'live proj.', 'median ms', 'p99 ms'],
+    physics.map((r) => [
+      r.worldSize,
+      r.players,
+      r.bots,
+      r.projectiles,
+      r.liveProjectiles,
+      r.medianMs,
+      r.p99Ms,
+    ]),
+  ),
+);
+const headline = physics[0];
+if (!headline) throw new Error('no physics result');
+
+const game = createGameServer({ room: { seed: 1 } });
+// 32 humans + 32 bots: botCount 64 keeps max(0, 64 − humans) bots.
+game.server.define('bench-64', GameRoom, { seed: 1, playerLimit: 32, botCount: 64, name: 'bench-64' });
+const { url } = await game.listen(0, '127.0.0.1');
+const fleet = new ClientFleet();
+await fleet.ready;
+const openBench64 = async () => {
+  const created = await matchMaker.handleCreateRoom('bench-64', {});
+  return created.roomId;
+};
+
+console.log('\nbytes per client: one room, 32 connected bot clients + 32 server bots, default world');
+const bytesLevel = await runLevel(openBench64, fleet, url, 1, 32, quick ? 3000 : 8000);
+console.log(
+  table(
+    [
+      'clients',
+      'bytes/client/s',
+      'patch share',
+      'step med ms',
+      'step p99 ms',
+      'patch med ms',
+      'patch p99 ms',
+      'loop p99 ms',
+      'cpu cores',
+    ],
+    [
+      [
+        bytesLevel.clients,
+        bytesLevel.bytesPerClientPerSec,
+        bytesLevel.patchShare,
+        bytesLevel.stepMedianMs,
+        bytesLevel.stepP99Ms,
+        bytesLevel.patchMedianMs,
+        bytesLevel.patchP99Ms,
+        bytesLevel.eventLoopP99Ms,
+        bytesLevel.cpuCores,
+      ],
+    ],
+  ),
+);
+
+console.log(`\nload test: rooms of 16 bot clients (${ROOM_NAME} defaults: 200 Hz physics, 20 Hz patches)`);
+const levels: LoadLevel[] = [];
+const ladder = quick ? [2, 4] : [2, 4, 8, 12, 16, 20, 24, 28, 32];
+let sustainedRooms = 0;
+for (const rooms of ladder) {
+  // Each level takes about 10 s plus connection time; stop before the budget runs out.
+  if (left() < 25_000) {
+    console.log(`(stopping before ${rooms} rooms: time budget)`);
+    break;
+  }
+  const level = await runLevel(() => game.openRoom(), fleet, url, rooms, 16, quick ? 3000 : 5000);
+  levels.push(level);
+  console.log(
+    `  ${rooms} rooms / ${level.clients} clients: loop p99 ${level.eventLoopP99Ms.toFixed(1)} ms, ` +
+      `steps on time ${(level.worstStepRatio * 100).toFixed(1)} %, dropped ${level.droppedSteps}, ` +
+      `${level.sustained ? 'sustained' : 'NOT sustained'}`,
+  );
+  if (!level.sustained) break;
+  sustainedRooms = rooms;
+}
+console.log(
+  `\n${table(
+    [
+      'rooms',
+      'clients',
+      'failed',
+      'loop p99 ms',
+      'step med',
+      'step p99',
+      'patch med',
+      'patch p99',
+      'cpu',
+      'on time',
+      'dropped',
+      'B/client/s',
+      'ok',
+    ],
+    levels.map((l) => [
+      l.rooms,
+      l.clients,
+      l.failedJoins,
+      l.eventLoopP99Ms,
+      l.stepMedianMs,
+      l.stepP99Ms,
+      l.patchMedianMs,
+      l.patchP99Ms,
+      l.cpuCores,
+      l.worstStepRatio,
+      l.droppedSteps,
+      l.bytesPerClientPerSec,
+      l.sustained ? 'yes' : 'no',
+    ]),
+  )}`,
+);
+
+await fleet.close();
+await game.close();
+const summary = {
+  stepMedianMs: Number(headline.medianMs.toFixed(4)),
+  stepP99Ms: Number(headline.p99Ms.toFixed(4)),
+  bytesPerClientPerSec: Math.round(bytesLevel.bytesPerClientPerSec),
+  sustainedRooms,
+  testedRooms: levels.at(-1)?.rooms ?? 0,
+  targets: { stepMedianMs: '< 2', bytesPerClientPerSec: '< 12000', sustainedRooms: '>= 16' },
+  durationS: Math.round((Date.now() - started) / 1000),
+};
+console.log(`\n${JSON.stringify(summary)}`);
+process.exit(0);
