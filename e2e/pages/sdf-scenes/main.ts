@@ -1,6 +1,17 @@
 // Renders named scenes with three-sdf2d and reads them back; tests drive it via window.sdfTest.
 import * as THREE from 'three';
-import { circleLightDescriptor, flashlightDescriptor, SdfRenderer, type SdfSettings } from 'three-sdf2d';
+import { EffectComposer } from 'three/examples/jsm/postprocessing/EffectComposer.js';
+import { OutputPass } from 'three/examples/jsm/postprocessing/OutputPass.js';
+import { RenderPass } from 'three/examples/jsm/postprocessing/RenderPass.js';
+import {
+  Circle,
+  CircleLight,
+  circleLightDescriptor,
+  flashlightDescriptor,
+  SdfPass,
+  SdfRenderer,
+  type SdfSettings,
+} from 'three-sdf2d';
 import { discLightDescriptor, scenes } from './scenes.js';
 
 const width = 320;
@@ -35,10 +46,14 @@ async function render(name: string, options: RenderOptions = {}) {
     lights: [circleLightDescriptor, flashlightDescriptor, discLightDescriptor],
   });
   const offset = options.offset ?? 0;
+  // Move every 'position' property (not sizes or directions) by the offset.
   for (const d of scene.drawables) {
-    for (const value of Object.values(d)) {
-      if (value instanceof THREE.Vector2 && value !== (d as { direction?: unknown }).direction)
-        withOffset(value, offset);
+    const values = d as unknown as Record<string, unknown>;
+    for (const [name, spec] of Object.entries(d.descriptor.properties)) {
+      const isPosition = spec === 'position' || (typeof spec === 'object' && spec.kind === 'position');
+      if (!isPosition) continue;
+      const value = values[name];
+      if (value instanceof THREE.Vector2) withOffset(value, offset);
       if (Array.isArray(value)) for (const v of value) if (v instanceof THREE.Vector2) withOffset(v, offset);
     }
   }
@@ -62,8 +77,46 @@ async function render(name: string, options: RenderOptions = {}) {
   return { width, height, data: rows, stats };
 }
 
+/** Ordinary three.js content (a blue square) under an SDF circle, through EffectComposer. */
+async function composer() {
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(0, 0, 0);
+  const camera = new THREE.OrthographicCamera(0, width, height, 0, -1, 1);
+  const square = new THREE.Mesh(
+    new THREE.PlaneGeometry(100, 100),
+    new THREE.MeshBasicMaterial({ color: 0x0000ff }),
+  );
+  square.position.set(60, 100, 0);
+  scene.add(square);
+  const sdf = new SdfRenderer(renderer, {
+    settings: { backgroundOpacity: 0, ambientLight: new THREE.Color(0, 0, 0), lightPenetrationRatio: 1 },
+  });
+  sdf.setViewArea(new THREE.Vector2(0, 0), new THREE.Vector2(width, height));
+  sdf.add(
+    new Circle(new THREE.Vector2(220, 100), 40, { color: 0xff0000 }),
+    new CircleLight(new THREE.Vector2(160, 100), 0xffffff, 4000),
+  );
+  await sdf.compile();
+  const composer = new EffectComposer(renderer);
+  composer.addPass(new RenderPass(scene, camera));
+  const pass = new SdfPass(sdf);
+  composer.addPass(pass);
+  composer.addPass(new OutputPass());
+  composer.render();
+  const gl = renderer.getContext();
+  const data = new Uint8Array(width * height * 4);
+  renderer.setRenderTarget(null);
+  gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, data);
+  const at = (x: number, y: number) => [...data.slice((y * width + x) * 4, (y * width + x) * 4 + 3)];
+  const result = { square: at(60, 100), circle: at(220, 100), empty: at(300, 20) };
+  pass.dispose();
+  composer.dispose();
+  sdf.dispose();
+  return result;
+}
+
 function memory() {
   return { ...renderer.info.memory, programs: renderer.info.programs?.length ?? 0 };
 }
 
-Object.assign(window, { sdfTest: { render, memory, scenes: Object.keys(scenes) }, __ready: true });
+Object.assign(window, { sdfTest: { render, memory, composer, scenes: Object.keys(scenes) }, __ready: true });
