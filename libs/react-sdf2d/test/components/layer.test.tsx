@@ -11,6 +11,17 @@ import {
 } from '../../src/index.js';
 import { act, Capture, create, newProbe, recordRenders } from './harness.js';
 
+interface Converters {
+  toWorld?: ReturnType<typeof useDisplayToWorld>;
+  toDisplay?: ReturnType<typeof useWorldToDisplay>;
+}
+
+function Convert({ converters }: { converters: Converters }) {
+  converters.toWorld = useDisplayToWorld();
+  converters.toDisplay = useWorldToDisplay();
+  return null;
+}
+
 let renders: ReturnType<typeof recordRenders>;
 beforeEach(() => {
   renders = recordRenders();
@@ -171,19 +182,11 @@ describe('props', () => {
 
   test('view area and display↔world hooks follow the canvas size', async () => {
     const probe = newProbe();
-    const converters: {
-      toWorld?: ReturnType<typeof useDisplayToWorld>;
-      toDisplay?: ReturnType<typeof useWorldToDisplay>;
-    } = {};
-    function Convert() {
-      converters.toWorld = useDisplayToWorld();
-      converters.toDisplay = useWorldToDisplay();
-      return null;
-    }
+    const converters: Converters = {};
     const r = await create(
       <SdfLayer view={{ center: [100, 50], height: 200 }}>
         <Capture probe={probe} />
-        <Convert />
+        <Convert converters={converters} />
       </SdfLayer>,
       { width: 400, height: 200 },
     );
