@@ -26,6 +26,8 @@ export function createServices(pageUrl: string, envServerUrl: string | undefined
       if (services.session || store.getState().connection === 'connecting') return;
       try {
         services.session = await GameSession.join(services.serverUrl, store.getState().name, roomId, store);
+        // The game screen mounts only once the session exists (its render loop needs it).
+        store.getState().patch({ screen: 'game' });
         const unsubscribe = store.subscribe((state) => {
           if (state.screen === 'lobby' && services.session) {
             services.session = null;

@@ -96,7 +96,7 @@ export class GameSession {
     room.onLeave((code) => this.onLeave(code));
     this.timers.push(setInterval(() => this.measureRtt(), 2000));
     this.measureRtt();
-    store.getState().patch({ connection: 'connected', screen: 'game' });
+    store.getState().patch({ connection: 'connected' });
   }
 
   /** Joins a room (by id) or the best one (`null`: join or create) and switches to the game. */

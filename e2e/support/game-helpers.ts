@@ -1,0 +1,59 @@
+import type { Browser, BrowserContext, Page } from '@playwright/test';
+import type { RunningServer } from './servers.js';
+
+/** What `window.__game.state()` exposes that the tests read (structural copy of the store). */
+export interface GameStateView {
+  screen: 'lobby' | 'game';
+  connection: string;
+  lobbyMessage: string | null;
+  self: { id: string | null; team: number; alive: boolean; health: number; respawnIn: number };
+  round: { scores: [number, number]; phase: string; scoreLimit: number };
+  players: Record<string, { name: string; team: number; kills: number; deaths: number }>;
+}
+
+/** Reads the client store through the test hook. */
+export function gameState(page: Page): Promise<GameStateView> {
+  return page.evaluate(() => {
+    const hook = (window as unknown as { __game: { state(): unknown } }).__game;
+    return JSON.parse(JSON.stringify(hook.state())) as GameStateView;
+  });
+}
+
+/** Ids of the characters in the current frame, and the own one's position. */
+export function frameCharacters(page: Page) {
+  return page.evaluate(() => {
+    const hook = (
+      window as unknown as {
+        __game: { frame(): { characters: { id: string; x: number; y: number; isSelf: boolean; health: number }[] } | null };
+      }
+    ).__game;
+    return (hook.frame()?.characters ?? []).map((c) => ({ id: c.id, x: c.x, y: c.y, isSelf: c.isSelf, health: c.health }));
+  });
+}
+
+/** Opens the landing page of the game served by `server`, with a name already typed. */
+export async function openLobby(page: Page, server: RunningServer, name: string, query = ''): Promise<void> {
+  await page.addInitScript((n) => localStorage.setItem('decla.red/name', n), name);
+  await page.goto(server.url(`/${query}`));
+}
+
+/** Quick-plays from the landing page and waits until the game drew frames with the own character. */
+export async function quickPlay(page: Page): Promise<void> {
+  await page.getByRole('button', { name: 'Quick play' }).click();
+  await page.waitForFunction(
+    () => {
+      const hook = (window as unknown as { __game: { state(): { screen: string }; stats: { frames: number }; frame(): { characters: { isSelf: boolean }[] } | null } }).__game;
+      return hook.state().screen === 'game' && hook.stats.frames > 2 && (hook.frame()?.characters.some((c) => c.isSelf) ?? false);
+    },
+    null,
+    { timeout: 60_000 },
+  );
+}
+
+/** A second player in its own browser context. */
+export async function secondPlayer(browser: Browser, server: RunningServer, name: string): Promise<{ context: BrowserContext; page: Page }> {
+  const context = await browser.newContext({ viewport: { width: 480, height: 320 }, deviceScaleFactor: 1 });
+  const page = await context.newPage();
+  await openLobby(page, server, name);
+  return { context, page };
+}
