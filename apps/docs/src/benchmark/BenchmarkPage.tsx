@@ -54,7 +54,6 @@ export function BenchmarkPage() {
   };
 
   // `?autorun=1` starts at once; leaving the page stops a run.
-  // biome-ignore lint/correctness/useExhaustiveDependencies: run once on mount.
   useEffect(() => {
     if (new URLSearchParams(window.location.search).has('autorun')) start();
     else signalReady();
