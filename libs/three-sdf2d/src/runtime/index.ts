@@ -15,6 +15,9 @@ export {
   type QualityChangeReason,
 } from './autoscaler.js';
 export { type ContextLossEventMap, ContextLossHandler, type Rebuildable } from './context-loss.js';
+export { GpuTimer } from './gpu-timer.js';
+export { type PassInsights, RendererInsights, type SdfInsights } from './insights.js';
+export { MotionBlur, type MotionBlurOptions } from './motion-blur.js';
 export { createNoiseTexture, type NoiseTexture, type NoiseTextureOptions } from './noise-texture.js';
 export {
   createQualityLadder,
