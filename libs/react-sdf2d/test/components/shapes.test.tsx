@@ -186,7 +186,7 @@ describe('createSdfComponent', () => {
     radius = 10;
     width = 1;
   }
-  const spotType = defineLight<Spot>({
+  const spotType = defineLight({
     name: 'spot',
     properties: { center: 'position', color: 'color', reach: 'float' },
     glsl: 'vec3 light(vec2 p, vec2 c, vec3 color, float r) { return color * smoothstep(r, 0.0, length(p - c)); }',
