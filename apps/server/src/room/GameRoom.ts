@@ -5,6 +5,7 @@ import {
   clampViewArea,
   createSimulation,
   GameState,
+  SelfState,
   ServerMessage,
   type SimEvent,
   type Simulation,
@@ -27,6 +28,19 @@ import { ClientBudget } from './rate-limit.js';
 import { Session } from './session.js';
 import { SimClock } from './sim-clock.js';
 import { StateSync } from './state-sync.js';
+
+/**
+ * Events travel without their step number and with whole-unit coordinates and amounts: msgpack
+ * sends a float as 9 bytes and a small integer as 1–3.
+ */
+function compactEvent(event: SimEvent): Record<string, unknown> {
+  const out: Record<string, unknown> = {};
+  for (const [key, value] of Object.entries(event)) {
+    if (key === 'tick') continue;
+    out[key] = typeof value === 'number' && !Number.isInteger(value) ? Math.round(value) : value;
+  }
+  return out;
+}
 
 /** Colyseus' hard per-client message cap; far above honest traffic (inputs ≤ 60/s). */
 const MAX_MESSAGES_PER_SECOND = 240;
@@ -86,6 +100,7 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     const join = validateJoinOptions(options);
     if (!join.ok) throw new ServerError(ErrorCode.APPLICATION_ERROR, `decla.red: ${join.error}`);
     this.sim.joinHuman(client.sessionId, join.value.playerName);
+    this.state.self.set(client.sessionId, new SelfState());
     const session = new Session(client.sessionId, client, (kind, bytes) =>
       this.metrics.sentBytes.inc({ kind }, bytes),
     );
@@ -159,14 +174,15 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     this.sync.sync();
     const events = this.pending;
     this.pending = [];
-    const sendDirections = this.patches++ % 2 === 0;
+    // Arrows to far characters at 5 Hz; the client smooths them.
+    const sendDirections = this.patches++ % 4 === 0;
     for (const session of this.sessions.values()) {
       if (!session.connected) continue;
       // Sent with the first patch, not in onJoin, so a client's handlers registered right after
       // `joinOrCreate` resolves still see it.
       if (session.needsWelcome) this.welcome(session);
       const { rect, offscreen } = this.updateInterest(session);
-      const mine = eventsFor(this.sim, events, rect, session.id);
+      const mine = eventsFor(this.sim, events, rect, session.id).map(compactEvent);
       if (mine.length > 0) session.client.send(ServerMessage.events, mine);
       if (sendDirections) {
         const team = this.sim.character(session.id)?.team ?? 0;
@@ -210,6 +226,8 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     const next = new Set<Schema>();
     const own = characters.get(session.id);
     if (own) next.add(own);
+    const self = this.state.self.get(session.id);
+    if (self) next.add(self);
     for (const c of seen.characters) {
       const entry = characters.get(c.id);
       if (entry) next.add(entry);

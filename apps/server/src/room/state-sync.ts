@@ -1,6 +1,8 @@
 import {
+  ANGLE_SCALE,
   CharacterState,
   type CharacterView,
+  CIRCLE_OFFSET_UNIT,
   encodePlanetShape,
   type GameState,
   LampState,
@@ -9,6 +11,7 @@ import {
   ProjectileState,
   type ProjectileView,
   type Simulation,
+  VELOCITY_UNIT,
 } from '@decla-red/game-core';
 
 const clampInt = (value: number, min: number, max: number) => Math.max(min, Math.min(max, Math.round(value)));
@@ -18,12 +21,11 @@ export function writeCharacter(target: CharacterState, c: CharacterView): void {
   target.team = c.team;
   target.alive = c.alive;
   target.health = clampInt(c.health, 0, 255);
-  target.energy = clampInt(c.energy, 0, 255);
   target.x = c.x;
   target.y = c.y;
-  target.vx = clampInt(c.vx, -32768, 32767);
-  target.vy = clampInt(c.vy, -32768, 32767);
-  target.angle = c.angle;
+  target.vx = clampInt(c.vx / VELOCITY_UNIT, -128, 127);
+  target.vy = clampInt(c.vy / VELOCITY_UNIT, -128, 127);
+  target.angle = clampInt(wrapAngle(c.angle) * ANGLE_SCALE, -32768, 32767);
   target.respawnIn = c.alive ? 0 : clampInt(Math.ceil(c.respawnIn), 0, 255);
   // Circles in the character frame: rotate (circle − origin) by −angle.
   const cos = Math.cos(c.angle);
@@ -32,22 +34,38 @@ export function writeCharacter(target: CharacterState, c: CharacterView): void {
     const circle = c.circles[i];
     const dx = circle.x - c.x;
     const dy = circle.y - c.y;
-    return [clampInt(dx * cos + dy * sin, -128, 127), clampInt(-dx * sin + dy * cos, -128, 127)];
+    const u = CIRCLE_OFFSET_UNIT;
+    return [clampInt((dx * cos + dy * sin) / u, -128, 127), clampInt((-dx * sin + dy * cos) / u, -128, 127)];
   };
   [target.c0x, target.c0y] = local(0);
   [target.c1x, target.c1y] = local(1);
   [target.c2x, target.c2y] = local(2);
 }
 
-/** Writes one projectile's view into its schema. */
-export function writeProjectile(target: ProjectileState, p: ProjectileView): void {
+/** Angle in (−π, π]. */
+function wrapAngle(a: number): number {
+  const t = a % (2 * Math.PI);
+  return t > Math.PI ? t - 2 * Math.PI : t <= -Math.PI ? t + 2 * Math.PI : t;
+}
+
+/**
+ * Writes one projectile's view into its schema. Position and strength only when `refresh` is set
+ * or the velocity changed (a bounce): in between, clients extrapolate the straight flight.
+ */
+export function writeProjectile(target: ProjectileState, p: ProjectileView, refresh: boolean): void {
+  const vx = clampInt(p.vx, -32768, 32767);
+  const vy = clampInt(p.vy, -32768, 32767);
+  if (!refresh && vx === target.vx && vy === target.vy) return;
   target.team = p.team;
   target.x = p.x;
   target.y = p.y;
-  target.vx = clampInt(p.vx, -32768, 32767);
-  target.vy = clampInt(p.vy, -32768, 32767);
+  target.vx = vx;
+  target.vy = vy;
   target.strength = clampInt(p.strength, 0, 255);
 }
+
+/** Projectile positions are refreshed every this many patches (5 Hz at 20 Hz patches). */
+export const PROJECTILE_REFRESH_PATCHES = 4;
 
 /**
  * Mirrors a {@link Simulation} into a {@link GameState}: creates, updates and deletes map entries
@@ -56,6 +74,7 @@ export function writeProjectile(target: ProjectileState, p: ProjectileView): voi
 export class StateSync {
   private worldSeed = -1;
   private worldRound = -1;
+  private syncs = 0;
 
   constructor(
     readonly state: GameState,
@@ -64,6 +83,7 @@ export class StateSync {
 
   /** Brings every field up to date; returns true when a new world replaced the planets and lamps. */
   sync(): boolean {
+    this.syncs++;
     const rebuilt = this.syncWorld();
     this.syncRound();
     this.syncCharacters();
@@ -142,14 +162,18 @@ export class StateSync {
       info.isBot = c.isBot;
       info.kills = clampInt(c.kills, 0, 65535);
       info.deaths = clampInt(c.deaths, 0, 65535);
+      const own = state.self.get(c.id);
+      if (own) own.energy = clampInt(c.energy, 0, 255);
     }
     for (const id of [...state.characters.keys()]) if (!seen.has(id)) state.characters.delete(id);
     for (const id of [...state.players.keys()]) if (!seen.has(id)) state.players.delete(id);
+    for (const id of [...state.self.keys()]) if (!seen.has(id)) state.self.delete(id);
   }
 
   private syncProjectiles(): void {
     const { state } = this;
     const seen = new Set<string>();
+    const refresh = this.syncs % PROJECTILE_REFRESH_PATCHES === 0;
     for (const p of this.sim.projectiles) {
       const id = String(p.id);
       seen.add(id);
@@ -158,8 +182,10 @@ export class StateSync {
         entry = new ProjectileState();
         entry.id = id;
         state.projectiles.set(id, entry);
+        writeProjectile(entry, p, true);
+      } else {
+        writeProjectile(entry, p, refresh);
       }
-      writeProjectile(entry, p);
     }
     for (const id of [...state.projectiles.keys()]) if (!seen.has(id)) state.projectiles.delete(id);
   }

@@ -1,12 +1,19 @@
 import { Schema, type } from '@colyseus/schema';
 
+/** Units of `CharacterState.c0x` … `c2y`: circle offsets travel in steps of 2 world units. */
+export const CIRCLE_OFFSET_UNIT = 2;
+/** `CharacterState.angle` is radians × this, rounded (int16). */
+export const ANGLE_SCALE = 10_000;
+/** Units of `CharacterState.vx`/`vy`: world units per second × this (int8, ±1270 u/s). */
+export const VELOCITY_UNIT = 10;
+
 /**
  * One character as clients see it. Positions are world units (y up). The three circles are sent in
- * the character's own frame (rotation removed) as whole units, so a character walking steadily only
- * changes `x`, `y`, `vx`, `vy` and `angle` between patches.
+ * the character's own frame (rotation removed) in steps of {@link CIRCLE_OFFSET_UNIT}, so a
+ * character walking steadily only changes `x`, `y`, `vx`, `vy` and `angle` between patches.
  *
- * World position of circle i: `(x, y) + rotate((cxi, cyi), angle)` with
- * `rotate((a, b), θ) = (a·cosθ − b·sinθ, a·sinθ + b·cosθ)`. Radii: head 50, feet 20 (see rules).
+ * World position of circle i: `(x, y) + rotate(CIRCLE_OFFSET_UNIT · (cix, ciy), angle / ANGLE_SCALE)`
+ * with `rotate((a, b), θ) = (a·cosθ − b·sinθ, a·sinθ + b·cosθ)`. Radii: head 50, feet 20.
  */
 export class CharacterState extends Schema {
   @type('string') id = '';
@@ -14,16 +21,14 @@ export class CharacterState extends Schema {
   @type('boolean') alive = true;
   /** Whole health points, 0–100. */
   @type('uint8') health = 100;
-  /** Whole energy points, 0–80. */
-  @type('uint8') energy = 0;
   @type('float32') x = 0;
   @type('float32') y = 0;
-  /** Velocity in whole units per second, for extrapolation between patches. */
-  @type('int16') vx = 0;
-  @type('int16') vy = 0;
-  /** Rotation in radians of "up" from +y, counter-clockwise, in [−π, π]. */
-  @type('float32') angle = 0;
-  /** Head, left foot, right foot centres in the character frame, whole units. */
+  /** Velocity in {@link VELOCITY_UNIT}s of units per second, for extrapolation between patches. */
+  @type('int8') vx = 0;
+  @type('int8') vy = 0;
+  /** Rotation of "up" from +y, counter-clockwise, in radians × {@link ANGLE_SCALE} (int16). */
+  @type('int16') angle = 0;
+  /** Head, left foot, right foot centres in the character frame, in {@link CIRCLE_OFFSET_UNIT}s. */
   @type('int8') c0x = 0;
   @type('int8') c0y = 0;
   @type('int8') c1x = 0;
@@ -34,7 +39,11 @@ export class CharacterState extends Schema {
   @type('uint8') respawnIn = 0;
 }
 
-/** A projectile. Radius and fade are constants of the rules. */
+/**
+ * A projectile. It flies straight (no gravity), so `x`, `y` and `strength` are refreshed only a few
+ * times a second and on every bounce (when `vx`/`vy` change): extrapolate `x + vx·t`, `y + vy·t`
+ * from the moment they last changed, and fade strength by 20/s. Radius is a rules constant.
+ */
 export class ProjectileState extends Schema {
   @type('string') id = '';
   @type('uint8') team = 0;
@@ -69,6 +78,12 @@ export class LampState extends Schema {
   /** CSS colour, e.g. `#ffd28a`. */
   @type('string') color = '#ffffff';
   @type('float32') intensity = 1;
+}
+
+/** What only the owning client sees of its own character (in `GameState.self`, keyed by its id). */
+export class SelfState extends Schema {
+  /** Whole energy points, 0–80; a shot takes half. */
+  @type('uint8') energy = 0;
 }
 
 /** Scoreboard entry of one character (human or bot); visible to every client. */

@@ -1,5 +1,12 @@
 import { MapSchema, Schema, type, view } from '@colyseus/schema';
-import { CharacterState, LampState, PlanetState, PlayerInfo, ProjectileState } from './entities.js';
+import {
+  CharacterState,
+  LampState,
+  PlanetState,
+  PlayerInfo,
+  ProjectileState,
+  SelfState,
+} from './entities.js';
 
 /** Round and score, shared by every client. */
 export class RoundStatus extends Schema {
@@ -31,4 +38,6 @@ export class GameState extends Schema {
   @view() @type({ map: ProjectileState }) projectiles = new MapSchema<ProjectileState>();
   @view() @type({ map: PlanetState }) planets = new MapSchema<PlanetState>();
   @view() @type({ map: LampState }) lamps = new MapSchema<LampState>();
+  /** Each client's view holds only its own entry (keyed by its character id). */
+  @view() @type({ map: SelfState }) self = new MapSchema<SelfState>();
 }
