@@ -26,3 +26,4 @@ export {
   type QualityScales,
   relativeCost,
 } from './quality-ladder.js';
+export { runSdfAnimation, type SdfAnimation, type SdfAnimationOptions } from './sdf-animation.js';

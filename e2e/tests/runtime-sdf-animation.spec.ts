@@ -1,0 +1,62 @@
+import type { Page } from '@playwright/test';
+import { expect, test, waitForReady } from '../support/fixtures.js';
+
+interface State {
+  level: number;
+  settings: { distanceScale: number; lightsScale: number };
+  insights: { fps: number; lights: { lights: number }; distance: { width: number } } | null;
+}
+interface Api {
+  changes: Array<{ level: number; previousLevel: number; reason: string; fps: number; t: number }>;
+  measures: Array<{ fps: number; level: number; t: number }>;
+  setLoad: (heavy: boolean) => void;
+  state: () => State;
+}
+const api = <T>(page: Page, fn: (a: Api) => T): Promise<T> =>
+  page.evaluate(`(${fn.toString()})(window.__sdfAnimation)`) as Promise<T>;
+
+test('runSdfAnimation autoscales a real SDF scene down under load and back up when it lightens', async ({
+  page,
+  preview,
+}) => {
+  test.setTimeout(180_000);
+  await page.goto(preview.url('runtime-sdf-animation/'));
+  await waitForReady(page, 120_000);
+  // Heavy: twelve lights × 32 shadow steps at full lighting resolution is far below 10 fps here.
+  await expect
+    .poll(() => api(page, (a) => a.changes.filter((c) => c.reason === 'too-slow').length), {
+      timeout: 60_000,
+      intervals: [1000],
+    })
+    .toBeGreaterThan(0);
+  await expect
+    .poll(() => api(page, (a) => (a.measures.at(-1)?.fps ?? 0) >= 7 || a.state().level === 0), {
+      timeout: 60_000,
+      intervals: [1000],
+    })
+    .toBe(true);
+  const heavy = await api(page, (a) => ({
+    state: a.state(),
+    changes: a.changes,
+    measures: a.measures.slice(-4),
+  }));
+  console.info('heavy', JSON.stringify(heavy));
+  expect(heavy.changes[0]?.previousLevel).toBe(6);
+  expect(heavy.state.settings.lightsScale).toBeLessThan(1); // applied to the SDF renderer's settings
+  expect(heavy.state.insights?.lights.lights).toBe(12);
+
+  await api(page, (a) => a.setLoad(false));
+  await expect
+    .poll(() => api(page, (a) => a.state().level), { timeout: 40_000, intervals: [1000] })
+    .toBeGreaterThan(heavy.state.level);
+  const light = await api(page, (a) => ({
+    state: a.state(),
+    changes: a.changes,
+    measures: a.measures.slice(-4),
+  }));
+  console.info('light', JSON.stringify(light));
+  expect(light.state.insights?.lights.lights).toBe(1);
+  const ups = light.changes.slice(heavy.changes.length);
+  expect(ups.length).toBeGreaterThan(0);
+  expect(ups.every((c) => c.level > c.previousLevel)).toBe(true);
+});
