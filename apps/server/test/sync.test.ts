@@ -1,0 +1,159 @@
+import {
+  ANGLE_SCALE,
+  CharacterState,
+  CIRCLE_OFFSET_UNIT,
+  createSimulation,
+  decodePlanetShape,
+  encodePlanetShape,
+  GameState,
+  ProjectileState,
+  planetSdf,
+  VELOCITY_UNIT,
+} from '@decla-red/game-core';
+import { describe, expect, it } from 'vitest';
+import { degrees, directionsFor, eventsFor, inView } from '../src/room/fanout.js';
+import { metadataChanged, roomMetadata } from '../src/room/metadata.js';
+import { ClientBudget, TokenBucket } from '../src/room/rate-limit.js';
+import { StateSync, writeCharacter, writeProjectile } from '../src/room/state-sync.js';
+
+describe('StateSync', () => {
+  it('mirrors characters, planets, lamps and the round into the schema', () => {
+    const sim = createSimulation({ seed: 3, botCount: 6 });
+    const state = new GameState();
+    const sync = new StateSync(state, sim);
+    expect(sync.sync()).toBe(true);
+    expect(state.characters.size).toBe(6);
+    expect(state.players.size).toBe(6);
+    expect(state.planets.size).toBe(sim.world.planets.length);
+    expect(state.lamps.size).toBe(sim.world.lamps.length);
+    expect(state.round.seed).toBe(sim.round.seed);
+    sim.advance(500);
+    expect(sync.sync()).toBe(false);
+    sim.removePlayer(sim.characters[0]?.id ?? '');
+    sync.sync();
+    expect(state.characters.size).toBe(5);
+    expect(state.players.size).toBe(5);
+  });
+
+  it('sends circles in the character frame so clients rebuild them within the quantisation', () => {
+    const sim = createSimulation({ seed: 5, botCount: 2 });
+    sim.advance(700);
+    const c = sim.characters[0];
+    if (!c) throw new Error('no character');
+    const out = new CharacterState();
+    writeCharacter(out, c);
+    const angle = out.angle / ANGLE_SCALE;
+    const cos = Math.cos(angle);
+    const sin = Math.sin(angle);
+    const locals: [number, number][] = [
+      [out.c0x, out.c0y],
+      [out.c1x, out.c1y],
+      [out.c2x, out.c2y],
+    ];
+    locals.forEach(([lx, ly], i) => {
+      const wx = out.x + (lx * cos - ly * sin) * CIRCLE_OFFSET_UNIT;
+      const wy = out.y + (lx * sin + ly * cos) * CIRCLE_OFFSET_UNIT;
+      const circle = c.circles[i as 0 | 1 | 2];
+      expect(Math.hypot(wx - circle.x, wy - circle.y)).toBeLessThan(CIRCLE_OFFSET_UNIT + 0.1);
+    });
+    expect(Math.abs(out.vx * VELOCITY_UNIT - c.vx)).toBeLessThanOrEqual(VELOCITY_UNIT / 2 + 1e-9);
+  });
+
+  it('refreshes a projectile only on schedule or when its velocity changes', () => {
+    const target = new ProjectileState();
+    const flight = {
+      id: 1,
+      ownerId: 'a',
+      team: 0 as const,
+      x: 0,
+      y: 0,
+      vx: 2500,
+      vy: 0,
+      r: 20,
+      strength: 40,
+      bounces: 0,
+    };
+    writeProjectile(target, flight, true);
+    writeProjectile(target, { ...flight, x: 125 }, false);
+    expect(target.x).toBe(0);
+    writeProjectile(target, { ...flight, x: 250, vx: -2250 }, false);
+    expect(target.x).toBe(250);
+    expect(target.vx).toBe(-2250);
+  });
+
+  it('round-trips planet shapes exactly, so the client draws what the server collides with', () => {
+    const sim = createSimulation({ seed: 9 });
+    const planet = sim.world.planets[1] ?? sim.world.planets[0];
+    if (!planet) throw new Error('no planet');
+    const decoded = decodePlanetShape(encodePlanetShape(planet));
+    for (const [dx, dy] of [
+      [0, 0],
+      [planet.radius, 0],
+      [0, -planet.radius * 1.05],
+      [planet.radius * 0.7, planet.radius * 0.7],
+    ]) {
+      const x = planet.x + (dx ?? 0);
+      const y = planet.y + (dy ?? 0);
+      expect(planetSdf(decoded, x, y)).toBe(planetSdf(planet, x, y));
+    }
+    expect(() => decodePlanetShape('{}')).toThrow(/not an encoded planet shape/);
+  });
+});
+
+describe('fan-out', () => {
+  const sim = createSimulation({ seed: 2 });
+  const rect = { x: 0, y: 0, width: 1000, height: 1000 };
+
+  it('keeps global events, nearby ones and those about the client itself', () => {
+    const events = [
+      { type: 'shot', tick: 1, shooterId: 'x', projectileId: 1, x: 100, y: 100, strength: 40 },
+      { type: 'shot', tick: 1, shooterId: 'x', projectileId: 2, x: 9000, y: 0, strength: 40 },
+      { type: 'hit', tick: 1, projectileId: 3, shooterId: 'x', targetId: 'me', damage: 5, x: 9000, y: 0 },
+      { type: 'kill', tick: 1, killerId: 'x', victimId: 'y', team: 0 },
+      { type: 'roundEnd', tick: 1, winner: 1, scores: [5, 10] },
+    ] as const;
+    const kept = eventsFor(sim, events, rect, 'me').map((e) => e.type);
+    expect(kept).toEqual(['shot', 'hit', 'kill', 'roundEnd']);
+    expect(inView(rect, 599, 0)).toBe(true);
+    expect(inView(rect, 601, 0)).toBe(false);
+  });
+
+  it('splits off-screen directions into allies and enemies in whole degrees', () => {
+    expect(degrees(0, 1)).toBe(90);
+    expect(degrees(0, -1)).toBe(270);
+    const out = directionsFor(
+      [
+        { id: 'a', team: 0, dx: 1, dy: 0, distance: 5000 },
+        { id: 'b', team: 1, dx: -1, dy: 0, distance: 5000 },
+      ],
+      0,
+    );
+    expect(out).toEqual({ allies: [0], enemies: [180] });
+  });
+});
+
+describe('limits and listing', () => {
+  it('refills a token bucket over time', () => {
+    const bucket = new TokenBucket(10, 2, 0);
+    expect([bucket.take(0), bucket.take(0), bucket.take(0)]).toEqual([true, true, false]);
+    expect(bucket.take(100)).toBe(true);
+    const budget = new ClientBudget();
+    let allowed = 0;
+    for (let i = 0; i < 20; i++) if (budget.allow('clientStats', 1000)) allowed++;
+    expect(allowed).toBe(3);
+  });
+
+  it('reports round progress as whole percent of the leading score', () => {
+    const meta = roomMetadata({
+      name: 'n',
+      bots: 2,
+      round: 3,
+      phase: 'playing',
+      scores: [120, 480],
+      scoreLimit: 1000,
+    });
+    expect(meta).toEqual({ name: 'n', bots: 2, round: 3, phase: 'playing', roundProgress: 48 });
+    expect(metadataChanged(meta, { ...meta })).toBe(false);
+    expect(metadataChanged(meta, { ...meta, roundProgress: 49 })).toBe(true);
+  });
+});
