@@ -164,10 +164,16 @@ describe('FrameWindow', () => {
     const { FrameWindow } = await import('../../src/runtime/frame-window.js');
     const w = new FrameWindow();
     let now = 0;
-    for (const ms of [1300, 600, 90, 88, 91, 87, 90, 89, 92, 88, 90]) w.add(ms, (now += ms));
+    for (const ms of [1300, 600, 90, 88, 91, 87, 90, 89, 92, 88, 90]) {
+      now += ms;
+      w.add(ms, now);
+    }
     expect(w.percentile(0.9)).toBe(92); // the largest of the nine ordinary frames
     const slow = new FrameWindow();
-    for (const ms of [20, 20, 20, 200, 200, 200, 200, 200]) slow.add(ms, (now += ms));
+    for (const ms of [20, 20, 20, 200, 200, 200, 200, 200]) {
+      now += ms;
+      slow.add(ms, now);
+    }
     expect(slow.percentile(0.9)).toBe(200);
   });
 });
