@@ -53,3 +53,30 @@ test('GPU noise texture has gradient-noise statistics, tiles, and survives conte
   );
   expect(drift).toBeLessThan(0.002);
 });
+
+test('custom shapes read user textures, and NoisyPolygon uses the GPU noise', async ({ page, preview }) => {
+  await page.goto(preview.url('runtime-noise/'));
+  await waitForReady(page);
+  const s = await page.evaluate(
+    () =>
+      (
+        window as unknown as {
+          __shapes: Record<
+            'smallDiscArea' | 'bigDiscArea' | 'polygonArea' | 'gpuVersusBuiltIn' | 'gpuVersusOtherSeed',
+            number
+          >;
+        }
+      ).__shapes,
+  );
+  console.info(JSON.stringify(s));
+  // The disc radius is 20 + 40 × the texel: the user texture reached the shader.
+  expect(s.smallDiscArea).toBeGreaterThan(1257 * 0.9);
+  expect(s.smallDiscArea).toBeLessThan(1257 * 1.1);
+  expect(s.bigDiscArea).toBeGreaterThan(11310 * 0.9);
+  expect(s.bigDiscArea).toBeLessThan(11310 * 1.1);
+  // An 80² square whose outline moves by up to ±10: roughly its area, shaped by the noise given.
+  expect(s.polygonArea).toBeGreaterThan(6400 * 0.7);
+  expect(s.polygonArea).toBeLessThan(6400 * 1.3);
+  expect(s.gpuVersusBuiltIn).toBeGreaterThan(50);
+  expect(s.gpuVersusOtherSeed).toBeGreaterThan(50);
+});

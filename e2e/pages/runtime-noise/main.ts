@@ -1,7 +1,14 @@
 // Renders GPU noise textures and reports their texel statistics; the canvas shows one of them.
 import * as THREE from 'three';
 import { FullScreenQuad } from 'three/addons/postprocessing/Pass.js';
-import { createNoiseTexture, type NoiseTexture } from 'three-sdf2d';
+import {
+  createNoiseTexture,
+  defineShape,
+  type NoiseTexture,
+  NoisyPolygon,
+  SdfRenderer,
+  Shape,
+} from 'three-sdf2d';
 
 const renderer = new THREE.WebGLRenderer({ antialias: false });
 renderer.setPixelRatio(1);
@@ -76,6 +83,80 @@ const draw = () => {
   show.render(renderer);
 };
 draw();
+
+/** A user shape whose radius is read from a user texture: 20 + 40 × red. */
+const maskedDisc = defineShape<MaskedDisc>({
+  name: 'maskedDisc',
+  properties: { center: 'position' },
+  textures: ['userMask'],
+  glsl: 'float sdf(vec2 p, vec2 c) { return length(p - c) - (20.0 + 40.0 * texture(userMask, vec2(0.5)).r); }',
+  lowerBound: (s, p) => p.distanceTo(s.center) - 60,
+});
+class MaskedDisc extends Shape {
+  readonly descriptor = maskedDisc;
+  constructor(public center: THREE.Vector2) {
+    super({ color: 0xff0000 });
+  }
+}
+function maskTexture(value: number): THREE.DataTexture {
+  const t = new THREE.DataTexture(new Uint8Array([value, value, value, 255]), 1, 1);
+  t.needsUpdate = true;
+  return t;
+}
+
+/** Renders `drawables` into a 128² target (world = pixels) and returns the red channel, 0–255. */
+async function renderSdf(textures: Record<string, THREE.Texture>, ...shapes: Shape[]): Promise<Uint8Array> {
+  const target = new THREE.WebGLRenderTarget(128, 128);
+  const sdf = new SdfRenderer(renderer, {
+    width: 128,
+    height: 128,
+    settings: { textures, ambientLight: new THREE.Color(1, 1, 1), tileMultiplier: 2, distanceScale: 1 },
+  });
+  sdf.setViewArea(new THREE.Vector2(0, 0), new THREE.Vector2(128, 128));
+  sdf.add(...shapes);
+  await sdf.compile();
+  sdf.render(target);
+  const rgba = new Uint8Array(128 * 128 * 4);
+  renderer.readRenderTargetPixels(target, 0, 0, 128, 128, rgba);
+  sdf.dispose();
+  target.dispose();
+  return rgba.filter((_, i) => i % 4 === 1); // green: 0 inside the red shape, high outside
+}
+const inside = (green: Uint8Array) => green.reduce((n, g) => n + (g < 128 ? 1 : 0), 0);
+const centre = new THREE.Vector2(64, 64);
+const smallDisc = await renderSdf({ userMask: maskTexture(0) }, new MaskedDisc(centre));
+const bigDisc = await renderSdf({ userMask: maskTexture(255) }, new MaskedDisc(centre));
+const square = [
+  new THREE.Vector2(24, 24),
+  new THREE.Vector2(104, 24),
+  new THREE.Vector2(104, 104),
+  new THREE.Vector2(24, 104),
+];
+const polygon = (noise?: THREE.Texture) =>
+  renderSdf(
+    noise ? { noiseTexture: noise } : {},
+    new NoisyPolygon(
+      square.map((v) => v.clone()),
+      { noiseAmplitude: 10, noiseScale: 64, color: 0xff0000 },
+    ),
+  );
+const withGpuNoise = await polygon(noise.texture);
+const withOtherGpuNoise = await polygon(other.texture);
+const withBuiltInNoise = await polygon();
+const pixelsDiffering = (a: Uint8Array, b: Uint8Array) =>
+  a.reduce((n, v, i) => n + (Math.abs(v - (b[i] ?? 0)) > 64 ? 1 : 0), 0);
+draw();
+
+Object.assign(window, {
+  __shapes: {
+    // π·20² ≈ 1257 and π·60² ≈ 11310 pixels
+    smallDiscArea: inside(smallDisc),
+    bigDiscArea: inside(bigDisc),
+    polygonArea: inside(withGpuNoise),
+    gpuVersusBuiltIn: pixelsDiffering(withGpuNoise, withBuiltInNoise),
+    gpuVersusOtherSeed: pixelsDiffering(withGpuNoise, withOtherGpuNoise),
+  },
+});
 
 Object.assign(window, {
   __noise: {
