@@ -12,7 +12,7 @@ import type { DemoHost } from './types.js';
 
 // A light type sdf-2d could not express: its colour turns with the angle around it. The GLSL
 // returns the unshadowed radiance; three-sdf2d traces the soft shadow for any light type.
-const wheelLightDescriptor = defineLight<WheelLight>({
+const wheelLightDescriptor = defineLight({
   name: 'wheelLight',
   properties: { center: 'position', color: 'color', intensity: 'float', phase: 'float' },
   glsl: `vec3 light(vec2 p, vec2 center, vec3 color, float intensity, float phase) {

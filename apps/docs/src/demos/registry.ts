@@ -82,4 +82,14 @@ export const demos: readonly DemoEntry[] = [
     load: () => import('./custom-light.js'),
     source: () => import('./custom-light.ts?raw'),
   },
+  {
+    id: 'react',
+    title: 'React scene',
+    file: 'react-scene.tsx',
+    summary:
+      'The same renderer through react-sdf2d: shapes and lights as JSX, animated through refs in useFrame.',
+    beyond: true,
+    load: () => import('./react-scene.js'),
+    source: () => import('./react-scene.tsx?raw'),
+  },
 ];
