@@ -57,8 +57,11 @@ describe('QualityAutoscaler', () => {
     sim.run(60, () => 2);
     expectSettled(a, 2);
     const heavyLevel = a.level;
+    const dropAt = sim.nowMs / 1000;
     const drop = sim.run(8, () => 0.2);
     expectSettled(a, 0.2);
+    // Settled within 4 s of the drop (the last change), not after the 10 s windows of sdf-2d.
+    expect((drop.changes.at(-1)?.t ?? 99) - dropAt).toBeLessThan(4);
     expect(a.level).toBeGreaterThan(heavyLevel);
     expect(drop.changes.some((c) => c.reason === 'load-dropped')).toBe(true);
     const rise = sim.run(3, () => 3);
