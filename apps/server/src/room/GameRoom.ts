@@ -42,6 +42,13 @@ function compactEvent(event: SimEvent): Record<string, unknown> {
   return out;
 }
 
+/** A stable offset in [0, periodMs) from the room id. */
+function phaseOf(roomId: string, periodMs: number): number {
+  let hash = 0;
+  for (let i = 0; i < roomId.length; i++) hash = (hash * 31 + roomId.charCodeAt(i)) >>> 0;
+  return hash % Math.max(1, Math.floor(periodMs));
+}
+
 /** Colyseus' hard per-client message cap; far above honest traffic (inputs ≤ 60/s). */
 const MAX_MESSAGES_PER_SECOND = 240;
 
@@ -73,12 +80,22 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
   private readonly metrics = gameMetrics();
   private lastMetadata: RoomMetadata | undefined;
   private lastBots = 0;
+  private patchPhase: NodeJS.Timeout | undefined;
 
   override onCreate(options: GameRoomOptions): void {
     this.config = resolveRoomOptions(options);
     const { seed, worldSize, scoreLimit, botCount, physicsRate, patchRate } = this.config;
     this.maxClients = this.config.playerLimit;
-    this.patchRate = 1000 / patchRate;
+    // Rooms created together would otherwise encode their patches in the same instant: start each
+    // room's patch timer at its own phase so one process's patches spread over the interval.
+    const patchMs = 1000 / patchRate;
+    this.patchRate = null;
+    this.patchPhase = setTimeout(
+      () => {
+        this.patchRate = patchMs;
+      },
+      phaseOf(this.roomId, patchMs),
+    );
     this.maxMessagesPerSecond = MAX_MESSAGES_PER_SECOND;
     this.sim = createSimulation({ seed, worldSize, scoreLimit, botCount, stepHz: physicsRate });
     this.sync = new StateSync(this.state, this.sim);
@@ -145,6 +162,7 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
   }
 
   override onDispose(): void {
+    clearTimeout(this.patchPhase);
     this.metrics.rooms.dec();
     this.metrics.bots.dec(this.lastBots);
     for (const session of this.sessions.values()) {
