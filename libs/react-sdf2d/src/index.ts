@@ -27,6 +27,7 @@ export {
   type SdfComponentProps,
 } from './components/create-sdf-component.js';
 export { SdfLayer, type SdfLayerProps } from './components/SdfLayer.js';
+export { SdfQualityMonitor, type SdfQualityMonitorProps } from './components/SdfQualityMonitor.js';
 export { SdfScene, type SdfSceneProps } from './components/SdfScene.js';
 export type { SdfSettingsProp } from './components/settings-props.js';
 export { SdfLayerContext } from './context.js';

@@ -33,6 +33,11 @@ export interface SdfLayerProps {
   autoscale?: SdfLayerControllerOptions['autoscale'];
   /** Extra shape/light types and palette size. Read once (a new renderer needs a remount). */
   rendererOptions?: SdfLayerControllerOptions['renderer'];
+  /**
+   * Keep r3f's default camera, when orthographic, framed on the view area, so meshes placed at world
+   * coordinates line up with the SDF scene (z stays yours). @defaultValue false
+   */
+  syncCamera?: boolean;
   /** Called with the renderer once it exists (and again if it is recreated). */
   onCreated?: (sdf: SdfRenderer) => void;
 }
@@ -105,6 +110,7 @@ export function SdfLayer(props: SdfLayerProps): ReactNode {
     (state) => {
       if (!layer || layer.isDisposed) return;
       layer.recordFrame(performance.now(), state.frameloop === 'always');
+      if (props.syncCamera) layer.frameCamera(state.camera);
       if (mode === 'texture') {
         layer.renderToTexture();
         return;

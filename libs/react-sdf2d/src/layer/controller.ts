@@ -1,5 +1,6 @@
 import {
   type Camera,
+  type OrthographicCamera,
   type Scene,
   SRGBColorSpace,
   Vector2,
@@ -177,6 +178,27 @@ export class SdfLayerController {
     gl.render(scene, camera);
     scene.background = background;
     gl.autoClear = autoClear;
+  }
+
+  /**
+   * Frames an orthographic camera on the view area (world units, y-up) so three.js content at world
+   * coordinates overlays the SDF scene exactly: the camera moves to the view centre (z is kept),
+   * looks down −z and spans the view. Other cameras are left alone.
+   */
+  frameCamera(camera: Camera): void {
+    if (!(camera as OrthographicCamera).isOrthographicCamera) return;
+    const ortho = camera as OrthographicCamera & { manual?: boolean };
+    const { bottomLeft: bl, size } = this.sdf.view;
+    // r3f re-frames non-manual orthographic cameras on resize; this one is ours now.
+    ortho.manual = true;
+    ortho.position.set(bl.x + 0.5 * size.x, bl.y + 0.5 * size.y, ortho.position.z);
+    ortho.rotation.set(0, 0, 0);
+    ortho.left = -0.5 * size.x;
+    ortho.right = 0.5 * size.x;
+    ortho.bottom = -0.5 * size.y;
+    ortho.top = 0.5 * size.y;
+    ortho.zoom = 1;
+    ortho.updateProjectionMatrix();
   }
 
   /** Frees the SDF renderer and the texture target; safe to call twice. */

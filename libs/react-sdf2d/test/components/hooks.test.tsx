@@ -5,6 +5,7 @@ import {
   type SdfInsights,
   SdfLayer,
   type SdfQualityCallbacks,
+  SdfQualityMonitor,
   type SdfQualityState,
   useSdfInsights,
   useSdfQuality,
@@ -128,6 +129,21 @@ describe('useSdfQuality', () => {
     expect(last.scales).toEqual({ distanceScale: 0.7, lightsScale: 0.9 });
     await r.unmount();
   });
+});
+
+test('<SdfQualityMonitor> forwards the callbacks', async () => {
+  const calls: string[] = [];
+  const probe = newProbe();
+  const r = await create(
+    <SdfLayer>
+      <SdfQualityMonitor onDecline={() => calls.push('decline')} onChange={(c) => calls.push(c.reason)} />
+      <Capture probe={probe} />
+    </SdfLayer>,
+  );
+  const autoscaler = probe.layer!.autoscaler!;
+  await act(async () => autoscaler.setLevel(autoscaler.level - 1));
+  expect(calls).toEqual(['decline', 'manual']);
+  await r.unmount();
 });
 
 describe('useSdfInsights and useSdfRenderer', () => {

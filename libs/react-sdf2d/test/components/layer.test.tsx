@@ -1,5 +1,5 @@
 import { StrictMode } from 'react';
-import { WebGLRenderTarget } from 'three';
+import { type OrthographicCamera, Vector3, WebGLRenderTarget } from 'three';
 import type { SdfRenderer } from 'three-sdf2d';
 import { afterEach, beforeEach, describe, expect, test, vi } from 'vitest';
 import {
@@ -196,6 +196,25 @@ describe('props', () => {
     expect(converters.toWorld!([0, 0]).toArray()).toEqual([-100, 150]); // top-left of the canvas
     expect(converters.toWorld!({ x: 200, y: 100 }).toArray()).toEqual([100, 50]);
     expect(converters.toDisplay!([300, -50]).toArray()).toEqual([400, 200]);
+    await r.unmount();
+  });
+});
+
+describe('syncCamera', () => {
+  test('frames an orthographic default camera on the view area so meshes use world coordinates', async () => {
+    const probe = newProbe();
+    const r = await create(
+      <SdfLayer syncCamera view={{ bottomLeft: [1000, 2000], size: [400, 200] }}>
+        <Capture probe={probe} />
+      </SdfLayer>,
+      { width: 400, height: 200, orthographic: true, camera: { position: [5, 5, 10] } },
+    );
+    await r.advanceFrames(1, 1 / 60);
+    const camera = probe.state!.camera as OrthographicCamera;
+    camera.updateMatrixWorld();
+    const world = (x: number, y: number) => new Vector3(x, y, 0).project(camera).toArray().slice(0, 2);
+    expect(world(1000, 2000).map((v) => Math.round(v * 1e6) / 1e6)).toEqual([-1, -1]); // bottom-left corner
+    expect(world(1400, 2200).map((v) => Math.round(v * 1e6) / 1e6)).toEqual([1, 1]);
     await r.unmount();
   });
 });
