@@ -1,5 +1,4 @@
 import { type Client, CloseCode, ErrorCode, Room, type RoomException, ServerError } from '@colyseus/core';
-import type { Schema } from '@colyseus/schema';
 import {
   ClientMessage,
   clampViewArea,
@@ -10,10 +9,7 @@ import {
   type SimEvent,
   type Simulation,
   type ViewRect,
-  validateClientStats,
-  validateInput,
   validateJoinOptions,
-  validateView,
   type WelcomeMessage,
 } from '@decla-red/game-core';
 import {
@@ -22,25 +18,14 @@ import {
   resolveRoomOptions,
 } from '../config/room-options.js';
 import { gameMetrics } from '../http/metrics.js';
-import { directionsFor, eventsFor } from './fanout.js';
+import { compactEvent, directionsFor, eventsFor } from './fanout.js';
+import { applyMessage, type InboxType } from './inbox.js';
 import { metadataChanged, type RoomMetadata, roomMetadata } from './metadata.js';
 import { ClientBudget } from './rate-limit.js';
 import { Session } from './session.js';
 import { SimClock } from './sim-clock.js';
 import { StateSync } from './state-sync.js';
-
-/**
- * Events travel without their step number and with whole-unit coordinates and amounts: msgpack
- * sends a float as 9 bytes and a small integer as 1–3.
- */
-function compactEvent(event: SimEvent): Record<string, unknown> {
-  const out: Record<string, unknown> = {};
-  for (const [key, value] of Object.entries(event)) {
-    if (key === 'tick') continue;
-    out[key] = typeof value === 'number' && !Number.isInteger(value) ? Math.round(value) : value;
-  }
-  return out;
-}
+import { visibleEntities } from './visibility.js';
 
 /** A stable offset in [0, periodMs) from the room id. */
 function phaseOf(roomId: string, periodMs: number): number {
@@ -240,29 +225,7 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
   private updateInterest(session: Session) {
     const rect = this.viewRectOf(session);
     const seen = this.sim.viewFor(rect);
-    const { characters, projectiles, planets, lamps } = this.state;
-    const next = new Set<Schema>();
-    const own = characters.get(session.id);
-    if (own) next.add(own);
-    const self = this.state.self.get(session.id);
-    if (self) next.add(self);
-    for (const c of seen.characters) {
-      const entry = characters.get(c.id);
-      if (entry) next.add(entry);
-    }
-    for (const p of seen.projectiles) {
-      const entry = projectiles.get(String(p.id));
-      if (entry) next.add(entry);
-    }
-    for (const p of seen.planets) {
-      const entry = planets.get(String(p.id));
-      if (entry) next.add(entry);
-    }
-    for (const l of seen.lamps) {
-      const entry = lamps.get(String(l.id));
-      if (entry) next.add(entry);
-    }
-    session.interest.update(next);
+    session.interest.update(visibleEntities(this.state, seen, session.id));
     return { rect, offscreen: seen.offscreen };
   }
 
@@ -281,41 +244,13 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
   }
 
   /** Validates and applies one client message; anything wrong is dropped, never thrown. */
-  private handle(client: Client, type: 'input' | 'view' | 'clientStats', message: unknown): void {
+  private handle(client: Client, type: InboxType, message: unknown): void {
     const session = this.sessions.get(client.sessionId);
     if (!session) return;
-    if (!session.budget.allow(type, Date.now())) {
-      this.reject(client, type, 'rate limit');
-      return;
-    }
-    if (type === 'input') {
-      const input = validateInput(message);
-      if (!input.ok) {
-        this.reject(client, type, input.error);
-        return;
-      }
-      const { moveX, moveY, aimX, aimY, shoot } = input.value;
-      this.sim.setInput(session.id, { move: { x: moveX, y: moveY }, aim: { x: aimX, y: aimY }, shoot });
-    } else if (type === 'view') {
-      const view = validateView(message);
-      if (!view.ok) {
-        this.reject(client, type, view.error);
-        return;
-      }
-      // Bounded once here, so asking for a larger view than the fair one never widens the interest.
-      const bounded = clampViewArea({ x: 0, y: 0, ...view.value });
-      session.interest.width = bounded.width;
-      session.interest.height = bounded.height;
-    } else {
-      const stats = validateClientStats(message);
-      if (!stats.ok) {
-        this.reject(client, type, stats.error);
-        return;
-      }
-      this.metrics.clientFps.observe(stats.value.fps);
-      this.metrics.clientDistanceScale.observe(stats.value.distanceScale);
-      this.metrics.clientLightsScale.observe(stats.value.lightsScale);
-    }
+    const problem = session.budget.allow(type, Date.now())
+      ? applyMessage({ sim: this.sim, metrics: this.metrics }, session, type, message)
+      : 'rate limit';
+    if (problem !== null) this.reject(client, type, problem);
   }
 
   /** Counts a dropped message, tells the client (at most once a second), drops persistent abusers. */

@@ -58,3 +58,16 @@ export function directionsFor(offscreen: readonly OffscreenCharacter[], team: nu
   for (const other of offscreen) (other.team === team ? allies : enemies).push(degrees(other.dx, other.dy));
   return { allies, enemies };
 }
+
+/**
+ * Events travel without their step number and with whole-unit coordinates and amounts: msgpack
+ * sends a float as 9 bytes and a small integer as 1–3.
+ */
+export function compactEvent(event: SimEvent): Record<string, unknown> {
+  const out: Record<string, unknown> = {};
+  for (const [key, value] of Object.entries(event)) {
+    if (key === 'tick') continue;
+    out[key] = typeof value === 'number' && !Number.isInteger(value) ? Math.round(value) : value;
+  }
+  return out;
+}
