@@ -24,10 +24,20 @@ export function frameCharacters(page: Page) {
   return page.evaluate(() => {
     const hook = (
       window as unknown as {
-        __game: { frame(): { characters: { id: string; x: number; y: number; isSelf: boolean; health: number }[] } | null };
+        __game: {
+          frame(): {
+            characters: { id: string; x: number; y: number; isSelf: boolean; health: number }[];
+          } | null;
+        };
       }
     ).__game;
-    return (hook.frame()?.characters ?? []).map((c) => ({ id: c.id, x: c.x, y: c.y, isSelf: c.isSelf, health: c.health }));
+    return (hook.frame()?.characters ?? []).map((c) => ({
+      id: c.id,
+      x: c.x,
+      y: c.y,
+      isSelf: c.isSelf,
+      health: c.health,
+    }));
   });
 }
 
@@ -42,8 +52,20 @@ export async function quickPlay(page: Page): Promise<void> {
   await page.getByRole('button', { name: 'Quick play' }).click();
   await page.waitForFunction(
     () => {
-      const hook = (window as unknown as { __game: { state(): { screen: string }; stats: { frames: number }; frame(): { characters: { isSelf: boolean }[] } | null } }).__game;
-      return hook.state().screen === 'game' && hook.stats.frames > 2 && (hook.frame()?.characters.some((c) => c.isSelf) ?? false);
+      const hook = (
+        window as unknown as {
+          __game: {
+            state(): { screen: string };
+            stats: { frames: number };
+            frame(): { characters: { isSelf: boolean }[] } | null;
+          };
+        }
+      ).__game;
+      return (
+        hook.state().screen === 'game' &&
+        hook.stats.frames > 2 &&
+        (hook.frame()?.characters.some((c) => c.isSelf) ?? false)
+      );
     },
     null,
     { timeout: 60_000 },
@@ -51,9 +73,55 @@ export async function quickPlay(page: Page): Promise<void> {
 }
 
 /** A second player in its own browser context. */
-export async function secondPlayer(browser: Browser, server: RunningServer, name: string): Promise<{ context: BrowserContext; page: Page }> {
+export async function secondPlayer(
+  browser: Browser,
+  server: RunningServer,
+  name: string,
+): Promise<{ context: BrowserContext; page: Page }> {
   const context = await browser.newContext({ viewport: { width: 480, height: 320 }, deviceScaleFactor: 1 });
   const page = await context.newPage();
   await openLobby(page, server, name);
   return { context, page };
+}
+
+/** Where a character is on the page (CSS px), or null when it is not in the frame. */
+export function screenOf(page: Page, id: string): Promise<{ x: number; y: number } | null> {
+  return page.evaluate((wanted) => {
+    const hook = (
+      window as unknown as {
+        __game: {
+          frame(): {
+            view: { x: number; y: number; width: number; height: number };
+            characters: { id: string; x: number; y: number; circles: { x: number; y: number }[] }[];
+          } | null;
+        };
+      }
+    ).__game;
+    const frame = hook.frame();
+    const canvas = document.querySelector<HTMLCanvasElement>('[data-testid="world"]');
+    const c = frame?.characters.find((ch) => ch.id === wanted);
+    if (!frame || !canvas || !c) return null;
+    const rect = canvas.getBoundingClientRect();
+    const k = Math.max(rect.width / frame.view.width, rect.height / frame.view.height);
+    const body = c.circles[0] ?? c;
+    return {
+      x: rect.left + rect.width / 2 + (body.x - frame.view.x) * k,
+      y: rect.top + rect.height / 2 - (body.y - frame.view.y) * k,
+    };
+  }, id);
+}
+
+/** Render statistics and event counters of the page's client. */
+export function clientStats(page: Page) {
+  return page.evaluate(() => {
+    const hook = (window as unknown as { __game: { stats: Record<string, unknown> } }).__game;
+    const { frameTimes: _frames, ...rest } = hook.stats;
+    return rest as {
+      frames: number;
+      shotsFired: number;
+      hitsTaken: number;
+      hitsLanded: number;
+      statsSent: number;
+    };
+  });
 }

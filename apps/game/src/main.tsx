@@ -6,7 +6,10 @@ import { ServicesProvider } from './app/services-context.js';
 import { installTestHook } from './app/test-hook.js';
 import './styles.css';
 
-const services = createServices(window.location.href, import.meta.env['VITE_SERVER_URL'] as string | undefined);
+const services = createServices(
+  window.location.href,
+  import.meta.env['VITE_SERVER_URL'] as string | undefined,
+);
 installTestHook(services);
 
 const root = document.getElementById('root');

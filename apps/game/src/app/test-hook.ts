@@ -2,7 +2,16 @@ import type { FrameState } from '../world/frame.js';
 import type { Services } from './services.js';
 
 /** Frame statistics the game screen records for tests and the benchmark. */
-export const renderStats = { frames: 0, lastFrameMs: 0, frameTimes: [] as number[] };
+export const renderStats = {
+  frames: 0,
+  lastFrameMs: 0,
+  frameTimes: [] as number[],
+  /** Server-confirmed shots fired by the own character, hits it took and landed. */
+  shotsFired: 0,
+  hitsTaken: 0,
+  hitsLanded: 0,
+  statsSent: 0,
+};
 
 /**
  * `window.__game`: read-only access to the store and the current frame for browser tests, plus

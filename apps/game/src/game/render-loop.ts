@@ -1,6 +1,6 @@
-import { playEvents } from '../audio/game-feedback.js';
 import type { Services } from '../app/services.js';
 import { renderStats } from '../app/test-hook.js';
+import { playEvents } from '../audio/game-feedback.js';
 import { InputController } from '../controls/input-controller.js';
 import { WorldHud } from '../hud/world-hud.js';
 import { fairView, worldToScreen } from '../world/camera.js';
@@ -47,6 +47,9 @@ export function startRenderLoop(services: Services, el: LoopElements): () => voi
       vibrate: (ms) => navigator.vibrate(ms),
     });
     for (const e of events) {
+      if (e.type === 'shot' && e.shooterId === selfId) renderStats.shotsFired++;
+      if (e.type === 'hit' && e.targetId === selfId) renderStats.hitsTaken++;
+      if (e.type === 'hit' && e.shooterId === selfId) renderStats.hitsLanded++;
       if (e.type === 'point') store.getState().addPopup(String(e.planetId), e.team, performance.now());
     }
   });
@@ -70,7 +73,9 @@ export function startRenderLoop(services: Services, el: LoopElements): () => voi
     const controls = input.read(now, selfScreen);
     const frame = session.update(now, controls, view.width, view.height);
     const self = frame.characters.find((c) => c.isSelf);
-    selfScreen = self ? worldToScreen(frame.view, width, height, self.x, self.y + 40) : { x: width / 2, y: height / 2 };
+    selfScreen = self
+      ? worldToScreen(frame.view, width, height, self.x, self.y + 40)
+      : { x: width / 2, y: height / 2 };
     const start = performance.now();
     world.render(frame, width, height);
     if (overlay) drawOverlay(overlay, frame, width, height, input.joystick);
@@ -86,6 +91,7 @@ export function startRenderLoop(services: Services, el: LoopElements): () => voi
       const fps = (statsFrames * 1000) / (now - statsSince);
       const scales = world.scales;
       session.sendStats(fps, scales.distanceScale, scales.lightsScale);
+      renderStats.statsSent++;
       statsFrames = 0;
       statsSince = now;
     }

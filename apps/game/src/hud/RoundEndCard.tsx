@@ -15,7 +15,8 @@ export function RoundEndCard() {
     <section className={`round-end team-${winner}`} aria-labelledby="round-end-title">
       <h2 id="round-end-title">{winner} wins</h2>
       <p className="round-end-score">
-        <span className="title-decla">{round.scores[0]}</span> : <span className="title-red">{round.scores[1]}</span>
+        <span className="title-decla">{round.scores[0]}</span> :{' '}
+        <span className="title-red">{round.scores[1]}</span>
       </p>
       <ol className="round-end-players">
         {best.map((p) => (

@@ -5,7 +5,15 @@ import { useGameStore } from '../store/context.js';
 /** Touch devices may vibrate; the option is hidden elsewhere. */
 const hasTouch = () => typeof navigator !== 'undefined' && navigator.maxTouchPoints > 0;
 
-function Toggle({ label, checked, onChange }: { label: string; checked: boolean; onChange(v: boolean): void }) {
+function Toggle({
+  label,
+  checked,
+  onChange,
+}: {
+  label: string;
+  checked: boolean;
+  onChange(v: boolean): void;
+}) {
   const id = useId();
   return (
     <div className="toggle">
@@ -46,7 +54,11 @@ export function SettingsPanel() {
           <Toggle label="Sound" checked={settings.sound} onChange={(v) => setSetting('sound', v)} />
           <Toggle label="Music" checked={settings.music} onChange={(v) => setSetting('music', v)} />
           {hasTouch() && (
-            <Toggle label="Vibration" checked={settings.vibration} onChange={(v) => setSetting('vibration', v)} />
+            <Toggle
+              label="Vibration"
+              checked={settings.vibration}
+              onChange={(v) => setSetting('vibration', v)}
+            />
           )}
           <button type="button" onClick={fullscreen}>
             Fullscreen

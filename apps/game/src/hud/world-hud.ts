@@ -155,11 +155,19 @@ export class WorldHud {
 }
 
 /** Where a ray from the screen centre at `angle` (radians, y up) meets the inset screen edge. */
-export function edgePoint(angle: number, width: number, height: number, margin: number): { x: number; y: number } {
+export function edgePoint(
+  angle: number,
+  width: number,
+  height: number,
+  margin: number,
+): { x: number; y: number } {
   const dx = Math.cos(angle);
   const dy = -Math.sin(angle);
   const hw = width / 2 - margin;
   const hh = height / 2 - margin;
-  const t = Math.min(Math.abs(dx) > 1e-9 ? hw / Math.abs(dx) : Number.POSITIVE_INFINITY, Math.abs(dy) > 1e-9 ? hh / Math.abs(dy) : Number.POSITIVE_INFINITY);
+  const t = Math.min(
+    Math.abs(dx) > 1e-9 ? hw / Math.abs(dx) : Number.POSITIVE_INFINITY,
+    Math.abs(dy) > 1e-9 ? hh / Math.abs(dy) : Number.POSITIVE_INFINITY,
+  );
   return { x: width / 2 + dx * t, y: height / 2 + dy * t };
 }

@@ -3,7 +3,8 @@ import { Color, SRGBColorSpace, Vector2, WebGLRenderer } from 'three';
 import { CircleLight, type Drawable, MetaCircle, SdfRenderer } from 'three-sdf2d';
 import { NEUTRAL_RGB, TEAM_RGB } from '../world/palette.js';
 
-const srgb = (rgb: readonly number[]) => new Color().setRGB(rgb[0]! / 255, rgb[1]! / 255, rgb[2]! / 255, SRGBColorSpace);
+const srgb = (rgb: readonly number[]) =>
+  new Color().setRGB(rgb[0]! / 255, rgb[1]! / 255, rgb[2]! / 255, SRGBColorSpace);
 
 /** Blobs drifting on Lissajous paths; `phase` keeps them apart. */
 const BLOBS = [
@@ -59,7 +60,10 @@ export function LandingBackground({ onFirstFrame }: { onFirstFrame?: () => void 
       const k = 2000 / Math.max(w, h);
       sdf.setViewArea(new Vector2((-w * k) / 2, (-h * k) / 2), new Vector2(w * k, h * k));
       BLOBS.forEach((b, i) => {
-        blobs[i]!.center.set(b.ax * Math.sin(t * b.fx * 6 + b.phase), b.ay * Math.cos(t * b.fy * 6 + b.phase));
+        blobs[i]!.center.set(
+          b.ax * Math.sin(t * b.fx * 6 + b.phase),
+          b.ay * Math.cos(t * b.fy * 6 + b.phase),
+        );
       });
       lights[0]!.center.set(600 * Math.cos(t * 0.3), 400 * Math.sin(t * 0.4));
       lights[1]!.center.set(-500 * Math.cos(t * 0.25), 350 * Math.sin(t * 0.35 + 1));
@@ -77,5 +81,12 @@ export function LandingBackground({ onFirstFrame }: { onFirstFrame?: () => void 
       gl.dispose();
     };
   }, [onFirstFrame]);
-  return <canvas ref={canvasRef} className="landing-background" aria-hidden="true" data-testid="landing-background" />;
+  return (
+    <canvas
+      ref={canvasRef}
+      className="landing-background"
+      aria-hidden="true"
+      data-testid="landing-background"
+    />
+  );
 }

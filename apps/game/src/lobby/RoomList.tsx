@@ -1,4 +1,4 @@
-import { type RoomListing, phaseLabel } from './rooms.js';
+import { phaseLabel, type RoomListing } from './rooms.js';
 
 interface RoomListProps {
   rooms: readonly RoomListing[] | null;

@@ -1,0 +1,82 @@
+import { expect, test } from '../support/fixtures.js';
+import {
+  clientStats,
+  frameCharacters,
+  gameState,
+  openLobby,
+  quickPlay,
+  screenOf,
+  secondPlayer,
+} from '../support/game-helpers.js';
+
+// One planet only (a 1000-unit world holds just the origin planet), no bots: the two players meet.
+test.use({
+  gameServerArgs: ['--bot-count', '0', '--seed', '3', '--world-size', '1000'],
+  viewport: { width: 600, height: 200 },
+});
+
+const KEYS: [string, number][] = [
+  ['KeyD', 0],
+  ['KeyW', 90],
+  ['KeyA', 180],
+  ['KeyS', 270],
+];
+
+test("two players see each other, and a shot from one lowers the other's health", async ({
+  page,
+  browser,
+  gameServer,
+}) => {
+  test.setTimeout(180_000);
+  await openLobby(page, gameServer, 'Alice');
+  await quickPlay(page);
+  const bob = await secondPlayer(browser, gameServer, 'Bob');
+  await quickPlay(bob.page);
+  const aliceId = (await gameState(page)).self.id as string;
+  const bobId = (await gameState(bob.page)).self.id as string;
+  expect((await gameState(page)).players[bobId]?.name).toBe('Bob');
+
+  // Alice walks or flies toward Bob (keyboard) while aiming at him with the mouse and holding the
+  // button once he is on her screen, until the server reports a hit on Bob.
+  let held: string | null = null;
+  const before = (await gameState(bob.page)).self.health;
+  let sawEachOther = false;
+  for (let i = 0; i < 150 && (await clientStats(bob.page)).hitsTaken === 0; i++) {
+    const me = (await frameCharacters(page)).find((c) => c.isSelf);
+    const him = (await frameCharacters(bob.page)).find((c) => c.isSelf);
+    if (me && him) {
+      const deg = (Math.atan2(him.y - me.y, him.x - me.x) * 180) / Math.PI;
+      const off = (a: number) => Math.abs(((deg - a + 540) % 360) - 180);
+      const key =
+        Math.hypot(him.x - me.x, him.y - me.y) < 400
+          ? null
+          : KEYS.reduce((best, k) => (off(k[1]) < off(best[1]) ? k : best))[0];
+      if (key !== held) {
+        if (held) await page.keyboard.up(held);
+        if (key) await page.keyboard.down(key);
+        held = key;
+      }
+    }
+    const target = await screenOf(page, bobId);
+    if (target) {
+      sawEachOther ||= (await frameCharacters(bob.page)).some((c) => c.id === aliceId);
+      await page.mouse.move(target.x, target.y);
+      await page.mouse.down();
+    }
+    await page.waitForTimeout(300);
+  }
+  if (held) await page.keyboard.up(held);
+  await page.mouse.up();
+  expect(sawEachOther).toBe(true);
+  expect((await clientStats(page)).shotsFired).toBeGreaterThan(0);
+  await expect
+    .poll(async () => (await gameState(bob.page)).self.health, { timeout: 15_000 })
+    .toBeLessThan(before);
+  // Bob's tag in Alice's view shows the lowered health too.
+  await expect
+    .poll(async () => Number(await page.locator(`.tag[data-id="${bobId}"]`).getAttribute('data-health')), {
+      timeout: 15_000,
+    })
+    .toBeLessThan(before);
+  await bob.context.close();
+});
