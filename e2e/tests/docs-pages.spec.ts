@@ -26,7 +26,7 @@ test('every guide loads and has a heading', async ({ page, docs }) => {
     await page.goto(docs.url(href));
     await waitForReady(page);
     await expect(page.locator('article h1'), href).toHaveCount(1);
-    expect(await page.locator('article').textContent(), href).toMatch(/\w{20}/);
+    expect((await page.locator('article').textContent())?.length, href).toBeGreaterThan(1000);
   }
 });
 
@@ -38,10 +38,17 @@ test('unknown routes show a not-found page', async ({ page, docs }) => {
 test('the API reference is part of the site and covers both libraries', async ({ page, docs }) => {
   await page.goto(docs.url('api/index.html'));
   await expect(page).toHaveTitle(/three-sdf2d/);
-  const modules = page.locator('a[href*="three-sdf2d"], a[href*="react-sdf2d"]');
-  await expect(modules.first()).toBeVisible();
-  for (const name of ['three-sdf2d', 'react-sdf2d']) {
+  // The sidebar is collapsed at the test's small viewport: attached is enough.
+  await expect(page.locator('a[href$="modules/three-sdf2d.html"]').first()).toBeAttached();
+  await expect(page.locator('a[href$="modules/react-sdf2d.html"]').first()).toBeAttached();
+  const symbols = {
+    'three-sdf2d': ['SdfRenderer', 'defineShape', 'runAnimation'],
+    'react-sdf2d': ['SdfScene'],
+  };
+  for (const [name, expected] of Object.entries(symbols)) {
     await page.goto(docs.url(`api/modules/${name}.html`));
-    await expect(page.locator('h1')).toContainText(name);
+    await expect(page.locator('h1').first()).toContainText(name);
+    for (const symbol of expected)
+      await expect(page.locator(`a:text-is("${symbol}")`).first()).toBeAttached();
   }
 });
