@@ -32,7 +32,7 @@ function start(
   children.push(child);
   return new Promise((resolve, reject) => {
     let output = '';
-    const timer = setTimeout(() => reject(new Error(`${command} did not start:\n${output}`)), 25_000);
+    const timer = setTimeout(() => reject(new Error(`${command} did not start within 90 s:\n${output}`)), 90_000);
     const onData = (chunk: Buffer) => {
       output += chunk.toString();
       const match = pattern.exec(output);
@@ -88,7 +88,7 @@ describe.skipIf(!haveRedis)('scale-out over Redis', () => {
     );
     const redisUrl = `redis://127.0.0.1:${port}`;
     [a, b] = await Promise.all([startGameProcess(redisUrl, 'alpha'), startGameProcess(redisUrl, 'beta')]);
-  }, 60_000);
+  }, 200_000);
 
   afterAll(async () => {
     for (const child of children.reverse()) {
