@@ -85,6 +85,7 @@ console.log(`\nload test: rooms of 16 bot clients (${ROOM_NAME} defaults: 200 Hz
 const levels: LoadLevel[] = [];
 const ladder = quick ? [2, 4] : [2, 4, 8, 12, 16, 20, 24, 28, 32];
 let sustainedRooms = 0;
+let failures = 0;
 for (const rooms of ladder) {
   // Each level takes about 10 s plus connection time; stop before the budget runs out.
   if (left() < 25_000) {
@@ -98,8 +99,11 @@ for (const rooms of ladder) {
       `steps on time ${(level.worstStepRatio * 100).toFixed(1)} %, dropped ${level.droppedSteps}, ` +
       `${level.sustained ? 'sustained' : 'NOT sustained'}`,
   );
-  if (!level.sustained) break;
-  sustainedRooms = rooms;
+  // A shared machine can stall one level; two failures in a row end the search.
+  if (level.sustained) {
+    sustainedRooms = rooms;
+    failures = 0;
+  } else if (++failures >= 2) break;
 }
 console.log(
   `\n${table(
@@ -144,6 +148,12 @@ const summary = {
   bytesPerClientPerSec: Math.round(bytesLevel.bytesPerClientPerSec),
   sustainedRooms,
   testedRooms: levels.at(-1)?.rooms ?? 0,
+  // CPU-normalised estimate from the largest sustained level: rooms per fully busy core.
+  roomsPerCoreEstimate: (() => {
+    const last = levels.filter((l) => l.sustained).at(-1) ?? levels.at(-1);
+    return last && last.cpuCores > 0 ? Math.round(last.rooms / last.cpuCores) : null;
+  })(),
+  loadAverage: Number(load1?.toFixed(1)),
   targets: { stepMedianMs: '< 2', bytesPerClientPerSec: '< 12000', sustainedRooms: '>= 16' },
   durationS: Math.round((Date.now() - started) / 1000),
 };

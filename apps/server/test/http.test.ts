@@ -47,6 +47,19 @@ describe('HTTP endpoints', () => {
     controller.abort();
   });
 
+  it('pushes the listing to LobbyRoom clients', async () => {
+    const room = await createGameRoom();
+    await join(t, room, { playerName: 'lobbyist' });
+    const lobby = await t.colyseus.sdk.joinOrCreate('lobby');
+    const rooms = (await lobby.waitForMessage('rooms')) as Array<{
+      roomId: string;
+      metadata?: { name?: string };
+    }>;
+    const listed = rooms.find((r) => r.roomId === room.roomId);
+    expect(listed?.metadata?.name).toBe('Test arena');
+    await lobby.leave();
+  });
+
   it('exports Prometheus metrics, including client-reported frame rates', async () => {
     const room = await createGameRoom();
     const a = await join(t, room, { playerName: 'fps' });
