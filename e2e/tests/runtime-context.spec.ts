@@ -15,7 +15,7 @@ test('30 lose/restore cycles: no exception, the same pixels after every restore,
   page,
   preview,
 }) => {
-  test.setTimeout(240_000);
+  test.setTimeout(480_000); // 30 restores, each recompiling every variant on SwiftShader
   await page.goto(preview.url('runtime-context/'));
   await waitForReady(page);
   const before = await page.evaluate(() =>
@@ -38,6 +38,8 @@ test('30 lose/restore cycles: no exception, the same pixels after every restore,
   expect(result.framesDuringLoss).toBeGreaterThan(0); // the loop kept running, drawing nothing
   // Nothing accumulates across restores.
   expect(result.programs).toBeLessThanOrEqual(before.programs + 2);
+  // ... and every variant was compiled again up front, not left to stall later frames.
+  expect(result.programs).toBeGreaterThanOrEqual(before.programs - 2);
   expect(result.textures).toBeLessThanOrEqual(before.textures + 2);
   await expect(page.locator('canvas')).toHaveScreenshot('runtime-context.png');
 });

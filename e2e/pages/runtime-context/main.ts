@@ -43,7 +43,9 @@ sdf.add(
   new CircleLight(V(20, 150), new THREE.Color(1, 0.8, 0.6), 120),
   new Flashlight(V(230, 10), new THREE.Color(0.6, 0.7, 1), 150, V(-1, 1).normalize()),
 );
-const context = new ContextLossHandler(renderer).add(sdf);
+const context = new ContextLossHandler(renderer);
+// ?handler=off leaves recovery to three.js alone (to see what the handler adds).
+if (new URLSearchParams(location.search).get('handler') !== 'off') context.add(sdf);
 const gl = renderer.getContext();
 
 /** Renders and reads the canvas back in the same task (the drawing buffer is still intact). */
@@ -72,7 +74,7 @@ async function main() {
     if (context.lost) framesDuringLoss++;
     if (context.guard(() => sdf.render()) !== undefined || !context.lost) framesDrawn++;
   });
-  const settingsBefore = JSON.stringify(sdf.settings);
+  const settingsBefore = { ...sdf.settings };
   const ext = gl.getExtension('WEBGL_lose_context');
   if (!ext) throw new Error('WEBGL_lose_context missing');
 
@@ -111,7 +113,10 @@ async function main() {
             ),
           ).size,
           restoreCount: context.restoreCount,
-          settingsKept: JSON.stringify(sdf.settings) === settingsBefore,
+          // The same values and the same Color / Texture objects as before the first loss.
+          settingsKept: Object.entries(settingsBefore).every(
+            ([key, value]) => sdf.settings[key as keyof typeof settingsBefore] === value,
+          ),
           framesDuringLoss,
           framesDrawn,
           programs: renderer.info.programs?.length ?? 0,
