@@ -42,6 +42,7 @@ export {
 export {
   type CoordinateConverter,
   useDisplayToWorld,
+  usePointerWorld,
   useSdfLayerController,
   useSdfRenderer,
   useSdfTexture,

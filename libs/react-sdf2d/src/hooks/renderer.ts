@@ -1,3 +1,4 @@
+import { useThree } from '@react-three/fiber';
 import { useCallback } from 'react';
 import { type Texture, Vector2 } from 'three';
 import type { SdfRenderer } from 'three-sdf2d';
@@ -53,5 +54,31 @@ export function useWorldToDisplay(): CoordinateConverter {
   return useCallback(
     (point, target = new Vector2()) => layer.sdf.worldToDisplay(copyVector2(scratch, point), target),
     [layer],
+  );
+}
+
+const display = new Vector2();
+
+/**
+ * A stable function returning r3f's current pointer in world coordinates (no allocation with a
+ * `target`); r3f tracks the pointer over the canvas, so this works in `useFrame` without DOM handlers.
+ *
+ * @example
+ * ```tsx
+ * const pointer = usePointerWorld();
+ * useFrame(() => light.current?.center.copy(pointer(scratch)));
+ * ```
+ */
+export function usePointerWorld(): (target?: Vector2) => Vector2 {
+  const layer = useSdfLayer('usePointerWorld()');
+  const get = useThree((s) => s.get);
+  return useCallback(
+    (target = new Vector2()) => {
+      const { pointer, size } = get();
+      // r3f's pointer is normalised device coordinates (−1…1, y up) over the canvas.
+      display.set(((pointer.x + 1) / 2) * size.width, ((1 - pointer.y) / 2) * size.height);
+      return layer.sdf.displayToWorld(display, target);
+    },
+    [layer, get],
   );
 }

@@ -7,6 +7,7 @@ import {
   SdfLayer,
   SdfLayerController,
   useDisplayToWorld,
+  usePointerWorld,
   useWorldToDisplay,
 } from '../../src/index.js';
 import { act, Capture, create, newProbe, recordRenders } from './harness.js';
@@ -14,11 +15,13 @@ import { act, Capture, create, newProbe, recordRenders } from './harness.js';
 interface Converters {
   toWorld?: ReturnType<typeof useDisplayToWorld>;
   toDisplay?: ReturnType<typeof useWorldToDisplay>;
+  pointer?: ReturnType<typeof usePointerWorld>;
 }
 
 function Convert({ converters }: { converters: Converters }) {
   converters.toWorld = useDisplayToWorld();
   converters.toDisplay = useWorldToDisplay();
+  converters.pointer = usePointerWorld();
   return null;
 }
 
@@ -196,6 +199,8 @@ describe('props', () => {
     expect(converters.toWorld!([0, 0]).toArray()).toEqual([-100, 150]); // top-left of the canvas
     expect(converters.toWorld!({ x: 200, y: 100 }).toArray()).toEqual([100, 50]);
     expect(converters.toDisplay!([300, -50]).toArray()).toEqual([400, 200]);
+    probe.state!.pointer.set(0.5, -0.5); // r3f's normalised pointer: right half, lower half
+    expect(converters.pointer!().toArray()).toEqual([200, 0]);
     await r.unmount();
   });
 });
