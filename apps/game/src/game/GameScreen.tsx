@@ -27,7 +27,7 @@ export function GameScreen() {
       {/* The play field takes pointer, touch and keyboard input; the HUD above it has the controls. */}
       <div ref={rootRef} className="play-field" data-testid="play-field">
         <canvas ref={canvasRef} className="world-canvas" data-testid="world" aria-label="Game world" />
-        <canvas ref={overlayRef} className="overlay-canvas" aria-hidden="true" />
+        <canvas ref={overlayRef} className="overlay-canvas" />
         <div ref={hudRef} className="world-hud" aria-hidden="true" />
       </div>
       <ScoreBar />

@@ -7,14 +7,7 @@ export function ScoreBar() {
   const limit = useGameStore((s) => s.round.scoreLimit);
   const pct = (v: number) => `${Math.min(50, (v / Math.max(1, limit)) * 50)}%`;
   return (
-    <div
-      className="score-bar"
-      role="meter"
-      aria-label={`Score: decla ${decla}, red ${red}, first to ${limit}`}
-      aria-valuemin={0}
-      aria-valuemax={limit}
-      aria-valuenow={Math.max(decla, red)}
-    >
+    <section className="score-bar" aria-label={`Score: decla ${decla}, red ${red}, first to ${limit}`}>
       <div className="score-fill score-decla" style={{ width: pct(decla) }} />
       <div className="score-fill score-red" style={{ width: pct(red) }} />
       <span className="score-value score-value-decla" data-testid="score-decla">
@@ -23,6 +16,6 @@ export function ScoreBar() {
       <span className="score-value score-value-red" data-testid="score-red">
         {red}
       </span>
-    </div>
+    </section>
   );
 }

@@ -50,7 +50,8 @@ export function SettingsPanel() {
         ⚙
       </button>
       {open && (
-        <div id={panelId} className="settings-panel" role="group" aria-label="Settings">
+        <fieldset id={panelId} className="settings-panel">
+          <legend className="visually-hidden">Settings</legend>
           <Toggle label="Sound" checked={settings.sound} onChange={(v) => setSetting('sound', v)} />
           <Toggle label="Music" checked={settings.music} onChange={(v) => setSetting('music', v)} />
           {hasTouch() && (
@@ -66,7 +67,7 @@ export function SettingsPanel() {
           <button type="button" className="leave" onClick={() => services.leave()}>
             Leave
           </button>
-        </div>
+        </fieldset>
       )}
     </div>
   );

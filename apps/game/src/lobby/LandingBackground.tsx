@@ -81,12 +81,5 @@ export function LandingBackground({ onFirstFrame }: { onFirstFrame?: () => void 
       gl.dispose();
     };
   }, [onFirstFrame]);
-  return (
-    <canvas
-      ref={canvasRef}
-      className="landing-background"
-      aria-hidden="true"
-      data-testid="landing-background"
-    />
-  );
+  return <canvas ref={canvasRef} className="landing-background" data-testid="landing-background" />;
 }
