@@ -1,5 +1,5 @@
 import { Color, Vector2, WebGLRenderer } from 'three';
-import { CircleLight, Flashlight, Hexagon, MetaCircle, runAnimation, SdfRenderer } from 'three-sdf2d';
+import { CircleLight, Flashlight, Hexagon, MetaCircle, runSdfAnimation, SdfRenderer } from 'three-sdf2d';
 import type { DemoHost } from './types.js';
 
 // sdf-2d's blob scene: a soft character (metacircles that wobble together) walking among
@@ -38,7 +38,11 @@ export default function blob({ container, width, height, drawn }: DemoHost): () 
   const glow = new CircleLight(new Vector2(), 0x9fe08a, 60);
   sdf.add(flashlight, moon, glow);
 
-  const loop = runAnimation(({ time }) => {
+  // Tell the page when a frame is on screen (and whether every shader has compiled).
+  sdf.addEventListener('render', ({ stats }) => drawn(stats.variantsPending === 0));
+
+  // The loop of sdf-2d's runAnimation: quality autoscaler, context-loss recovery, rendering.
+  const animation = runSdfAnimation(sdf, ({ time }) => {
     // Walk left and right across the view, bobbing a little with every step.
     const x = view.x * (0.5 + 0.38 * Math.sin(time * 0.35));
     const facing = Math.cos(time * 0.35) >= 0 ? 1 : -1;
@@ -53,12 +57,10 @@ export default function blob({ container, width, height, drawn }: DemoHost): () 
     flashlight.center.set(x + 40 * facing, y + 10);
     const angle = 0.5 * Math.sin(time * 0.9);
     flashlight.direction.set(facing * Math.cos(angle), Math.sin(angle));
-    sdf.render();
-    drawn(sdf.stats.variantsPending === 0);
   });
 
   return () => {
-    loop.stop();
+    animation.stop();
     sdf.dispose();
     renderer.dispose();
     renderer.domElement.remove();

@@ -5,7 +5,7 @@ import {
   defineLight,
   Hexagon,
   Light,
-  runAnimation,
+  runSdfAnimation,
   SdfRenderer,
 } from 'three-sdf2d';
 import type { DemoHost } from './types.js';
@@ -69,15 +69,17 @@ export default function customLight({ container, width, height, drawn }: DemoHos
   const wheel = new WheelLight(center.clone(), 0xffffff, 220);
   sdf.add(wheel);
 
-  const loop = runAnimation(({ time }) => {
+  // Tell the page when a frame is on screen (and whether every shader has compiled).
+  sdf.addEventListener('render', ({ stats }) => drawn(stats.variantsPending === 0));
+
+  // The loop of sdf-2d's runAnimation: quality autoscaler, context-loss recovery, rendering.
+  const animation = runSdfAnimation(sdf, ({ time }) => {
     wheel.phase = time * 0.1;
     wheel.center.set(center.x + 40 * Math.cos(time * 0.7), center.y + 30 * Math.sin(time * 0.9));
-    sdf.render();
-    drawn(sdf.stats.variantsPending === 0);
   });
 
   return () => {
-    loop.stop();
+    animation.stop();
     sdf.dispose();
     renderer.dispose();
     renderer.domElement.remove();

@@ -1,5 +1,5 @@
 import { Color, Vector2, WebGLRenderer } from 'three';
-import { CircleLight, Flashlight, RoundedBox, runAnimation, SdfRenderer } from 'three-sdf2d';
+import { CircleLight, Flashlight, RoundedBox, runSdfAnimation, SdfRenderer } from 'three-sdf2d';
 import type { DemoHost } from './types.js';
 
 // Sixty-four lights (32 circle lights and 32 flashlights) dancing between pillars, every one
@@ -35,7 +35,11 @@ export default function manyLights({ container, width, height, drawn }: DemoHost
   );
   sdf.add(...dots, ...beams);
 
-  const loop = runAnimation(({ time }) => {
+  // Tell the page when a frame is on screen (and whether every shader has compiled).
+  sdf.addEventListener('render', ({ stats }) => drawn(stats.variantsPending === 0));
+
+  // The loop of sdf-2d's runAnimation: quality autoscaler, context-loss recovery, rendering.
+  const animation = runSdfAnimation(sdf, ({ time }) => {
     dots.forEach((light, i) => {
       // Each circle light runs its own Lissajous path over the whole view.
       const t = time * (0.15 + 0.01 * i) + i;
@@ -48,12 +52,10 @@ export default function manyLights({ container, width, height, drawn }: DemoHost
       const turn = time * 0.8 + i;
       light.direction.set(Math.cos(turn), Math.sin(turn));
     });
-    sdf.render();
-    drawn(sdf.stats.variantsPending === 0);
   });
 
   return () => {
-    loop.stop();
+    animation.stop();
     sdf.dispose();
     renderer.dispose();
     renderer.domElement.remove();

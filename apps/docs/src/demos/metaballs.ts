@@ -1,5 +1,5 @@
 import { Vector2, WebGLRenderer } from 'three';
-import { CircleLight, MetaCircle, runAnimation, SdfRenderer } from 'three-sdf2d';
+import { CircleLight, MetaCircle, runSdfAnimation, SdfRenderer } from 'three-sdf2d';
 import type { DemoHost } from './types.js';
 
 // sdf-2d's metaballs scene: circles that melt into each other (smooth union) as they drift.
@@ -26,7 +26,11 @@ export default function metaballs({ container, width, height, drawn }: DemoHost)
   const cool = new CircleLight(new Vector2(view.x * 0.8, view.y * 0.1), 0x8ac4ff, 140);
   sdf.add(warm, cool);
 
-  const loop = runAnimation(({ time }) => {
+  // Tell the page when a frame is on screen (and whether every shader has compiled).
+  sdf.addEventListener('render', ({ stats }) => drawn(stats.variantsPending === 0));
+
+  // The loop of sdf-2d's runAnimation: quality autoscaler, context-loss recovery, rendering.
+  const animation = runSdfAnimation(sdf, ({ time }) => {
     for (const { ball, anchor, phase, speed } of balls) {
       ball.center.set(
         anchor.x + 70 * Math.sin(time * speed + phase),
@@ -34,12 +38,10 @@ export default function metaballs({ container, width, height, drawn }: DemoHost)
       );
     }
     warm.center.x = view.x * (0.5 + 0.4 * Math.sin(time * 0.4));
-    sdf.render();
-    drawn(sdf.stats.variantsPending === 0);
   });
 
   return () => {
-    loop.stop();
+    animation.stop();
     sdf.dispose();
     renderer.dispose();
     renderer.domElement.remove();

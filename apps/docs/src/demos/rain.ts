@@ -1,5 +1,5 @@
 import { Vector2, WebGLRenderer } from 'three';
-import { CircleLight, Droplet, RoundedBox, runAnimation, SdfRenderer } from 'three-sdf2d';
+import { CircleLight, Droplet, RoundedBox, runSdfAnimation, SdfRenderer } from 'three-sdf2d';
 import type { DemoHost } from './types.js';
 
 // sdf-2d's rain scene: droplets (tapered capsules) falling past two lamps, over a roof.
@@ -43,21 +43,27 @@ export default function rain({ container, width, height, drawn }: DemoHost): () 
   ];
   sdf.add(...lamps);
 
-  const loop = runAnimation(({ time, delta }) => {
-    for (const d of drops) {
-      d.y -= d.speed * delta;
-      if (d.y < -d.length) d.y += view.y + 2 * d.length; // wrap to the top
-      const wind = 0.12 * Math.sin(time * 0.5);
-      d.drop.to.set(d.x + wind * d.y, d.y);
-      d.drop.from.set(d.drop.to.x - wind * d.length, d.y + d.length);
-    }
-    lamps[0]!.intensity = 120 + 25 * Math.sin(time * 7) * Math.sin(time * 1.3); // a flickering lamp
-    sdf.render();
-    drawn(sdf.stats.variantsPending === 0);
-  });
+  // Tell the page when a frame is on screen (and whether every shader has compiled).
+  sdf.addEventListener('render', ({ stats }) => drawn(stats.variantsPending === 0));
+
+  // The loop of sdf-2d's runAnimation: quality autoscaler, context-loss recovery, motion blur.
+  const animation = runSdfAnimation(
+    sdf,
+    ({ time, delta }) => {
+      for (const d of drops) {
+        d.y -= d.speed * delta;
+        if (d.y < -d.length) d.y += view.y + 2 * d.length; // wrap to the top
+        const wind = 0.12 * Math.sin(time * 0.5);
+        d.drop.to.set(d.x + wind * d.y, d.y);
+        d.drop.from.set(d.drop.to.x - wind * d.length, d.y + d.length);
+      }
+      lamps[0]!.intensity = 120 + 25 * Math.sin(time * 7) * Math.sin(time * 1.3); // a flickering lamp
+    },
+    { motionBlur: 0.3 },
+  ); // sdf-2d's default blur: each frame blends over the previous one
 
   return () => {
-    loop.stop();
+    animation.stop();
     sdf.dispose();
     renderer.dispose();
     renderer.domElement.remove();

@@ -1,5 +1,5 @@
 import { Color, Vector2, WebGLRenderer } from 'three';
-import { CircleLight, ColorfulCircle, runAnimation, SdfRenderer } from 'three-sdf2d';
+import { CircleLight, ColorfulCircle, runSdfAnimation, SdfRenderer } from 'three-sdf2d';
 import type { DemoHost } from './types.js';
 
 // Five thousand circles in a spinning galaxy. sdf-2d compiled a fixed number of objects per tile
@@ -37,18 +37,20 @@ export default function thousands({ container, width, height, drawn }: DemoHost)
   const wanderer = new CircleLight(new Vector2(), 0x66aaff, 250);
   sdf.add(core, wanderer);
 
-  const loop = runAnimation(({ time }) => {
+  // Tell the page when a frame is on screen (and whether every shader has compiled).
+  sdf.addEventListener('render', ({ stats }) => drawn(stats.variantsPending === 0));
+
+  // The loop of sdf-2d's runAnimation: quality autoscaler, context-loss recovery, rendering.
+  const animation = runSdfAnimation(sdf, ({ time }) => {
     for (const s of stars) {
       const a = s.angle + time * s.speed * 0.2;
       s.circle.center.set(Math.cos(a) * s.radius, Math.sin(a) * s.radius * 0.8);
     }
     wanderer.center.set(Math.cos(time * 0.3) * 700, Math.sin(time * 0.3) * 400);
-    sdf.render();
-    drawn(sdf.stats.variantsPending === 0);
   });
 
   return () => {
-    loop.stop();
+    animation.stop();
     sdf.dispose();
     renderer.dispose();
     renderer.domElement.remove();

@@ -1,5 +1,5 @@
 import { Vector2, WebGLRenderer } from 'three';
-import { CircleLight, createNoiseTexture, InvertedTunnel, runAnimation, SdfRenderer } from 'three-sdf2d';
+import { CircleLight, createNoiseTexture, InvertedTunnel, runSdfAnimation, SdfRenderer } from 'three-sdf2d';
 import type { DemoHost } from './types.js';
 
 // sdf-2d's tunnel scene: a winding cave carved out of rock, lit by lights that travel through it.
@@ -34,7 +34,7 @@ export default function tunnel({ container, width, height, drawn }: DemoHost): (
     );
   }
 
-  const lights = [0xff7033, 0x3399ff, 0x88ff66].map((color) => new CircleLight(new Vector2(), color, 70));
+  const lights = [0xff7033, 0x3399ff, 0x88ff66].map((color) => new CircleLight(new Vector2(), color, 110));
   sdf.add(...lights);
 
   /** A point `t` (0–1) of the way along the path. */
@@ -44,17 +44,19 @@ export default function tunnel({ container, width, height, drawn }: DemoHost): (
     return target.lerpVectors(path[i]!, path[i + 1]!, f - i);
   };
 
-  const loop = runAnimation(({ time }) => {
+  // Tell the page when a frame is on screen (and whether every shader has compiled).
+  sdf.addEventListener('render', ({ stats }) => drawn(stats.variantsPending === 0));
+
+  // The loop of sdf-2d's runAnimation: quality autoscaler, context-loss recovery, rendering.
+  const animation = runSdfAnimation(sdf, ({ time }) => {
     lights.forEach((light, k) => {
       // Each light takes 12 s to cross; they are spaced a third of the way apart.
       along((time / 12 + k / 3) % 1, light.center);
     });
-    sdf.render();
-    drawn(sdf.stats.variantsPending === 0);
   });
 
   return () => {
-    loop.stop();
+    animation.stop();
     sdf.dispose();
     noise.dispose();
     renderer.dispose();
