@@ -30,6 +30,7 @@ interface Effects {
   duringLoss: Insights | null;
   afterRestore: Insights | null;
   blur: Record<'sharpA' | 'sharpB' | 'blended' | 'afterResize' | 'settled' | 'sharpAfterResize', Pixels>;
+  composer: Record<'sharpA' | 'sharpB' | 'blended', Pixels>;
 }
 
 const toLinear = (v: number) => {
@@ -102,6 +103,18 @@ test.describe('runtime effects', () => {
           expect(m[c]).toBeLessThan(hi - 10);
         }
       }
+    }
+    // MotionBlurPass in an EffectComposer blends the same way.
+    const c = data.composer;
+    console.info('composer', JSON.stringify(c));
+    for (const probe of [0, 1]) {
+      for (let ch = 0; ch < 3; ch++) {
+        const a = c.sharpA[probe]?.[ch] ?? 0;
+        const b = c.sharpB[probe]?.[ch] ?? 0;
+        const m = c.blended[probe]?.[ch] ?? 0;
+        expect(Math.abs(m - toSrgb(0.5 * toLinear(a) + 0.5 * toLinear(b)))).toBeLessThan(6);
+      }
+      expect(Math.abs((c.blended[probe]?.[1] ?? 0) - (c.sharpB[probe]?.[1] ?? 0))).toBeGreaterThan(30);
     }
     // After the resize the old trail is still blended in (not cleared, not garbage) ...
     const trail = afterResize[0] as number[];

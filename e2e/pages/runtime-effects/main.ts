@@ -1,6 +1,17 @@
 // Insights of a running SDF scene, and motion blur of a circle that jumps, before and after a resize.
 import * as THREE from 'three';
-import { Circle, CircleLight, MotionBlur, RendererInsights, runAnimation, SdfRenderer } from 'three-sdf2d';
+import { EffectComposer } from 'three/addons/postprocessing/EffectComposer.js';
+import { OutputPass } from 'three/addons/postprocessing/OutputPass.js';
+import {
+  Circle,
+  CircleLight,
+  MotionBlur,
+  MotionBlurPass,
+  RendererInsights,
+  runAnimation,
+  SdfPass,
+  SdfRenderer,
+} from 'three-sdf2d';
 
 let width = 240;
 let height = 160;
@@ -79,6 +90,25 @@ async function main() {
   blur.reset();
   const sharpAfterResize = frame(180, 0, probes);
 
+  // The same through EffectComposer: SdfPass → MotionBlurPass → OutputPass.
+  const composer = new EffectComposer(renderer);
+  composer.addPass(new SdfPass(sdf));
+  const blurPass = new MotionBlurPass(renderer, { amount: 0 });
+  composer.addPass(blurPass);
+  composer.addPass(new OutputPass());
+  const composed = (x: number, amount: number) => {
+    mover.center.x = x;
+    blurPass.amount = amount;
+    composer.render();
+    return probes.map(([px, py]) => pixel(px, py));
+  };
+  const composerSharpA = composed(60, 0);
+  const composerSharpB = composed(180, 0);
+  composed(60, 0);
+  const composerBlended = composed(180, 0.5);
+  composer.dispose();
+  blurPass.dispose();
+
   // Insights disappear during a context loss and come back after it.
   const ext = gl.getExtension('WEBGL_lose_context');
   const lostEvent = new Promise((r) =>
@@ -105,6 +135,7 @@ async function main() {
       duringLoss,
       afterRestore,
       blur: { sharpA, sharpB, blended, afterResize, settled, sharpAfterResize },
+      composer: { sharpA: composerSharpA, sharpB: composerSharpB, blended: composerBlended },
     },
     __ready: true,
   });

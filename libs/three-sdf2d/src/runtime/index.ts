@@ -18,6 +18,7 @@ export { type ContextLossEventMap, ContextLossHandler, type Rebuildable } from '
 export { GpuTimer } from './gpu-timer.js';
 export { type PassInsights, RendererInsights, type SdfInsights } from './insights.js';
 export { MotionBlur, type MotionBlurOptions } from './motion-blur.js';
+export { MotionBlurPass } from './motion-blur-pass.js';
 export { createNoiseTexture, type NoiseTexture, type NoiseTextureOptions } from './noise-texture.js';
 export {
   createQualityLadder,
