@@ -23,7 +23,8 @@ export interface GameTestHook {
   selfId(): string | null;
   rtt(): number;
   stats: typeof renderStats;
-  dropConnection(): void;
+  /** Closes the socket like a network drop; `spoil` also breaks the reconnection token so it fails. */
+  dropConnection(spoil?: boolean): void;
   serverUrl: string;
 }
 
@@ -34,9 +35,15 @@ export function installTestHook(services: Services): void {
     selfId: () => services.session?.selfId ?? null,
     rtt: () => services.session?.rtt ?? 0,
     stats: renderStats,
-    dropConnection: () => {
+    dropConnection: (spoil = false) => {
+      const room = services.session?.room;
+      if (!room) return;
+      if (spoil) {
+        room.reconnectionToken = `${room.roomId}:not-a-token`;
+        room.reconnection.maxRetries = 2;
+      }
       // Closing the socket without the leave handshake is what a network drop looks like.
-      const transport = services.session?.room.connection.transport as { ws?: WebSocket } | undefined;
+      const transport = room.connection.transport as { ws?: WebSocket } | undefined;
       transport?.ws?.close(4010);
     },
     serverUrl: services.serverUrl,

@@ -1,0 +1,31 @@
+import { expect, test } from '../support/fixtures.js';
+import { clientStats, gameState, openLobby, quickPlay } from '../support/game-helpers.js';
+
+test.use({
+  gameServerArgs: ['--bot-count', '0', '--seed', '3', '--world-size', '1000'],
+  viewport: { width: 480, height: 320 },
+});
+
+test('holding a planet raises the team score, with an ownership ring and +1 pop-ups', async ({
+  page,
+  gameServer,
+}) => {
+  test.setTimeout(120_000);
+  await openLobby(page, gameServer, 'Holder');
+  await quickPlay(page);
+  const team = (await gameState(page)).self.team;
+  // The only planet: the player falls onto it and stands there; it turns to their team.
+  await expect
+    .poll(async () => (await gameState(page)).round.scores[team], { timeout: 60_000, intervals: [1000] })
+    .toBeGreaterThan(0);
+  const first = (await gameState(page)).round.scores[team];
+  await expect
+    .poll(async () => (await gameState(page)).round.scores[team], { timeout: 30_000, intervals: [1000] })
+    .toBeGreaterThan(first);
+  expect((await gameState(page)).round.scores[1 - team]).toBe(0);
+  // The HUD shows it: the score bar's number, the ring's owner, a "+1".
+  await expect(page.getByTestId(team === 0 ? 'score-decla' : 'score-red')).not.toHaveText('0');
+  await expect(page.locator(`.planet-ring[data-owner="${team}"]`).first()).toBeAttached({ timeout: 30_000 });
+  await expect(page.locator('.popup', { hasText: '+1' }).first()).toBeAttached({ timeout: 30_000 });
+  expect((await clientStats(page)).frames).toBeGreaterThan(3);
+});
