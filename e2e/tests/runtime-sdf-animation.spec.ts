@@ -60,3 +60,32 @@ test('runSdfAnimation autoscales a real SDF scene down under load and back up wh
   expect(ups.length).toBeGreaterThan(0);
   expect(ups.every((c) => c.level > c.previousLevel)).toBe(true);
 });
+
+test('runSdfAnimation keeps animating through random simulated context losses', async ({ page, preview }) => {
+  test.setTimeout(180_000);
+  await page.goto(preview.url('runtime-sdf-animation/?chaos&width=200&height=150'));
+  await waitForReady(page, 120_000);
+  type Chaos = { cycles: number; restores: number; drawnAfterRestore: number; frames: number; lost: boolean };
+  const chaos = () =>
+    page.evaluate(() =>
+      (window as unknown as { __sdfAnimation: { chaos: () => Chaos } }).__sdfAnimation.chaos(),
+    );
+  await expect
+    .poll(async () => (await chaos()).cycles, { timeout: 120_000, intervals: [1000] })
+    .toBeGreaterThanOrEqual(8);
+  await page.evaluate(() =>
+    (window as unknown as { __sdfAnimation: { stopChaos: () => void } }).__sdfAnimation.stopChaos(),
+  );
+  await expect.poll(async () => (await chaos()).lost, { timeout: 10_000 }).toBe(false);
+  const before = (await chaos()).frames;
+  await expect.poll(async () => (await chaos()).frames, { timeout: 20_000 }).toBeGreaterThan(before + 3);
+  const end = await chaos();
+  console.info(JSON.stringify(end));
+  expect(end.restores).toBe(end.cycles);
+  expect(end.drawnAfterRestore).toBeGreaterThanOrEqual(end.restores - 1); // the loop went on after each
+  // The scene is drawn again: the canvas is not blank.
+  const insights = await page.evaluate(
+    () => (window as unknown as { __sdfAnimation: { state: () => State } }).__sdfAnimation.state().insights,
+  );
+  expect(insights?.lights.lights).toBe(1);
+});

@@ -1,7 +1,15 @@
 // runSdfAnimation on a real SDF scene whose cost the test changes: many lights and shapes (heavy)
 // or a single light (light). The autoscaler's decisions are recorded for the test.
 import * as THREE from 'three';
-import { Circle, CircleLight, type Light, runSdfAnimation, SdfRenderer, type Shape } from 'three-sdf2d';
+import {
+  Circle,
+  CircleLight,
+  type Light,
+  runSdfAnimation,
+  SdfRenderer,
+  type Shape,
+  simulateContextLoss,
+} from 'three-sdf2d';
 
 const params = new URLSearchParams(location.search);
 const width = Number(params.get('width') ?? 400);
@@ -47,13 +55,28 @@ const measures: Array<{ fps: number; level: number; t: number }> = [];
 
 async function main() {
   await sdf.compile();
+  const chaos = params.has('chaos');
+  if (chaos) setLoad(false);
+  let frames = 0;
   const animation = runSdfAnimation(
     sdf,
     ({ time }) => {
+      frames++;
       lights[0]?.center.set(width / 2 + 100 * Math.cos(time), height / 2 + 60 * Math.sin(time));
     },
-    { autoscale: { targetFps: Number(params.get('target') ?? 10), tolerance: 3 } },
+    chaos
+      ? { autoscale: false, motionBlur: 0.3 }
+      : { autoscale: { targetFps: Number(params.get('target') ?? 10), tolerance: 3 } },
   );
+  // ?chaos: random context losses under a live loop with motion blur and insights.
+  const simulator = chaos
+    ? simulateContextLoss(renderer, { firstAfter: 300, maxLost: 400, interval: 300 })
+    : null;
+  let drawnAfterRestore = 0;
+  animation.context.addEventListener('restored', () => {
+    const before = frames;
+    requestAnimationFrame(() => requestAnimationFrame(() => (drawnAfterRestore += frames > before ? 1 : 0)));
+  });
   animation.autoscaler?.addEventListener('change', (e) =>
     changes.push({
       level: e.level,
@@ -71,6 +94,14 @@ async function main() {
       changes,
       measures,
       setLoad,
+      chaos: () => ({
+        cycles: simulator?.cycles ?? 0,
+        restores: animation.context.restoreCount,
+        drawnAfterRestore,
+        frames,
+        lost: animation.context.lost,
+      }),
+      stopChaos: () => simulator?.stop(),
       state: () => ({
         level: animation.autoscaler?.level ?? -1,
         settings: { distanceScale: sdf.settings.distanceScale, lightsScale: sdf.settings.lightsScale },

@@ -15,6 +15,11 @@ export {
   type QualityChangeReason,
 } from './autoscaler.js';
 export { type ContextLossEventMap, ContextLossHandler, type Rebuildable } from './context-loss.js';
+export {
+  type ContextLossSimulator,
+  type ContextLossSimulatorOptions,
+  simulateContextLoss,
+} from './context-loss-simulator.js';
 export { GpuTimer } from './gpu-timer.js';
 export { type PassInsights, RendererInsights, type SdfInsights } from './insights.js';
 export { MotionBlur, type MotionBlurOptions } from './motion-blur.js';
