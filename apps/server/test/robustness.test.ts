@@ -118,6 +118,33 @@ describe('bad input', () => {
   });
 });
 
+describe('hard limits', () => {
+  it('disconnects a client that floods or sends oversized frames, and keeps serving the others', async () => {
+    const room = await createGameRoom();
+    const good = await join(t, room, { playerName: 'steady' });
+    const flooder = await join(t, room, { playerName: 'flooder' });
+    const giant = await join(t, room, { playerName: 'giant' });
+    const flooderLeft = new Promise<number>((resolve) => flooder.client.onLeave(resolve));
+    const giantLeft = new Promise<number>((resolve) => giant.client.onLeave(resolve));
+    flooder.client.reconnection.enabled = false;
+    giant.client.reconnection.enabled = false;
+    for (let i = 0; i < 1000; i++)
+      flooder.client.send('input', { seq: i, moveX: 0, moveY: 0, aimX: 1, aimY: 0, shoot: false });
+    // Over the transport's 4 KB inbound limit.
+    giant.client.send('view', { width: 1000, height: 1000, padding: 'x'.repeat(8000) });
+    expect(await flooderLeft).toBe(4002);
+    expect(await giantLeft).toBeGreaterThanOrEqual(1000);
+    let patches = 0;
+    good.client.onStateChange(() => patches++);
+    await until(() => patches > 3, 3000, 'patches after the abusers left');
+    // The flooder (4002) gets no reconnection window; the oversized frame looks like a network
+    // loss (1006) and waits out its window, disconnected.
+    await until(() => !room.state.players.has(flooder.client.sessionId), 3000, 'flooder removed');
+    expect(room.state.players.get(giant.client.sessionId)?.connected).toBe(false);
+    expect(good.client.connection.isOpen).toBe(true);
+  });
+});
+
 describe('interest management', () => {
   it('sends only nearby entities, and a bigger requested view does not see further', async () => {
     const room = await createGameRoom();

@@ -34,6 +34,13 @@ function phaseOf(roomId: string, periodMs: number): number {
   return hash % Math.max(1, Math.floor(periodMs));
 }
 
+/**
+ * Close codes after which a dropped client gets no reconnection window: 4002 is how Colyseus and
+ * this room drop floods and invalid frames. (An oversized frame shows up as 1006, like a network
+ * loss, so it keeps its window; it can do nothing with it but come back politely.)
+ */
+const NO_RECONNECT_CODES = new Set<number>([CloseCode.WITH_ERROR]);
+
 /** Colyseus' hard per-client message cap; far above honest traffic (inputs ≤ 60/s). */
 const MAX_MESSAGES_PER_SECOND = 240;
 
@@ -113,7 +120,7 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     this.refreshMetadata();
   }
 
-  override onDrop(client: Client): void {
+  override onDrop(client: Client, code?: number): void {
     const session = this.sessions.get(client.sessionId);
     if (!session) return;
     session.connected = false;
@@ -122,6 +129,8 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     this.sim.setInput(session.id, { move: { x: 0, y: 0 }, aim: { x: 0, y: 0 }, shoot: false });
     const player = this.state.players.get(session.id);
     if (player) player.connected = false;
+    // Dropped for abuse: no seat kept for a comeback.
+    if (code !== undefined && NO_RECONNECT_CODES.has(code)) return;
     if (this.config.reconnectSeconds > 0) this.allowReconnection(client, this.config.reconnectSeconds);
   }
 
