@@ -47,7 +47,7 @@ export interface QualityAutoscalerOptions {
   settleFrames?: number;
   /** Levels from cheapest to most expensive. @defaultValue {@link createQualityLadder}() */
   ladder?: QualityLadder;
-  /** Index into `ladder` to start at. @defaultValue the default ladder's 0.33 / 1 level */
+  /** Index into `ladder` to start at. @defaultValue the 0.33 / 1 level of the default ladder; the last level of a custom one */
   startLevel?: number;
   /** Receives the scales whenever they change, and once at construction. */
   apply?: (scales: QualityScales) => void;
