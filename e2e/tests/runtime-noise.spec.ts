@@ -20,7 +20,13 @@ test('GPU noise texture has gradient-noise statistics, tiles, and survives conte
     () =>
       (
         window as unknown as {
-          __noise: { base: NoiseStats; fine: NoiseStats; flat: NoiseStats; seedDifference: number };
+          __noise: {
+            base: NoiseStats;
+            fine: NoiseStats;
+            flat: NoiseStats;
+            half: NoiseStats;
+            seedDifference: number;
+          };
         }
       ).__noise,
   );
@@ -42,6 +48,11 @@ test('GPU noise texture has gradient-noise statistics, tiles, and survives conte
   expect(flat.std).toBeLessThan(0.003);
   expect(Math.abs(flat.mean - 0.5)).toBeLessThan(0.01);
   expect(noise.seedDifference).toBeGreaterThan(0.05);
+  // Half-float texels: same distribution, finer steps than 1/255.
+  expect(Math.abs(noise.half.mean - 0.5)).toBeLessThan(0.08);
+  expect(noise.half.std).toBeGreaterThan(0.08);
+  expect(noise.half.min).toBeGreaterThanOrEqual(0);
+  expect(noise.half.max).toBeLessThanOrEqual(1);
 
   const pixels = await readPixels(page);
   expect(distinctColors(pixels, 4)).toBeGreaterThan(30);

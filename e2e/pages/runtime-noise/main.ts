@@ -67,6 +67,12 @@ const base = texels(noise);
 const other = createNoiseTexture(renderer, { size: 128, scale: 15, amplitude: 1, seed: 7 });
 const flat = createNoiseTexture(renderer, { size: 64, amplitude: 0 });
 const fine = createNoiseTexture(renderer, { size: 128, scale: 40, amplitude: 1 });
+const half = createNoiseTexture(renderer, { size: 64, scale: 15, amplitude: 1, type: THREE.HalfFloatType });
+function halfTexels(n: NoiseTexture): Float32Array {
+  const raw = new Uint16Array(64 * 64 * 4);
+  renderer.readRenderTargetPixels(n.renderTarget, 0, 0, 64, 64, raw);
+  return Float32Array.from({ length: 64 * 64 }, (_, i) => THREE.DataUtils.fromHalfFloat(raw[i * 4] ?? 0));
+}
 
 // Show the texture tiled 2×2 so a seam would be visible in the screenshot.
 const show = new FullScreenQuad(
@@ -163,6 +169,7 @@ Object.assign(window, {
     base: stats(base, 128),
     fine: stats(texels(fine), 128),
     flat: stats(texels(flat), 64),
+    half: stats(halfTexels(half), 64),
     seedDifference: difference(base, texels(other)),
   },
   /** Loses and restores the context, then reports how far the texels moved from before. */
