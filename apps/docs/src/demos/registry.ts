@@ -77,7 +77,7 @@ export const demos: readonly DemoEntry[] = [
     id: 'custom-light',
     title: 'Custom light',
     file: 'custom-light.ts',
-    summary: 'A colour-wheel light defined with defineLight and twelve lines of GLSL; shadows come for free.',
+    summary: 'A colour-wheel light defined with defineLight and a few lines of GLSL; shadows come for free.',
     beyond: true,
     load: () => import('./custom-light.js'),
     source: () => import('./custom-light.ts?raw'),
