@@ -125,3 +125,29 @@ export function clientStats(page: Page) {
     };
   });
 }
+
+/** Screen position (px inside the world canvas) of the first planet's centre, if on screen. */
+export function planetScreenCentre(page: Page): Promise<{ x: number; y: number } | null> {
+  return page.evaluate(() => {
+    const hook = (
+      window as unknown as {
+        __game: {
+          frame(): {
+            view: { x: number; y: number; width: number; height: number };
+            planets: { shape: { x: number; y: number } }[];
+          } | null;
+        };
+      }
+    ).__game;
+    const frame = hook.frame();
+    const canvas = document.querySelector<HTMLCanvasElement>('[data-testid="world"]');
+    const planet = frame?.planets[0];
+    if (!frame || !canvas || !planet) return null;
+    const w = canvas.clientWidth;
+    const h = canvas.clientHeight;
+    const k = Math.max(w / frame.view.width, h / frame.view.height);
+    const x = w / 2 + (planet.shape.x - frame.view.x) * k;
+    const y = h / 2 - (planet.shape.y - frame.view.y) * k;
+    return x >= 0 && y >= 0 && x < w && y < h ? { x, y } : null;
+  });
+}

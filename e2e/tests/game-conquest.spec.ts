@@ -1,5 +1,6 @@
 import { expect, test } from '../support/fixtures.js';
-import { clientStats, gameState, openLobby, quickPlay } from '../support/game-helpers.js';
+import { clientStats, gameState, openLobby, planetScreenCentre, quickPlay } from '../support/game-helpers.js';
+import { pixelAt, readPixels } from '../support/pixels.js';
 
 test.use({
   gameServerArgs: ['--bot-count', '0', '--seed', '3', '--world-size', '1000'],
@@ -28,4 +29,19 @@ test('holding a planet raises the team score, with an ownership ring and +1 pop-
   await expect(page.locator(`.planet-ring[data-owner="${team}"]`).first()).toBeAttached({ timeout: 30_000 });
   await expect(page.locator('.popup', { hasText: '+1' }).first()).toBeAttached({ timeout: 30_000 });
   expect((await clientStats(page)).frames).toBeGreaterThan(3);
+
+  // The world canvas tints the held planet in the team's colour (blue-ish for decla, red-ish for red).
+  const centre = await planetScreenCentre(page);
+  expect(centre).not.toBeNull();
+  const pixels = await readPixels(page, '[data-testid="world"]');
+  const [r, , b] = pixelAt(pixels, Math.round(centre?.x ?? 0), Math.round(centre?.y ?? 0));
+  if (team === 0) expect(b).toBeGreaterThan(r);
+  else expect(r).toBeGreaterThan(b);
+
+  // Game layout baseline: the HUD around a hidden world (the world and live numbers move on their own).
+  await page.addStyleTag({
+    content:
+      '.world-canvas, .overlay-canvas, .world-hud, .score-value, .score-fill { display: none !important; }',
+  });
+  await expect(page).toHaveScreenshot('game.png');
 });
