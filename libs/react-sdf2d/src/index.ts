@@ -32,7 +32,7 @@ export { SdfScene, type SdfSceneProps } from './components/SdfScene.js';
 export type { SdfSettingsProp } from './components/settings-props.js';
 export { SdfLayerContext } from './context.js';
 export type { Drawable } from './drawable.js';
-export { readInsights, type SdfInsights, useSdfInsights } from './hooks/insights.js';
+export { useSdfInsights } from './hooks/insights.js';
 export {
   type SdfQualityCallbacks,
   type SdfQualityChange,

@@ -29,6 +29,11 @@ export interface SdfLayerProps {
   renderScene?: boolean;
   /** Texture mode: assign the texture to `scene.background`. @defaultValue true */
   setBackground?: boolean;
+  /**
+   * Motion blur: weight of the previous frame, 0 (off) to 1 (sdf-2d's `motionBlur`, which defaulted
+   * to 0.3). Blends the SDF image only, not meshes drawn over it. @defaultValue 0
+   */
+  motionBlur?: number;
   /** Quality autoscaler options, or false to keep the scales fixed. Read once. @defaultValue true */
   autoscale?: SdfLayerControllerOptions['autoscale'];
   /** Extra shape/light types and palette size. Read once (a new renderer needs a remount). */
@@ -93,6 +98,11 @@ export function SdfLayer(props: SdfLayerProps): ReactNode {
       layer.invalidate();
   });
 
+  useLayoutEffect(() => {
+    if (!layer) return;
+    layer.motionBlur = props.motionBlur ?? 0;
+    layer.invalidate();
+  }, [layer, props.motionBlur]);
   useLayoutEffect(() => layer?.setSize(size.width, size.height, dpr), [layer, size.width, size.height, dpr]);
   useLayoutEffect(() => layer?.setView(props.view), [layer, props.view]);
 

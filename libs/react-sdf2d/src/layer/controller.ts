@@ -8,8 +8,11 @@ import {
   WebGLRenderTarget,
 } from 'three';
 import {
+  ContextLossHandler,
+  MotionBlur,
   QualityAutoscaler,
   type QualityAutoscalerOptions,
+  RendererInsights,
   type Drawable as SdfDrawable,
   SdfRenderer,
   type SdfRendererOptions,
@@ -48,8 +51,18 @@ export class SdfLayerController {
   readonly sdf: SdfRenderer;
   /** The quality autoscaler, or null when `autoscale` is false. */
   readonly autoscaler: QualityAutoscaler | null;
-  /** Frame timing of the rendered frames (for insights). */
+  /** Frame timing of the rendered frames (feeds the autoscaler, continuous frames only). */
   readonly clock: FrameClock;
+  /** three-sdf2d's insights (GPU time per pass, fps, tiles); `get()` is null during context loss. */
+  readonly insights: RendererInsights;
+  /** Skips frames while the context is lost and rebuilds the renderer after a restore. */
+  readonly contextLoss: ContextLossHandler;
+  /**
+   * Weight of the previous frame for motion blur (sdf-2d's `motionBlur`), 0 = off. The blur's
+   * targets are created when it is first used.
+   */
+  motionBlur = 0;
+  private blur: MotionBlur | null = null;
   private readonly requestFrame: () => void;
   private view: SdfViewArea | undefined;
   private cssWidth = 1;
@@ -73,6 +86,9 @@ export class SdfLayerController {
         })
       : null;
     this.clock = new FrameClock(this.autoscaler);
+    this.insights = new RendererInsights(this.sdf);
+    this.contextLoss = new ContextLossHandler(gl).add(this.sdf);
+    this.contextLoss.addEventListener('restored', this.onCompiled);
     // Variants compile in the background; with frameloop="demand" nobody else would redraw.
     this.sdf.addEventListener('compiled', this.onCompiled);
   }
@@ -156,12 +172,25 @@ export class SdfLayerController {
 
   /** Draws the SDF scene into the canvas (honouring the renderer's viewport). */
   renderToScreen(): void {
-    if (!this.disposed) this.sdf.render(null);
+    this.draw(null);
   }
 
   /** Draws the SDF scene into {@link texture}. */
   renderToTexture(): void {
-    if (!this.disposed) this.sdf.render(this.ensureTarget());
+    this.draw(this.ensureTarget());
+  }
+
+  private draw(output: WebGLRenderTarget | null): void {
+    if (this.disposed) return;
+    this.contextLoss.guard(() => {
+      if (this.motionBlur > 0) {
+        this.blur ??= new MotionBlur(this.gl);
+        this.blur.amount = this.motionBlur;
+        this.blur.render((target) => this.sdf.render(target), output);
+      } else {
+        this.sdf.render(output);
+      }
+    });
   }
 
   /**
@@ -169,6 +198,7 @@ export class SdfLayerController {
    * cleared, so meshes sit on top of the 2D layer. `scene.background` would hide it and is skipped.
    */
   renderSceneOver(scene: Scene, camera: Camera): void {
+    if (this.disposed || this.contextLoss.lost) return;
     const gl = this.gl;
     const autoClear = gl.autoClear;
     const background = scene.background;
@@ -206,6 +236,11 @@ export class SdfLayerController {
     if (this.disposed) return;
     this.disposed = true;
     this.sdf.removeEventListener('compiled', this.onCompiled);
+    this.contextLoss.removeEventListener('restored', this.onCompiled);
+    this.contextLoss.dispose();
+    this.insights.dispose();
+    this.blur?.dispose();
+    this.blur = null;
     this.sdf.dispose();
     this.target?.dispose();
     this.target = null;

@@ -1,8 +1,8 @@
 import type { ReactNode } from 'react';
+import type { SdfInsights } from 'three-sdf2d';
 import { afterEach, beforeEach, describe, expect, test, vi } from 'vitest';
 import {
   Circle,
-  type SdfInsights,
   SdfLayer,
   type SdfQualityCallbacks,
   SdfQualityMonitor,
@@ -170,9 +170,8 @@ describe('useSdfInsights and useSdfRenderer', () => {
     } finally {
       vi.useRealTimers();
     }
-    expect(seen.insights!.tilesDrawn).toBe(42);
-    expect(seen.insights!.lightsScale).toBe(0.8);
-    expect(seen.insights!.qualityLevel).toBe(-1);
+    expect(seen.insights!.distance.tilesDrawn).toBe(42);
+    expect(seen.insights!.lights.scale).toBe(0.8);
     await r.unmount();
   });
 });

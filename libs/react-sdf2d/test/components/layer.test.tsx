@@ -1,6 +1,6 @@
 import { StrictMode } from 'react';
 import { type OrthographicCamera, Vector3, WebGLRenderTarget } from 'three';
-import type { SdfRenderer } from 'three-sdf2d';
+import { MotionBlur, type SdfRenderer } from 'three-sdf2d';
 import { afterEach, beforeEach, describe, expect, test, vi } from 'vitest';
 import {
   Circle,
@@ -202,6 +202,51 @@ describe('props', () => {
     probe.state!.pointer.set(0.5, -0.5); // r3f's normalised pointer: right half, lower half
     expect(converters.pointer!().toArray()).toEqual([200, 0]);
     await r.unmount();
+  });
+});
+
+describe('runtime wiring', () => {
+  test('context loss: frames are skipped while lost, the renderer is rebuilt and redrawn on restore', async () => {
+    const probe = newProbe();
+    const r = await create(
+      <SdfLayer renderScene={false}>
+        <Capture probe={probe} />
+      </SdfLayer>,
+    );
+    const layer = probe.layer!;
+    const rebuild = vi.spyOn(layer.sdf, 'rebuild').mockImplementation(() => {});
+    const invalidate = vi.spyOn(layer, 'invalidate');
+    const canvas = probe.state!.gl.domElement;
+    canvas.dispatchEvent(new Event('webglcontextlost', { cancelable: true }));
+    await r.advanceFrames(2, 1 / 60);
+    expect(renders.targets).toEqual([]);
+    expect(layer.insights.get()).not.toBeNull(); // the mock context never reports itself lost
+    canvas.dispatchEvent(new Event('webglcontextrestored'));
+    expect(rebuild).toHaveBeenCalledTimes(1);
+    expect(invalidate).toHaveBeenCalled();
+    await r.advanceFrames(1, 1 / 60);
+    expect(renders.targets).toEqual([null]);
+    await r.unmount();
+  });
+
+  test('motionBlur > 0 draws through three-sdf2d MotionBlur, which is freed on unmount', async () => {
+    const blurRender = vi.spyOn(MotionBlur.prototype, 'render').mockImplementation(() => {});
+    const blurDispose = vi.spyOn(MotionBlur.prototype, 'dispose');
+    const scene = (motionBlur: number) => (
+      <SdfLayer renderScene={false} motionBlur={motionBlur}>
+        <Circle radius={3} />
+      </SdfLayer>
+    );
+    const r = await create(scene(0));
+    await r.advanceFrames(1, 1 / 60);
+    expect(blurRender).not.toHaveBeenCalled();
+    expect(renders.targets).toEqual([null]);
+    await r.update(scene(0.4));
+    await r.advanceFrames(1, 1 / 60);
+    expect(blurRender).toHaveBeenCalledTimes(1);
+    expect(blurRender.mock.contexts[0]).toMatchObject({ amount: 0.4 });
+    await r.unmount();
+    expect(blurDispose).toHaveBeenCalledTimes(1);
   });
 });
 
