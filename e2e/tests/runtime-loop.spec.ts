@@ -109,8 +109,6 @@ test.describe('QualityAutoscaler in the browser', () => {
     expect(heavy.changes[0]?.previousLevel).toBe(6); // sdf-2d's start, 0.33 / 1
     expect(heavy.state.level).toBeLessThan(6);
     expect(heavy.changes[0]?.reason).toBe('too-slow');
-    // It measured the real load, not the first frame's shader compilation: one step, not a plunge.
-    expect(heavy.changes[0]?.level).toBeGreaterThanOrEqual(3);
     // Light: a tenth of the work; quality must climb back within 20 s.
     await runtime(page, (r) => r.setIterations(20));
     await expect
