@@ -138,7 +138,7 @@ function Mountable() {
           }}
         />
         {on && (
-          <SdfLayer onCreated={track('mountable')}>
+          <SdfLayer motionBlur={0.3} onCreated={track('mountable')}>
             <Circle center={[160, 100]} radius={30} color="#ffffff" />
             <CircleLight center={[100, 150]} color="#ffcc88" intensity={40} />
           </SdfLayer>
