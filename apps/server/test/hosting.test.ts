@@ -19,7 +19,7 @@ describe('hosting the room in your own Colyseus server (README example)', () => 
     });
     await server.listen(0, '127.0.0.1');
     try {
-      const { port } = server.transport.server?.address() as AddressInfo;
+      const { port } = server.transport.server!.address() as AddressInfo;
       const sdk = new ColyseusSDK(`ws://127.0.0.1:${port}`);
       const room = await sdk.joinOrCreate(ROOM_NAME, { playerName: 'host' });
       const rooms = (await (await fetch(`http://127.0.0.1:${port}/rooms`)).json()) as { name: string }[];

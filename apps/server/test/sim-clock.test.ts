@@ -1,0 +1,38 @@
+import { createSimulation } from '@decla-red/game-core';
+import { describe, expect, it } from 'vitest';
+import { GameMetrics } from '../src/http/metrics.js';
+import { MAX_CATCH_UP_MS, SimClock } from '../src/room/sim-clock.js';
+
+describe('SimClock', () => {
+  it('gives the same world whatever the timer jitter', () => {
+    const steady = createSimulation({ seed: 11, botCount: 6 });
+    const jittery = createSimulation({ seed: 11, botCount: 6 });
+    const a = new SimClock();
+    const b = new SimClock();
+    for (let i = 0; i < 120; i++) a.run(steady, 1000 / 60);
+    // Same 2 s of wall time in uneven chunks (3–37 ms), as a busy event loop delivers them.
+    let left = 120 * (1000 / 60);
+    let k = 0;
+    while (left > 0) {
+      const chunk = Math.min(left, 3 + ((k++ * 7919) % 35));
+      b.run(jittery, chunk);
+      left -= chunk;
+    }
+    expect(jittery.tick).toBe(steady.tick);
+    expect(b.steps).toBe(a.steps);
+    const pos = (sim: typeof steady) => sim.characters.map((c) => [c.x, c.y, c.health]);
+    expect(pos(jittery)).toEqual(pos(steady));
+  });
+
+  it('drops the backlog of a long stall instead of replaying it, and counts it', () => {
+    const sim = createSimulation({ seed: 1 });
+    const clock = new SimClock();
+    const metrics = new GameMetrics();
+    clock.run(sim, 1250, metrics);
+    expect(sim.tick).toBe((MAX_CATCH_UP_MS / 1000) * sim.options.stepHz);
+    expect(clock.droppedSteps).toBe(200);
+    const { stepMs, maxGapMs } = clock.drain();
+    expect(stepMs).toHaveLength(sim.tick);
+    expect(maxGapMs).toBe(1250);
+  });
+});
