@@ -31,7 +31,7 @@ describe('parseServerConfig', () => {
   });
 
   it('reads flags in both spellings and lets flags win over the environment', () => {
-    const config = parseServerConfig(['--port', '0', '--bot-count=3', '--name', 'Arena'], {
+    const config = parseServerConfig(['--', '--port', '0', '--bot-count=3', '--name', 'Arena'], {
       PORT: '4000',
       BOT_COUNT: '9',
       SCORE_LIMIT: '50',

@@ -111,7 +111,9 @@ export function parseServerConfig(
   let values: Record<string, string | boolean | undefined>;
   try {
     const options = Object.fromEntries(Object.keys(FLAGS).map((flag) => [flag, { type: 'string' as const }]));
-    values = parseArgs({ args: [...argv], options, strict: true, allowPositionals: false }).values;
+    // `pnpm run start -- --port 0` may hand the bare `--` through; it separates nothing here.
+    const args = argv.filter((arg) => arg !== '--');
+    values = parseArgs({ args, options, strict: true, allowPositionals: false }).values;
   } catch (error) {
     throw new ConfigError([`${(error as Error).message} (try --help)`]);
   }
