@@ -1,0 +1,93 @@
+// @vitest-environment jsdom
+import { act, render, screen } from '@testing-library/react';
+import { Profiler } from 'react';
+import { describe, expect, it } from 'vitest';
+import { playersRecord } from '../net/state-reader.js';
+import { StoreProvider } from '../store/context.js';
+import { createGameStore } from '../store/game-store.js';
+import { emptyFrame } from '../world/frame.js';
+import { Announcements } from './Announcements.js';
+import { ScoreBar } from './ScoreBar.js';
+import { edgePoint, WorldHud } from './world-hud.js';
+
+describe('HUD', () => {
+  it('re-renders the score bar only when a score changes, not on every state patch', () => {
+    const store = createGameStore();
+    let renders = 0;
+    render(
+      <StoreProvider store={store}>
+        <Profiler id="score" onRender={() => renders++}>
+          <ScoreBar />
+        </Profiler>
+      </StoreProvider>,
+    );
+    const initial = renders;
+    act(() => {
+      for (let i = 0; i < 50; i++) {
+        // What a patch without score changes does: self health, players re-read unchanged.
+        const s = store.getState();
+        s.patch({ self: { ...s.self, health: 100 - i } });
+        s.patch({ players: playersRecord(s.players, []) });
+      }
+    });
+    expect(renders).toBe(initial);
+    act(() => store.getState().patch({ round: { ...store.getState().round, scores: [12, 3] } }));
+    expect(renders).toBe(initial + 1);
+    expect(screen.getByTestId('score-decla').textContent).toBe('12');
+  });
+
+  it('announces the respawn countdown and the round winner', () => {
+    const store = createGameStore();
+    render(
+      <StoreProvider store={store}>
+        <Announcements />
+      </StoreProvider>,
+    );
+    act(() =>
+      store.getState().patch({
+        self: { id: 'me', team: 0, alive: false, health: 0, respawnIn: 4 },
+        players: { me: { id: 'me', name: 'me', team: 0, isBot: false, kills: 0, deaths: 1 } },
+      }),
+    );
+    expect(screen.getByRole('status').textContent).toBe('Reviving in 4');
+    act(() => store.getState().patch({ round: { ...store.getState().round, phase: 'ended', winner: 1 } }));
+    expect(screen.getByRole('status').textContent).toBe('red won the round');
+  });
+
+  it('places tags over heads and arrows on the screen edge, reusing elements between frames', () => {
+    const root = document.createElement('div');
+    const hud = new WorldHud(root);
+    const frame = emptyFrame();
+    frame.view = { x: 0, y: 0, width: 1000, height: 500 };
+    const circle = (x: number, y: number, r: number) => ({ x, y, r });
+    frame.characters.push({
+      id: 'a',
+      team: 1,
+      isSelf: false,
+      alive: true,
+      health: 40,
+      x: 0,
+      y: 0,
+      angle: 0,
+      circles: [circle(0, 65, 50), circle(-20, 0, 20), circle(20, 0, 20)],
+      lookX: 1,
+      lookY: 0,
+    });
+    frame.enemies = [Math.PI / 2];
+    const players = { a: { id: 'a', name: 'Ann', team: 1, isBot: false, kills: 2, deaths: 1 } };
+    hud.update(frame, 1000, 500, players, [], 0);
+    const tag = root.querySelector<HTMLElement>('.tag');
+    expect(tag?.textContent).toContain('Ann');
+    expect(tag?.textContent).toContain('2/1');
+    expect(tag?.dataset['health']).toBe('40');
+    hud.update(frame, 1000, 500, players, [], 0);
+    expect(root.querySelector('.tag')).toBe(tag);
+    expect(root.querySelectorAll('.arrow[data-kind="enemy"]')).toHaveLength(1);
+    frame.characters.length = 0;
+    hud.update(frame, 1000, 500, players, [], 0);
+    expect(root.querySelector('.tag')).toBeNull();
+    const top = edgePoint(Math.PI / 2, 1000, 500, 20);
+    expect(top.x).toBeCloseTo(500);
+    expect(top.y).toBeCloseTo(20);
+  });
+});

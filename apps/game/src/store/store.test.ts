@@ -1,0 +1,49 @@
+import { beforeEach, describe, expect, it } from 'vitest';
+import { playersRecord, roundInfo, sameRound } from '../net/state-reader.js';
+import { createGameStore } from './game-store.js';
+
+describe('store', () => {
+  beforeEach(() => localStorage.clear());
+
+  it('remembers the name and the settings across page loads', () => {
+    const first = createGameStore();
+    first.getState().setName('Ada');
+    first.getState().setSetting('music', false);
+    const second = createGameStore();
+    expect(second.getState().name).toBe('Ada');
+    expect(second.getState().settings).toEqual({ sound: true, music: false, vibration: true });
+  });
+
+  it('keeps the same players object while nothing changed, so selectors do not fire', () => {
+    const entry = { id: 'a', name: 'Ann', team: 0, isBot: false, kills: 0, deaths: 0 };
+    const first = playersRecord({}, [entry]);
+    expect(playersRecord(first, [{ ...entry }])).toBe(first);
+    const changed = playersRecord(first, [{ ...entry, kills: 1 }]);
+    expect(changed).not.toBe(first);
+    expect(changed['a']?.kills).toBe(1);
+    expect(playersRecord(first, [])).toEqual({});
+  });
+
+  it('compares rounds by value', () => {
+    const r = {
+      number: 2,
+      phase: 'playing',
+      winner: -1,
+      nextRoundIn: 0,
+      scoreDecla: 5,
+      scoreRed: 7,
+      scoreLimit: 50,
+    };
+    expect(sameRound(roundInfo(r), roundInfo({ ...r }))).toBe(true);
+    expect(sameRound(roundInfo(r), roundInfo({ ...r, scoreRed: 8 }))).toBe(false);
+    expect(roundInfo({ ...r, phase: 'weird' }).phase).toBe('playing');
+  });
+
+  it('adds "+1" pop-ups and prunes old ones', () => {
+    const store = createGameStore();
+    store.getState().addPopup('3', 1, 100);
+    store.getState().addPopup('4', 0, 2000);
+    store.getState().prunePopups(1000);
+    expect(store.getState().popups.map((p) => p.planetId)).toEqual(['4']);
+  });
+});
