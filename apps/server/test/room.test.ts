@@ -65,6 +65,10 @@ describe('GameRoom', () => {
     expect(hit).toMatchObject({ shooterId: a.sessionId, targetId: b.sessionId });
     await until(() => (b.state.characters.get(b.sessionId)?.health ?? 100) < 100, 2000, 'damage in state');
     expect(room.sim.character(b.sessionId)?.health).toBeLessThan(100);
+    // Energy is private: each client holds only its own entry, and the shot cost some.
+    await until(() => a.state.self.get(a.sessionId) !== undefined, 1000, 'own energy');
+    expect([...a.state.self.keys()]).toEqual([a.sessionId]);
+    expect([...b.state.self.keys()]).toEqual([b.sessionId]);
   });
 
   it('scores conquest: standing on a planet takes it over and earns points', async () => {
