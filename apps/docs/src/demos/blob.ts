@@ -38,8 +38,8 @@ export default function blob({ container, width, height, drawn }: DemoHost): () 
   const glow = new CircleLight(new Vector2(), 0x9fe08a, 60);
   sdf.add(flashlight, moon, glow);
 
-  // Tell the page when a frame is on screen (and whether every shader has compiled).
-  sdf.addEventListener('render', ({ stats }) => drawn(stats.variantsPending === 0));
+  // Tell the page a frame is on screen; it shows the stats and waits for every shader to compile.
+  sdf.addEventListener('render', ({ stats }) => drawn(stats));
 
   // The loop of sdf-2d's runAnimation: quality autoscaler, context-loss recovery, rendering.
   const animation = runSdfAnimation(sdf, ({ time }) => {

@@ -69,8 +69,8 @@ export default function customLight({ container, width, height, drawn }: DemoHos
   const wheel = new WheelLight(center.clone(), 0xffffff, 220);
   sdf.add(wheel);
 
-  // Tell the page when a frame is on screen (and whether every shader has compiled).
-  sdf.addEventListener('render', ({ stats }) => drawn(stats.variantsPending === 0));
+  // Tell the page a frame is on screen; it shows the stats and waits for every shader to compile.
+  sdf.addEventListener('render', ({ stats }) => drawn(stats));
 
   // The loop of sdf-2d's runAnimation: quality autoscaler, context-loss recovery, rendering.
   const animation = runSdfAnimation(sdf, ({ time }) => {

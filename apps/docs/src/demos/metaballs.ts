@@ -26,8 +26,8 @@ export default function metaballs({ container, width, height, drawn }: DemoHost)
   const cool = new CircleLight(new Vector2(view.x * 0.8, view.y * 0.1), 0x8ac4ff, 140);
   sdf.add(warm, cool);
 
-  // Tell the page when a frame is on screen (and whether every shader has compiled).
-  sdf.addEventListener('render', ({ stats }) => drawn(stats.variantsPending === 0));
+  // Tell the page a frame is on screen; it shows the stats and waits for every shader to compile.
+  sdf.addEventListener('render', ({ stats }) => drawn(stats));
 
   // The loop of sdf-2d's runAnimation: quality autoscaler, context-loss recovery, rendering.
   const animation = runSdfAnimation(sdf, ({ time }) => {

@@ -43,8 +43,8 @@ export default function rain({ container, width, height, drawn }: DemoHost): () 
   ];
   sdf.add(...lamps);
 
-  // Tell the page when a frame is on screen (and whether every shader has compiled).
-  sdf.addEventListener('render', ({ stats }) => drawn(stats.variantsPending === 0));
+  // Tell the page a frame is on screen; it shows the stats and waits for every shader to compile.
+  sdf.addEventListener('render', ({ stats }) => drawn(stats));
 
   // The loop of sdf-2d's runAnimation: quality autoscaler, context-loss recovery, motion blur.
   const animation = runSdfAnimation(

@@ -42,7 +42,7 @@ function Moving() {
 /** Tells the docs page a frame is on screen (runs after the layer's render at priority 1). */
 function FrameReporter({ drawn }: { drawn: DemoHost['drawn'] }) {
   const sdf = useSdfRenderer();
-  useFrame(() => drawn(sdf.stats.variantsPending === 0), 2);
+  useFrame(() => drawn(sdf.stats), 2);
   return null;
 }
 

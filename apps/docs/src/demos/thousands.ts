@@ -37,8 +37,8 @@ export default function thousands({ container, width, height, drawn }: DemoHost)
   const wanderer = new CircleLight(new Vector2(), 0x66aaff, 250);
   sdf.add(core, wanderer);
 
-  // Tell the page when a frame is on screen (and whether every shader has compiled).
-  sdf.addEventListener('render', ({ stats }) => drawn(stats.variantsPending === 0));
+  // Tell the page a frame is on screen; it shows the stats and waits for every shader to compile.
+  sdf.addEventListener('render', ({ stats }) => drawn(stats));
 
   // The loop of sdf-2d's runAnimation: quality autoscaler, context-loss recovery, rendering.
   const animation = runSdfAnimation(sdf, ({ time }) => {

@@ -1,4 +1,5 @@
 import { useEffect, useRef, useState } from 'react';
+import type { SdfFrameStats } from 'three-sdf2d';
 import { CodeBlock } from '../CodeBlock.js';
 import type { DemoEntry } from '../demos/registry.js';
 import { resetReady, signalReady } from '../ready.js';
@@ -13,6 +14,15 @@ function stageSize(): { width: number; height: number } {
   return { width, height: numberParam('h') ?? Math.round(width * 0.6) };
 }
 
+function describe(ms: number, s: Readonly<SdfFrameStats>): string {
+  const lights = s.lightsDrawn + s.lightsCulled;
+  return (
+    `${ms.toFixed(1)} ms per frame · ${s.shapes} shapes · ${lights} lights · ` +
+    `${s.tilesDrawn} tiles (max ${s.maxObjectsPerTile} objects) · ${s.drawCalls} draw calls · ` +
+    `distance field ${s.distanceWidth}×${s.distanceHeight}`
+  );
+}
+
 /** Runs one demo beside its source. */
 export function DemoPage({ demo }: { demo: DemoEntry }) {
   const stage = useRef<HTMLDivElement>(null);
@@ -24,6 +34,7 @@ export function DemoPage({ demo }: { demo: DemoEntry }) {
     let stop: (() => void) | undefined;
     let cancelled = false;
     let complete = 0;
+    let frames = 0;
     let last = performance.now();
     let smoothed = 0;
     resetReady();
@@ -34,12 +45,12 @@ export function DemoPage({ demo }: { demo: DemoEntry }) {
         container: stage.current,
         width: size.width,
         height: size.height,
-        drawn(isComplete = true) {
+        drawn(stats) {
           const now = performance.now();
           smoothed = smoothed === 0 ? now - last : smoothed * 0.9 + (now - last) * 0.1;
           last = now;
-          if (isComplete && ++complete === READY_AFTER_FRAMES) signalReady();
-          if (complete % 30 === 1) setStatus(`${smoothed.toFixed(1)} ms per frame`);
+          if (stats.variantsPending === 0 && ++complete === READY_AFTER_FRAMES) signalReady();
+          if (++frames % 30 === 1) setStatus(describe(smoothed, stats));
         },
       });
     });
