@@ -69,7 +69,9 @@ export function DemoPage({ demo }: { demo: DemoEntry }) {
       <div className="demo-grid">
         <figure>
           <div ref={stage} className="demo-stage" style={{ width: size.width, height: size.height }} />
-          <figcaption aria-live="polite">{status}</figcaption>
+          <figcaption aria-live="polite" style={{ maxWidth: size.width }}>
+            {status}
+          </figcaption>
         </figure>
         <CodeBlock
           code={source}
