@@ -1,11 +1,12 @@
 import type { Page } from '@playwright/test';
+import type { SdfFrameStats } from 'three-sdf2d';
 
 /** What the sdf-scenes page returns for one render (RGBA, top row first). */
 export interface SceneImage {
   width: number;
   height: number;
   data: number[];
-  stats: Record<string, number>;
+  stats: SdfFrameStats;
 }
 
 export interface SceneOptions {

@@ -59,9 +59,9 @@ test('lights far outside the view are culled, and fade near the cut-off', async 
   const full = await renderScene(page, 'gradient', { settings: { lightCutoffDistance: 1000 } });
   const fading = await renderScene(page, 'gradient', { settings: { lightCutoffDistance: 80 } });
   const culled = await renderScene(page, 'gradient', { settings: { lightCutoffDistance: 50 } });
-  expect(full.stats['lightsDrawn']).toBe(1);
-  expect(fading.stats['lightsDrawn']).toBe(1);
-  expect(culled.stats['lightsCulled']).toBe(1);
+  expect(full.stats.lightsDrawn).toBe(1);
+  expect(fading.stats.lightsDrawn).toBe(1);
+  expect(culled.stats.lightsCulled).toBe(1);
   const at = (image: typeof full) => brightness(world(image, 20, 100));
   expect(at(full)).toBeGreaterThan(at(fading) + 15);
   expect(at(fading)).toBeGreaterThan(at(culled) + 15);

@@ -8,8 +8,12 @@ test.beforeEach(async ({ page, preview }) => {
 
 test('2,000 circles on screen: every one is drawn (tiled and as one tile)', async ({ page }) => {
   for (const tileMultiplier of [8, 1]) {
-    const image = await renderScene(page, 'manyCircles', { settings: { distanceScale: 1, tileMultiplier } });
-    expect(image.stats['shapes']).toBe(2000);
+    // One tile is never split here: over-full tiles are then drawn in depth-combined chunks.
+    const maxTileSplits = tileMultiplier === 1 ? 0 : 2;
+    const image = await renderScene(page, 'manyCircles', {
+      settings: { distanceScale: 1, tileMultiplier, maxTileSplits },
+    });
+    expect(image.stats.shapes).toBe(2000);
     const missing: string[] = [];
     for (let j = 0; j < 40; j++) {
       for (let i = 0; i < 50; i++) {
@@ -22,18 +26,18 @@ test('2,000 circles on screen: every one is drawn (tiled and as one tile)', asyn
     expect(missing, `tiles ${tileMultiplier}: missing circles`).toEqual([]);
     // Between the dots is background: circles are not smeared into each other.
     expect(isRed(world(image, 7.2, 7.5))).toBe(false);
-    if (tileMultiplier === 1) expect(image.stats['chunkedTiles']).toBeGreaterThan(0);
-    else expect(image.stats['splitTiles'] + image.stats['chunkedTiles']).toBeGreaterThan(0);
+    if (tileMultiplier === 1) expect(image.stats.chunkedTiles).toBeGreaterThan(0);
+    else expect(image.stats.splitTiles + image.stats.chunkedTiles).toBeGreaterThan(0);
   }
 });
 
 test('tiled scene matches the single-tile scene (no seams)', async ({ page }) => {
   const tiled = await renderScene(page, 'mixed', { settings: { tileMultiplier: 8 } });
-  const single = await renderScene(page, 'mixed', { settings: { tileMultiplier: 1 } });
+  const single = await renderScene(page, 'mixed', { settings: { tileMultiplier: 1, maxTileSplits: 0 } });
   const odd = await renderScene(page, 'mixed', { settings: { tileMultiplier: 5 } });
-  expect(tiled.stats['tiles']).toBe(64);
-  expect(single.stats['tiles']).toBe(1);
-  expect(tiled.stats['averageObjectsPerTile']).toBeLessThan(single.stats['averageObjectsPerTile']);
+  expect(tiled.stats.tiles).toBe(64);
+  expect(single.stats.tiles).toBe(1);
+  expect(tiled.stats.averageObjectsPerTile).toBeLessThan(single.stats.averageObjectsPerTile);
   for (const other of [single, odd]) {
     const diff = compareImages(tiled, other, 3);
     expect(diff.share).toBeLessThan(0.001);

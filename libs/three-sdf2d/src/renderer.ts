@@ -24,7 +24,7 @@ import {
   type SdfRendererOptions,
   type SdfSettings,
 } from './settings.js';
-import { lightCountUniform, lightDataUniform } from './shaders/lights-glsl.js';
+import { lightBaseUniform, lightCountUniform, lightDataUniform } from './shaders/lights-glsl.js';
 import { createPaletteTexture, createValueNoiseTexture, updatePalette } from './textures.js';
 import { gridTiles } from './tiles/binning.js';
 import { type PlannedTile, planTile } from './tiles/plan.js';
@@ -254,7 +254,12 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
       ? target.texture.colorSpace === SRGBColorSpace
       : r.outputColorSpace === SRGBColorSpace;
     l.resetDraws();
-    if (lScale >= 0.999) {
+    const direct = lScale >= 0.999;
+    const lightsW = direct ? outW : Math.max(1, Math.round(outW * lScale));
+    const lightsH = direct ? outH : Math.max(1, Math.round(outH * lScale));
+    const shadowScale = Math.min(1, Math.max(0.1, s.shadowScale));
+    l.drawShadows(r, stats.lightsDrawn, lightsW * shadowScale, lightsH * shadowScale, this.view.size.x);
+    if (direct) {
       u['u_pixelSize']!.value = this.view.size.x / outW;
       u['u_encodeSrgb']!.value = srgb;
       u['u_dither']!.value = s.dithering && eightBit;
@@ -357,6 +362,7 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
       steps,
       maxSplits: Math.max(0, Math.round(s.maxTileSplits)),
       minTileSize: (v.size.x / Math.max(1, pass.used.x)) * 8,
+      splitAbove: s.tileSplitThreshold,
     };
     for (const tile of gridTiles(area, n, n)) planTile(tile, input, leaves);
 
@@ -445,8 +451,11 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
       packProperties(type.layout, light, v, data, base);
       counts[t]!++;
     }
+    let base = 0;
     this.lightTypes.forEach((type, t) => {
       u[lightCountUniform(type)]!.value = counts[t];
+      u[lightBaseUniform(type)]!.value = base;
+      base += counts[t]!;
     });
     this.stats.lightsDrawn = counts.reduce((a, b) => a + b, 0);
     this.stats.lightsCulled = culled;

@@ -26,6 +26,11 @@ export interface SdfSettings {
   palette: Color[];
   /** Named textures sampled by shapes (`noiseTexture` for NoisyPolygon / InvertedTunnel). */
   textures: Record<string, Texture>;
+  /**
+   * Resolution of the shadow traces relative to the lighting pass (0.1–1). Soft shadows survive
+   * half resolution well and the traces are most of a frame's cost. @defaultValue 0.5
+   */
+  shadowScale: number;
   /** Light fraction reaching the inside of objects. @defaultValue 0.75 */
   lightPenetrationRatio: number;
   /** Sphere-trace steps per light (8–32); recompiles the lighting shader. @defaultValue 16 */
@@ -39,8 +44,10 @@ export interface SdfSettings {
    * @defaultValue 0
    */
   fieldClampDistance: number;
-  /** Maximum quad-tree splits of an over-full tile before it is drawn in chunks. @defaultValue 2 */
+  /** Maximum quad-tree splits of a crowded or over-full tile (then it is drawn in chunks). @defaultValue 2 */
   maxTileSplits: number;
+  /** Tiles with more objects than this are split (adaptive tiles, up to `maxTileSplits`). @defaultValue 16 */
+  tileSplitThreshold: number;
 }
 
 /** Constructor options of {@link SdfRenderer}. */
@@ -103,11 +110,13 @@ export function defaultSettings(): SdfSettings {
     backgroundOpacity: 1,
     palette: [],
     textures: {},
+    shadowScale: 0.5,
     lightPenetrationRatio: 0.75,
     shadowTraceCount: 16,
     dithering: true,
     fieldClampDistance: 0,
     maxTileSplits: 2,
+    tileSplitThreshold: 16,
   };
 }
 

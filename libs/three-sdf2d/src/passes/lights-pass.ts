@@ -17,15 +17,21 @@ import type { LightDescriptor } from '../lights/descriptor.js';
 import {
   blitFragmentShader,
   fullScreenVertexShader,
+  type LightPart,
+  lightBaseUniform,
   lightCountUniform,
   lightDataUniform,
   lightsFragmentShader,
+  shadowFragmentShader,
 } from '../shaders/lights-glsl.js';
 import { QuadDrawer } from './quad.js';
 
 /**
- * Pass 2: full-screen lighting on the memoised field. Below output resolution it renders into a
- * growing half-float target and is upscaled by a blit (which also encodes and dithers).
+ * Pass 2: lighting on the memoised field, in two steps. Shadows: sdf-2d's soft shadow trace, four
+ * lights per draw, at `shadowScale` of the lighting resolution into an atlas (the expensive part,
+ * and shadows are soft, so fewer texels suffice). Shading: full screen at lighting resolution,
+ * sampling the atlas bilinearly. Below output resolution it renders into a growing half-float
+ * target and is upscaled by a blit (which also encodes and dithers).
  */
 export class LightsPass {
   readonly uniforms: Record<string, IUniform> = {
@@ -43,7 +49,13 @@ export class LightsPass {
     u_penetration: { value: 0.75 },
     u_encodeSrgb: { value: false },
     u_dither: { value: false },
+    u_shadows: { value: null as Texture | null },
+    u_shadowRegion: { value: new Vector2(1, 1) },
+    u_shadowHalfTexel: { value: 0.5 },
   };
+  readonly shadowUniforms = { u_group: { value: 0 }, u_texelWorld: { value: 1 } };
+  readonly shadowAtlas: WebGLRenderTarget;
+  private shadowMaterial: RawShaderMaterial;
   readonly lowResolution: WebGLRenderTarget;
   readonly used = new Vector2(1, 1);
   readonly maxCounts: number[];
@@ -67,8 +79,16 @@ export class LightsPass {
     types.forEach((t, i) => {
       this.uniforms[lightDataUniform(t)] = { value: new Float32Array(this.maxCounts[i]! * t.slots * 4) };
       this.uniforms[lightCountUniform(t)] = { value: 0 };
+      this.uniforms[lightBaseUniform(t)] = { value: 0 };
     });
-    this.material = this.createMaterial(steps);
+    this.material = this.createMaterial();
+    this.shadowMaterial = this.createShadowMaterial(steps);
+    this.shadowAtlas = new WebGLRenderTarget(1, 1, {
+      depthBuffer: false,
+      minFilter: LinearFilter,
+      magFilter: LinearFilter,
+    });
+    this.shadowAtlas.texture.name = 'three-sdf2d.shadows';
     this.blit = new RawShaderMaterial({
       name: 'three-sdf2d.blit',
       glslVersion: GLSL3,
@@ -102,7 +122,7 @@ export class LightsPass {
   /** A scene holding the lighting and blit materials, for `renderer.compileAsync`. */
   compileScene(): Scene {
     const scene = new Scene();
-    for (const m of [this.material, this.blit]) {
+    for (const m of [this.material, this.blit, this.shadowMaterial]) {
       const mesh = new Mesh(this.quad.geometry, m);
       mesh.frustumCulled = false;
       scene.add(mesh);
@@ -110,12 +130,44 @@ export class LightsPass {
     return scene;
   }
 
-  /** Rebuilds the shader when the step count changes (a define). */
+  /** Rebuilds the shadow shader when the step count changes (a define). */
   setShadowTraceCount(steps: number): void {
     const clamped = Math.round(Math.min(32, Math.max(1, steps)));
     if (clamped === this.steps) return;
-    this.material.dispose();
-    this.material = this.createMaterial(clamped);
+    this.shadowMaterial.dispose();
+    this.shadowMaterial = this.createShadowMaterial(clamped);
+  }
+
+  /**
+   * Traces shadows of `lightCount` lights into the atlas at `width × height` texels per group of
+   * four lights. Leaves the atlas bound.
+   */
+  drawShadows(
+    renderer: WebGLRenderer,
+    lightCount: number,
+    width: number,
+    height: number,
+    viewWidth: number,
+  ): void {
+    const w = Math.max(1, Math.round(width));
+    const h = Math.max(1, Math.round(height));
+    const groups = Math.max(1, Math.ceil(lightCount / 4));
+    const atlas = this.shadowAtlas;
+    if (w * groups > atlas.width || h > atlas.height) {
+      atlas.setSize(Math.max(w * groups, atlas.width), Math.max(h, atlas.height));
+    }
+    this.shadowUniforms.u_texelWorld.value = viewWidth / w;
+    (this.uniforms['u_shadows'] as IUniform<Texture>).value = atlas.texture;
+    (this.uniforms['u_shadowRegion']!.value as Vector2).set(w / atlas.width, h / atlas.height);
+    this.uniforms['u_shadowHalfTexel']!.value = 0.5 / w;
+    if (lightCount === 0) return;
+    for (let g = 0; g < groups; g++) {
+      atlas.viewport.set(g * w, 0, w, h);
+      atlas.scissor.set(g * w, 0, w, h);
+      renderer.setRenderTarget(atlas);
+      this.shadowUniforms.u_group.value = g;
+      this.quad.draw(renderer, this.shadowMaterial);
+    }
   }
 
   /** Grows the low-resolution target and sets its viewport. */
@@ -148,16 +200,29 @@ export class LightsPass {
     this.quad.draws = 0;
   }
 
-  private createMaterial(steps: number): RawShaderMaterial {
+  private get parts(): LightPart[] {
+    return this.types.map((type, i) => ({ type, max: this.maxCounts[i]! }));
+  }
+
+  private createShadowMaterial(steps: number): RawShaderMaterial {
     this.steps = steps;
+    return new RawShaderMaterial({
+      name: 'three-sdf2d.shadows',
+      glslVersion: GLSL3,
+      vertexShader: fullScreenVertexShader,
+      fragmentShader: shadowFragmentShader(this.parts, steps),
+      uniforms: { ...this.uniforms, ...this.shadowUniforms },
+      depthTest: false,
+      depthWrite: false,
+    });
+  }
+
+  private createMaterial(): RawShaderMaterial {
     return new RawShaderMaterial({
       name: 'three-sdf2d.lights',
       glslVersion: GLSL3,
       vertexShader: fullScreenVertexShader,
-      fragmentShader: lightsFragmentShader(
-        this.types.map((type, i) => ({ type, max: this.maxCounts[i]! })),
-        steps,
-      ),
+      fragmentShader: lightsFragmentShader(this.parts),
       uniforms: this.uniforms,
       depthTest: false,
       depthWrite: false,
@@ -168,6 +233,8 @@ export class LightsPass {
 
   dispose(): void {
     this.material.dispose();
+    this.shadowMaterial.dispose();
+    this.shadowAtlas.dispose();
     this.blit.dispose();
     this.lowResolution.dispose();
     this.quad.dispose();

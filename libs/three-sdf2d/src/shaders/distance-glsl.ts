@@ -32,13 +32,12 @@ function loop(part: VariantPart): string {
     if (i >= ${countUniform(type)}) break;
     int b = i * ${type.slots};
     ${declarations}
-    float di = sdf_${type.name}(p, ${args.join(', ')});
-    vec4 ci = sdfColor(${arr}[b]);`;
+    float di = sdf_${type.name}(p, ${args.join(', ')});`;
   const combine = type.combine;
   if (combine === 'union') {
     return `{
   ${head}
-    if (di < d) { d = di; color = ci; }
+    if (di < d) { d = di; color = ${arr}[b]; }
   }
 }`;
   }
@@ -46,7 +45,7 @@ function loop(part: VariantPart): string {
     return `{
   float m = 1e30; vec4 mc = vec4(0.0);
   ${head}
-    if (di < m) { m = di; mc = ci; }
+    if (di < m) { m = di; mc = ${arr}[b]; }
   }
   if (-m < d) { d = -m; color = mc; }
 }`;
@@ -56,9 +55,10 @@ function loop(part: VariantPart): string {
   float sum = 0.0; vec4 csum = vec4(0.0);
   ${head}
     float w = exp2(-di / ${k});
-    sum += w; csum += w * ci;
+    sum += w; csum += w * sdfColor(${arr}[b]);
   }
-  if (sum > 0.0) { float ds = -${k} * log2(sum); if (ds < d) { d = ds; color = csum / sum; } }
+  // Blended colours are already resolved: mark them with alpha + 2 so the final resolve keeps them.
+  if (sum > 0.0) { float ds = -${k} * log2(sum); if (ds < d) { d = ds; color = csum / sum; color.a += 2.0; } }
 }`;
 }
 
@@ -101,11 +101,12 @@ ${declarations}
 void main() {
   vec2 p = vPos;
   float d = u_solid > 0.5 ? -u_clamp : u_clamp;
+  // Colours stay packed (palette index or RGBA) until the nearest object is known: one look-up per pixel.
   // Far from everything the field is the clamp value and the colour the wall colour (inverted worlds).
-  vec4 color = sdfColor(u_solidColor);
+  vec4 color = u_solidColor;
   ${parts.map(loop).join('\n  ')}
   d = clamp(d, -u_clamp, u_clamp);
-  outColor = color;
+  outColor = color.a > 1.5 ? vec4(color.rgb, color.a - 2.0) : sdfColor(color);
   outDistance = vec4(d * u_fieldScale, 0.0, 0.0, 1.0);
   gl_FragDepth = 0.5 + 0.5 * d / u_clamp;
 }

@@ -13,49 +13,23 @@ void main() {
 
 export const lightDataUniform = (t: LightDescriptor) => `u_light_${t.name}`;
 export const lightCountUniform = (t: LightDescriptor) => `u_light_${t.name}Count`;
+export const lightBaseUniform = (t: LightDescriptor) => `u_light_${t.name}Base`;
+
+/** A light type with its uniform array length. */
+export interface LightPart {
+  readonly type: LightDescriptor;
+  readonly max: number;
+}
 
 function centerArgument(t: LightDescriptor, args: string[]): string {
-  const index = t.layout.findIndex((p) => p.name === 'center');
-  return args[index]!;
+  return args[t.layout.findIndex((p) => p.name === 'center')]!;
 }
 
-function lightLoop(t: LightDescriptor, maxCount: number): string {
-  const arr = lightDataUniform(t);
-  const { declarations, args } = unpackArguments(arr, t.layout);
-  return `for (int i = 0; i < ${maxCount}; i++) {
-    if (i >= ${lightCountUniform(t)}) break;
-    int b = i * ${t.slots};
-    ${declarations}
-    vec3 radiance = light_${t.name}(p, ${args.join(', ')}) * ${arr}[b].x;
-    unshadowed += radiance;
-    // Lights too weak to see here skip the trace; inside objects light only penetrates.
-    if (max(radiance.r, max(radiance.g, radiance.b)) < 0.002 || coverage >= 1.0) {
-      shadowed += radiance;
-      continue;
-    }
-    shadowed += radiance * shadowTransparency(p, ${centerArgument(t, args)});
-  }`;
-}
-
-/**
- * The lighting pass: reads the memoised field, traces a soft shadow toward each light, shades
- * background and objects, antialiases edges and writes the output.
- */
-export function lightsFragmentShader(
-  types: ReadonlyArray<{ type: LightDescriptor; max: number }>,
-  steps: number,
-): string {
-  const declarations = types
-    .map(
-      ({ type, max }) => `uniform vec4 ${lightDataUniform(type)}[${max * type.slots}];
-uniform int ${lightCountUniform(type)};
-${renameSnippet(type.glsl, 'light', type.name)}`,
-    )
-    .join('\n');
+/** Declarations shared by the shadow and shading shaders: field look-up and light functions. */
+function common(parts: readonly LightPart[]): string {
   return /* glsl */ `
 precision highp float;
 precision highp int;
-#define SHADOW_TRACE_COUNT ${steps}
 in vec2 vUv;
 uniform sampler2D u_colorField;
 uniform sampler2D u_distanceField;
@@ -64,6 +38,104 @@ uniform vec2 u_fieldUvClamp; // last texel centre of that part
 uniform float u_fieldUnscale;
 uniform float u_inverted;
 uniform vec2 u_viewSize;
+float field(vec2 p) {
+  vec2 uv = min((p / u_viewSize + 0.5) * u_fieldUvScale, u_fieldUvClamp);
+  return u_inverted * u_fieldUnscale * texture(u_distanceField, uv).r;
+}
+${parts
+  .map(
+    ({ type, max }) => `uniform vec4 ${lightDataUniform(type)}[${max * type.slots}];
+uniform int ${lightCountUniform(type)};
+uniform int ${lightBaseUniform(type)};
+${renameSnippet(type.glsl, 'light', type.name)}`,
+  )
+  .join('\n')}
+`;
+}
+
+/** Loop over one type's lights; `body` sees `radiance`, `center` and the global index `gi`. */
+function lightLoop({ type, max }: LightPart, body: string): string {
+  const arr = lightDataUniform(type);
+  const { declarations, args } = unpackArguments(arr, type.layout);
+  return `for (int i = 0; i < ${max}; i++) {
+    if (i >= ${lightCountUniform(type)}) break;
+    int b = i * ${type.slots};
+    int gi = ${lightBaseUniform(type)} + i;
+    ${declarations}
+    vec3 radiance = light_${type.name}(p, ${args.join(', ')}) * ${arr}[b].x;
+    vec2 center = ${centerArgument(type, args)};
+    ${body}
+  }`;
+}
+
+/** Radiance below this (per channel) is not worth a shadow trace. */
+const WEAK = '0.002';
+
+/**
+ * Shadow pass, run at reduced resolution: for four lights at a time (`u_group`) writes the soft
+ * shadow transparency of sdf-2d's heuristic trace into the four channels. Texels just inside an
+ * object trace from just outside its nearest edge so bilinear upsampling has no halo at edges.
+ */
+export function shadowFragmentShader(parts: readonly LightPart[], steps: number): string {
+  return /* glsl */ `${common(parts)}
+#define SHADOW_TRACE_COUNT ${steps}
+uniform int u_group;
+uniform float u_texelWorld;
+out vec4 outShadow;
+
+float shadowTransparency(vec2 p, vec2 lightCenter) {
+  vec2 toLight = lightCenter - p;
+  float lightDistance = length(toLight);
+  if (lightDistance < 1e-4) return 1.0;
+  vec2 direction = toLight / lightDistance;
+  float rayLength = 0.0;
+  for (int j = 0; j < SHADOW_TRACE_COUNT; j++) {
+    float d = field(p + direction * rayLength);
+    // Early outs: stuck inside (the ray stops growing) or reached the light (saturates at 1).
+    if (d <= 0.0) break;
+    rayLength += d;
+    if (rayLength >= lightDistance) return 1.0;
+  }
+  return min(1.0, pow(rayLength / lightDistance, 0.3));
+}
+
+void main() {
+  vec2 p = (vUv - 0.5) * u_viewSize;
+  float d = field(p);
+  vec4 shadow = vec4(1.0);
+  outShadow = shadow;
+  if (d < 0.0) {
+    // Deep inside, nobody samples this texel for an outside pixel; near the edge, step outside.
+    if (-d > 2.0 * u_texelWorld) return;
+    vec2 e = vec2(u_texelWorld, 0.0);
+    vec2 g = vec2(field(p + e.xy) - field(p - e.xy), field(p + e.yx) - field(p - e.yx));
+    p += normalize(g + 1e-6) * (-d + 0.5 * u_texelWorld);
+  }
+  ${parts
+    .map((part) =>
+      lightLoop(
+        part,
+        `if (gi / 4 != u_group) continue;
+    if (max(radiance.r, max(radiance.g, radiance.b)) < ${WEAK}) continue;
+    shadow[gi - 4 * u_group] = shadowTransparency(p, center);`,
+      ),
+    )
+    .join('\n  ')}
+  outShadow = shadow;
+}
+`;
+}
+
+/**
+ * Shading pass at lighting resolution: background and objects lit by ambient light and every light
+ * (shadows from the shadow atlas), light penetration inside objects, antialiased edges, output
+ * encoding and dithering.
+ */
+export function lightsFragmentShader(parts: readonly LightPart[]): string {
+  return /* glsl */ `${common(parts)}
+uniform sampler2D u_shadows;
+uniform vec2 u_shadowRegion; // one light group's share of the shadow atlas (uv)
+uniform float u_shadowHalfTexel; // half a shadow texel, in region uv
 uniform float u_pixelSize;
 uniform vec3 u_ambient;
 uniform vec3 u_background;
@@ -74,28 +146,11 @@ uniform bool u_dither;
 out vec4 outColor;
 ${outputChunk}
 
-float field(vec2 p) {
-  vec2 uv = min((p / u_viewSize + 0.5) * u_fieldUvScale, u_fieldUvClamp);
-  return u_inverted * u_fieldUnscale * texture(u_distanceField, uv).r;
+float shadowOf(int gi, vec2 uv) {
+  int group = gi / 4;
+  float x = clamp(uv.x, u_shadowHalfTexel, 1.0 - u_shadowHalfTexel);
+  return texture(u_shadows, vec2((x + float(group)) * u_shadowRegion.x, uv.y * u_shadowRegion.y))[gi - 4 * group];
 }
-
-// sdf-2d's heuristic: march toward the light; the farther the ray gets, the less shadow.
-float shadowTransparency(vec2 p, vec2 lightCenter) {
-  vec2 toLight = lightCenter - p;
-  float lightDistance = length(toLight);
-  if (lightDistance < 1e-4) return 1.0;
-  vec2 direction = toLight / lightDistance;
-  float rayLength = 0.0;
-  for (int j = 0; j < SHADOW_TRACE_COUNT; j++) {
-    float d = field(p + direction * rayLength);
-    // Early outs: reached the light (result saturates at 1) or stuck inside (ray stops growing).
-    if (d <= 0.0) break;
-    rayLength += d;
-    if (rayLength >= lightDistance) return 1.0;
-  }
-  return min(1.0, pow(rayLength / lightDistance, 0.3));
-}
-${declarations}
 
 void main() {
   vec2 p = (vUv - 0.5) * u_viewSize;
@@ -105,7 +160,17 @@ void main() {
   float coverage = clamp(0.5 - d / u_pixelSize, 0.0, 1.0);
   vec3 unshadowed = vec3(0.0);
   vec3 shadowed = vec3(0.0);
-  ${types.map(({ type, max }) => lightLoop(type, max)).join('\n  ')}
+  ${parts
+    .map((part) =>
+      lightLoop(
+        part,
+        `unshadowed += radiance;
+    // Inside objects light only penetrates; weak lights were not traced.
+    bool skip = coverage >= 1.0 || max(radiance.r, max(radiance.g, radiance.b)) < ${WEAK};
+    shadowed += skip ? radiance : radiance * shadowOf(gi, vUv);`,
+      ),
+    )
+    .join('\n  ')}
   vec3 outside = u_background * (u_ambient + shadowed);
   vec3 inside = objectColor.rgb * (u_ambient + unshadowed) * u_penetration;
   float insideAlpha = coverage * objectColor.a;

@@ -13,6 +13,11 @@ export interface PlanInput {
   readonly maxSplits: number;
   /** Tiles narrower than this (world units) are never split further. */
   readonly minTileSize: number;
+  /**
+   * Dense tiles holding more objects than this are split too (adaptive tiles: fewer objects per
+   * pixel where the scene is crowded). Infinity = split only what no variant holds.
+   */
+  readonly splitAbove?: number;
 }
 
 /** One leaf tile of the frame with its objects per type. */
@@ -27,7 +32,7 @@ export interface PlannedTile {
 
 /**
  * Bins objects into `tile`, splitting it into quadrants (at most `maxSplits` times) while some type
- * holds more objects than its largest variant. Leaves that still overflow are returned with
+ * holds more objects than its largest variant, or the tile holds more than `splitAbove` objects. Leaves that still overflow are returned with
  * `ideal === undefined`; the renderer draws them in chunks, so no object is ever dropped.
  */
 export function planTile(
@@ -41,7 +46,9 @@ export function planTile(
   const counts = lists.map((l) => l.length);
   const ideal = idealVariant(counts, input.steps);
   const small = tile.x1 - tile.x0 < 2 * input.minTileSize || tile.y1 - tile.y0 < 2 * input.minTileSize;
-  if (ideal === undefined && depth < input.maxSplits && !small) {
+  const total = counts.reduce((a, b) => a + b, 0);
+  const crowded = ideal === undefined || total > (input.splitAbove ?? Number.POSITIVE_INFINITY);
+  if (crowded && depth < input.maxSplits && !small) {
     for (const q of quarter(tile)) planTile(q, input, out, depth + 1, lists);
     return out;
   }
