@@ -44,6 +44,15 @@ export class ClientFleet {
       env: { ...process.env, TSX_TSCONFIG_PATH: tsconfig },
       stdio: ['ignore', 'inherit', 'inherit', 'ipc'],
     });
+    // The fleet shares the parent's priority (see --priority in run.ts).
+    if (this.child.pid !== undefined) {
+      try {
+        const os = process.getBuiltinModule('node:os');
+        os.setPriority(this.child.pid, os.getPriority());
+      } catch {
+        // Keep the default priority.
+      }
+    }
     this.child.on('message', (reply: Reply) => {
       const resolve = this.waiting;
       this.waiting = null;

@@ -15,6 +15,18 @@ const BUDGET_MS = 4 * 60_000;
 const started = Date.now();
 const left = () => BUDGET_MS - (Date.now() - started);
 const quick = process.argv.includes('--quick');
+// `--priority`: on a shared machine, raise this process's (and the client fleet's) scheduling
+// priority for the bounded run so other load disturbs the event-loop figures less. Needs the
+// right to renice; reported in the output either way.
+let priority = 'normal';
+if (process.argv.includes('--priority')) {
+  try {
+    (await import('node:os')).setPriority(-10);
+    priority = 'raised (nice -10)';
+  } catch {
+    priority = 'normal (renice refused)';
+  }
+}
 
 const [load1] = (await import('node:os')).loadavg();
 console.log(
@@ -154,6 +166,7 @@ const summary = {
     return last && last.cpuCores > 0 ? Math.round(last.rooms / last.cpuCores) : null;
   })(),
   loadAverage: Number(load1?.toFixed(1)),
+  priority,
   targets: { stepMedianMs: '< 2', bytesPerClientPerSec: '< 12000', sustainedRooms: '>= 16' },
   durationS: Math.round((Date.now() - started) / 1000),
 };
