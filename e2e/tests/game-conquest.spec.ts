@@ -19,7 +19,7 @@ test('holding a planet raises the team score, with an ownership ring and +1 pop-
   await expect
     .poll(async () => (await gameState(page)).round.scores[team], { timeout: 60_000, intervals: [1000] })
     .toBeGreaterThan(0);
-  const first = (await gameState(page)).round.scores[team];
+  const first = (await gameState(page)).round.scores[team] ?? 0;
   await expect
     .poll(async () => (await gameState(page)).round.scores[team], { timeout: 30_000, intervals: [1000] })
     .toBeGreaterThan(first);
