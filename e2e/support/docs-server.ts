@@ -6,7 +6,7 @@ import { type RunningServer, workspaceRoot } from './servers.js';
 /**
  * Serves the built docs (`apps/docs/dist`, from `pnpm --filter @decla-red/docs build`) under
  * `/docs/` on a free 127.0.0.1 port, the same path the game server uses. No config file: the
- * docs' Vite plugins are only needed to build, not to serve.
+ * docs' Vite plugins are only needed to build, not to serve. `DOCS_DIST` serves another build.
  */
 export async function startDocsPreview(): Promise<RunningServer> {
   const server = await preview({
@@ -14,7 +14,7 @@ export async function startDocsPreview(): Promise<RunningServer> {
     root: resolve(workspaceRoot, 'apps/docs'),
     base: '/docs/',
     logLevel: 'error',
-    build: { outDir: resolve(workspaceRoot, 'apps/docs/dist') },
+    build: { outDir: process.env['DOCS_DIST'] ?? resolve(workspaceRoot, 'apps/docs/dist') },
     preview: { host: '127.0.0.1', port: 0, strictPort: false, open: false },
   });
   const address = server.httpServer.address();
