@@ -1,9 +1,9 @@
 import type { Page } from '@playwright/test';
 import { expect, test, waitForReady } from '../support/fixtures.js';
-import { colorDistance, pixelAt, readPixels } from '../support/pixels.js';
+import { colorDistance, meanDifference, pixelAt, readPixels } from '../support/pixels.js';
 
 // The page (e2e/pages/react-basic) renders three canvases side by side; see its main.tsx.
-test.use({ viewport: { width: 1000, height: 220 } });
+test.use({ viewport: { width: 1300, height: 220 } });
 
 interface PageState {
   created: Record<string, number>;
@@ -67,7 +67,10 @@ test('standalone <SdfScene frameloop="demand"> draws, and prop changes redraw it
   expect((await state(page)).frames['demand']).toBe(frames);
 });
 
-test('<SdfLayer> inside an ordinary <Canvas> is the background under a mesh', async ({ page, preview }) => {
+test('<SdfLayer> inside an ordinary <Canvas> is the background under a mesh, in screen and texture mode', async ({
+  page,
+  preview,
+}) => {
   await page.goto(preview.url('react-basic/'));
   await waitForReady(page);
   const pixels = await readPixels(page.locator('#embedded canvas'));
@@ -78,6 +81,11 @@ test('<SdfLayer> inside an ordinary <Canvas> is the background under a mesh', as
   expect(colorDistance(floor, [0, 0, 0])).toBeGreaterThan(40);
   expect(colorDistance(floor, box)).toBeGreaterThan(40);
   await expect(page.locator('#embedded canvas')).toHaveScreenshot('react-basic-embedded.png');
+
+  // mode="texture": r3f renders, the SDF image is scene.background (sRGB target, not tone-mapped).
+  const texture = await readPixels(page.locator('#texture canvas'));
+  expect(colorDistance(pixelAt(texture, 250, 100), [0, 255, 0])).toBeLessThan(3);
+  expect(meanDifference(texture, pixels)).toBeLessThan(2);
 });
 
 test('mounting and unmounting a layer under StrictMode leaves renderer.info.memory as before', async ({

@@ -45,7 +45,8 @@ function track(name: string) {
       const onRender = () => {
         page.ready[name] = true;
         sdf.removeEventListener('render', onRender);
-        if (['demand', 'embedded'].every((n) => page.ready[n])) Object.assign(window, { __ready: true });
+        if (['demand', 'embedded', 'texture'].every((n) => page.ready[n]))
+          Object.assign(window, { __ready: true });
       };
       sdf.addEventListener('render', onRender);
       sdf.renderer.domElement.dispatchEvent(new Event('sdf-compiled'));
@@ -89,9 +90,10 @@ function Invalidator() {
   return null;
 }
 
-function Embedded() {
+/** The same scene in screen mode (the layer renders) and texture mode (r3f renders, SDF = background). */
+function Embedded({ id, mode }: { id: string; mode: 'screen' | 'texture' }) {
   return (
-    <div className="box" id="embedded">
+    <div className="box" id={id}>
       <Canvas
         flat
         frameloop="demand"
@@ -101,10 +103,11 @@ function Embedded() {
         gl={{ antialias: false }}
       >
         <SdfLayer
+          mode={mode}
           view={{ center: [0, 0], height: 200 }}
           autoscale={false}
           settings={{ distanceScale: 1 }}
-          onCreated={track('embedded')}
+          onCreated={track(id)}
         >
           <RoundedBox center={[-60, 0]} size={[80, 80]} cornerRadius={10} color="#3050e0" />
           <CircleLight center={[-60, 80]} color="#ffffff" intensity={60} />
@@ -151,7 +154,8 @@ function Mountable() {
 createRoot(document.getElementById('root')!).render(
   <StrictMode>
     <Standalone />
-    <Embedded />
+    <Embedded id="embedded" mode="screen" />
+    <Embedded id="texture" mode="texture" />
     <Mountable />
   </StrictMode>,
 );

@@ -17,7 +17,7 @@ export interface SdfLayerProps {
   /**
    * - `'screen'`: the layer takes over rendering (useFrame priority {@link renderPriority}): it draws
    *   the SDF scene into the canvas, then the r3f scene on top (the SDF layer as the background).
-   * - `'texture'`: it draws into a texture before anyone renders (priority −1), sets it as
+   * - `'texture'`: it draws into a linear texture before anyone renders (priority −1), sets it as
    *   `scene.background` (unless {@link setBackground} is false) and leaves rendering to r3f or
    *   an EffectComposer. Read the texture with `useSdfTexture()`.
    * @defaultValue 'screen'

@@ -1,8 +1,9 @@
 import {
   type Camera,
+  HalfFloatType,
+  LinearSRGBColorSpace,
   type OrthographicCamera,
   type Scene,
-  SRGBColorSpace,
   Vector2,
   type WebGLRenderer,
   WebGLRenderTarget,
@@ -143,8 +144,11 @@ export class SdfLayerController {
   }
 
   /**
-   * The texture mode's target (sRGB, drawing-buffer size), created on first use. Sampling it as
-   * `scene.background` shows the exact SDF colours: three does not tone-map sRGB backgrounds.
+   * The texture mode's target (linear half-float, drawing-buffer size), created on first use.
+   * Linear because three-sdf2d encodes sRGB itself for sRGB targets while WebGL2 also encodes on
+   * write to them (double encoding, reported to three-sdf2d). As `scene.background` it is converted
+   * to the output colour space; three tone-maps linear backgrounds, so use `<Canvas flat>` for the
+   * exact SDF colours.
    */
   get texture(): WebGLRenderTarget['texture'] {
     return this.ensureTarget().texture;
@@ -154,7 +158,11 @@ export class SdfLayerController {
     const width = Math.max(1, Math.round(this.cssWidth * this.pixelRatio));
     const height = Math.max(1, Math.round(this.cssHeight * this.pixelRatio));
     if (!this.target) {
-      this.target = new WebGLRenderTarget(width, height, { colorSpace: SRGBColorSpace, depthBuffer: false });
+      this.target = new WebGLRenderTarget(width, height, {
+        type: HalfFloatType,
+        colorSpace: LinearSRGBColorSpace,
+        depthBuffer: false,
+      });
       this.target.texture.name = 'react-sdf2d.layer';
     } else if (this.target.width !== width || this.target.height !== height) {
       this.target.setSize(width, height);
