@@ -2,7 +2,10 @@
 export interface AnimationFrame {
   /** Animation time: the sum of every (clamped) delta so far, so it never jumps. */
   readonly time: number;
-  /** Seconds since the previous tick, at most `maxDelta`; 0 on the first tick. */
+  /**
+   * Seconds since the previous tick, at most `maxDelta`; 0 on the first tick; after a hidden tab,
+   * the previous frame's delta.
+   */
   readonly delta: number;
   /** Real seconds since the previous tick, unclamped (for frame-rate statistics). */
   readonly rawDelta: number;
@@ -92,6 +95,7 @@ export function runAnimation(callback: AnimationCallback, options: AnimationOpti
   let handle = 0;
   let last: number | undefined;
   let time = 0;
+  let lastDelta = 1 / 60;
   let frame = 0;
   let resolveFinished: () => void = () => {};
   const finished = new Promise<void>((resolve) => {
@@ -111,9 +115,12 @@ export function runAnimation(callback: AnimationCallback, options: AnimationOpti
     const t = now();
     const rawDelta = last === undefined ? 0 : Math.max(0, (t - last) / 1000);
     const resumed = rawDelta > maxDelta;
-    const delta = Math.min(rawDelta, maxDelta);
     const wasHidden = hiddenSinceLastTick;
     hiddenSinceLastTick = visibility?.hidden ?? false;
+    // Back from a hidden tab the scene continues as if one ordinary frame had passed.
+    const delta =
+      wasHidden && frame > 0 ? Math.min(lastDelta, rawDelta, maxDelta) : Math.min(rawDelta, maxDelta);
+    if (!wasHidden) lastDelta = delta || lastDelta;
     last = t;
     time += delta;
     if (listener) {

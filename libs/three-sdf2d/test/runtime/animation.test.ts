@@ -111,6 +111,22 @@ describe('runAnimation', () => {
     expect(frames.map((f) => f.resumed)).toEqual([false, false, true, true, false]);
   });
 
+  it('continues after a hidden tab with the previous frame delta, not a jump', () => {
+    const s = fakeScheduler();
+    const doc = fakeVisibility();
+    const frames: AnimationFrame[] = [];
+    runAnimation((f) => void frames.push(f), { ...s, visibility: doc });
+    s.step(16);
+    s.step(16);
+    doc.set(true);
+    doc.set(false);
+    s.step(60_000);
+    s.step(16);
+    expect(frames[2]?.wasHidden).toBe(true);
+    expect(frames[2]?.delta).toBeCloseTo(0.016, 6);
+    expect(frames[3]?.time).toBeCloseTo(3 * 0.016, 6); // the first tick has delta 0
+  });
+
   it('stops listening for visibility changes when stopped', () => {
     const s = fakeScheduler();
     const doc = fakeVisibility();
