@@ -70,6 +70,7 @@ test.describe('runAnimation', () => {
     const hidden = resumed.filter((f) => f.wasHidden);
     expect(hidden).toHaveLength(1);
     expect(hidden[0]?.rawDelta).toBeGreaterThan(1.4);
+    expect(hidden[0]?.delta).toBeLessThan(0.05); // one ordinary frame, not the 1.5 s gap
     expect(resumed.some((f) => !f.wasHidden && f.rawDelta > 1.1)).toBe(true); // the stall
     for (let i = 1; i < frames.length; i++) {
       const a = frames[i - 1] as Frame;
