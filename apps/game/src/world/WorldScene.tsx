@@ -1,0 +1,194 @@
+import { planetOutline } from '@decla-red/game-core';
+import { useFrame } from '@react-three/fiber';
+import { memo, useMemo, useRef, useSyncExternalStore } from 'react';
+import { CircleLight, MetaCircle, Polygon, SdfScene, useSdfLayerController } from 'react-sdf2d';
+import { Color, SRGBColorSpace, Vector2 } from 'three';
+import type {
+  CircleLight as CircleLightShape,
+  MetaCircle as MetaCircleShape,
+  Polygon as PolygonShape,
+} from 'three-sdf2d';
+import type { FrameState } from './frame.js';
+import { ownershipColor, TEAM_CSS } from './palette.js';
+import type { SceneIndex } from './scene-index.js';
+
+/** Outline segments per planet: one GPU polygon type for all planets, close to the collision shape. */
+const PLANET_SEGMENTS = 28;
+/** Light reach (three-sdf2d intensity, world units) per unit of a lamp's intensity. */
+const LAMP_REACH = 180;
+/** Projectile lights are pooled: no React work when shots come and go. */
+const PROJECTILE_POOL = 48;
+
+const scratch = new Color();
+const srgb = (rgb: readonly number[]) =>
+  scratch.setRGB(rgb[0]! / 255, rgb[1]! / 255, rgb[2]! / 255, SRGBColorSpace);
+
+function useIds(index: SceneIndex, pick: (i: SceneIndex) => readonly string[]): readonly string[] {
+  return useSyncExternalStore(index.subscribe, () => pick(index));
+}
+
+/** A planet: its exact collision outline, tinted by ownership every frame through the ref. */
+const Planet = memo(function Planet({ id, index }: { id: string; index: SceneIndex }) {
+  const ref = useRef<PolygonShape>(null);
+  const vertices = useMemo(() => {
+    const p = index.planetById.get(id);
+    return p ? planetOutline(p.shape, PLANET_SEGMENTS).map((v) => new Vector2(v.x, v.y)) : [];
+  }, [id, index]);
+  useFrame(() => {
+    const p = index.planetById.get(id);
+    if (p && ref.current) ref.current.color.copy(srgb(ownershipColor(p.ownership)));
+  }, -1);
+  if (vertices.length < 3) return null;
+  return (
+    <Polygon
+      ref={ref}
+      vertices={vertices}
+      color={srgb(ownershipColor(index.planetById.get(id)?.ownership ?? 0.5)).getHex(SRGBColorSpace)}
+    />
+  );
+});
+
+/** A character: three smooth-unioned circles (head, feet) and a faint team light above the head. */
+const Character = memo(function Character({ id, index }: { id: string; index: SceneIndex }) {
+  const head = useRef<MetaCircleShape>(null);
+  const left = useRef<MetaCircleShape>(null);
+  const right = useRef<MetaCircleShape>(null);
+  const glow = useRef<CircleLightShape>(null);
+  const team = index.characterById.get(id)?.team === 1 ? 1 : 0;
+  useFrame(() => {
+    const c = index.characterById.get(id);
+    if (!c) return;
+    const parts = [head.current, left.current, right.current];
+    for (let i = 0; i < 3; i++) {
+      const shape = parts[i];
+      const circle = c.circles[i];
+      if (!shape || !circle) continue;
+      shape.center.set(circle.x, circle.y);
+      shape.radius = circle.r;
+    }
+    const h = c.circles[0];
+    glow.current?.center.set(h.x + (h.x - c.x) * 0.6, h.y + (h.y - c.y) * 0.6);
+  }, -1);
+  return (
+    <>
+      <MetaCircle ref={head} radius={50} color={TEAM_CSS[team]} />
+      <MetaCircle ref={left} radius={20} color={TEAM_CSS[team]} />
+      <MetaCircle ref={right} radius={20} color={TEAM_CSS[team]} />
+      <CircleLight ref={glow} color={TEAM_CSS[team]} intensity={90} />
+    </>
+  );
+});
+
+/** Projectiles as small team-coloured lights, from a fixed pool (hidden when unused). */
+function Projectiles({ index }: { index: SceneIndex }) {
+  const refs = useRef<(CircleLightShape | null)[]>([]);
+  useFrame(() => {
+    const list = index.frame?.projectiles ?? [];
+    for (let i = 0; i < PROJECTILE_POOL; i++) {
+      const light = refs.current[i];
+      if (!light) continue;
+      const p = list[i];
+      light.visible = p !== undefined;
+      if (!p) continue;
+      light.center.set(p.x, p.y);
+      light.intensity = 20 + p.strength * 3;
+      light.color.set(TEAM_CSS[p.team === 1 ? 1 : 0]).multiplyScalar(3);
+    }
+  }, -1);
+  return (
+    <>
+      {Array.from({ length: PROJECTILE_POOL }, (_, i) => (
+        <CircleLight
+          // biome-ignore lint/suspicious/noArrayIndexKey: a fixed pool; slots never reorder
+          key={i}
+          ref={(light) => {
+            refs.current[i] = light;
+          }}
+          visible={false}
+          intensity={20}
+        />
+      ))}
+    </>
+  );
+}
+
+/** Runs the game's per-frame work before the layer renders and keeps the view on the camera. */
+function FrameDriver({
+  onFrame,
+}: {
+  onFrame(now: number, size: { width: number; height: number }): FrameState | null;
+}) {
+  const controller = useSdfLayerController();
+  useFrame((state) => {
+    const frame = onFrame(performance.now(), state.size);
+    if (!frame) return;
+    const { width, height } = state.size;
+    const view = frame.view;
+    const k = Math.max(width / view.width, height / view.height);
+    // Cover the canvas with the fair view (its aspect is clamped, so extreme shapes crop).
+    controller.setView({ center: [view.x, view.y], size: [width / k, height / k] });
+  }, -2);
+  return null;
+}
+
+export interface WorldSceneProps {
+  index: SceneIndex;
+  /** Advances the game for this frame and returns what to draw (null before the first state). */
+  onFrame(now: number, size: { width: number; height: number }): FrameState | null;
+  /** Receives the layer's render scales (for the server's metrics). */
+  scalesRef: { current: () => { distanceScale: number; lightsScale: number } };
+}
+
+function Scales({ scalesRef }: Pick<WorldSceneProps, 'scalesRef'>) {
+  const controller = useSdfLayerController();
+  scalesRef.current = () => ({
+    distanceScale: controller.sdf.settings.distanceScale,
+    lightsScale: controller.sdf.settings.lightsScale,
+  });
+  return null;
+}
+
+/**
+ * The world drawn with react-sdf2d: planets tinted by ownership, lamps as lights, characters as
+ * soft blobs, projectiles as small lights. React re-renders only when entities appear or vanish;
+ * movement is written into the drawables through refs in `useFrame`.
+ */
+export function WorldScene({ index, onFrame, scalesRef }: WorldSceneProps) {
+  const planets = useIds(index, (i) => i.planets);
+  const lamps = useIds(index, (i) => i.lamps);
+  const characters = useIds(index, (i) => i.characters);
+  return (
+    <SdfScene
+      view={{ center: [0, 0], area: 1920 * 1080 * 4 }}
+      canvas={{ gl: { alpha: true, antialias: false } }}
+      settings={{
+        // The CSS gradient behind the canvas is the sky; lights brighten it through this opacity.
+        backgroundColor: new Color(1, 1, 1),
+        backgroundOpacity: 0.3,
+        ambientLight: new Color(0.35, 0.3, 0.4),
+        lightCutoffDistance: 600,
+      }}
+    >
+      <FrameDriver onFrame={onFrame} />
+      <Scales scalesRef={scalesRef} />
+      {planets.map((id) => (
+        <Planet key={id} id={id} index={index} />
+      ))}
+      {lamps.map((id) => {
+        const lamp = index.frame?.lamps.find((l) => l.id === id);
+        return lamp ? (
+          <CircleLight
+            key={id}
+            center={[lamp.x, lamp.y]}
+            color={lamp.color}
+            intensity={lamp.intensity * LAMP_REACH}
+          />
+        ) : null;
+      })}
+      {characters.map((id) => (
+        <Character key={id} id={id} index={index} />
+      ))}
+      <Projectiles index={index} />
+    </SdfScene>
+  );
+}
