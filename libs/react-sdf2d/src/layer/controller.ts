@@ -180,6 +180,11 @@ export class SdfLayerController {
 
   /** Draws the SDF scene into the canvas (honouring the renderer's viewport). */
   renderToScreen(): void {
+    // A translucent background blends over the canvas: clear it, or old frames would accumulate.
+    if (!this.disposed && !this.contextLoss.lost && this.sdf.settings.backgroundOpacity < 1) {
+      this.gl.setRenderTarget(null);
+      this.gl.clear();
+    }
     this.draw(null);
   }
 
