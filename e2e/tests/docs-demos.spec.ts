@@ -19,8 +19,10 @@ test('the demo list here matches the site navigation (a new demo cannot go untes
 
 for (const id of DEMOS) {
   test(`demo ${id} draws a non-blank canvas beside its source`, async ({ page, docs }) => {
+    // Heavy scenes (64 shadowed lights, 5000 shapes) take seconds per frame on a busy SwiftShader.
+    test.slow();
     await page.goto(docs.url(`${SIZE}#/demo/${id}`));
-    await waitForReady(page, 80_000);
+    await waitForReady(page, 150_000);
     const canvas = page.locator('.demo-stage canvas');
     await expect(canvas).toHaveCount(1);
     const pixels = await readPixels(canvas);
