@@ -44,4 +44,13 @@ test('holding a planet raises the team score, with an ownership ring and +1 pop-
       '.world-canvas, .overlay-canvas, .world-hud, .score-value, .score-fill { display: none !important; }',
   });
   await expect(page).toHaveScreenshot('game.png');
+
+  // Every 15 s the client reports its frame rate and render scales; the server's metrics count them.
+  await expect.poll(async () => (await clientStats(page)).statsSent, { timeout: 30_000 }).toBeGreaterThan(0);
+  await expect
+    .poll(async () => {
+      const text = await (await fetch(gameServer.url('/metrics'))).text();
+      return Number(/^decla_client_fps_count(?:\{[^}]*\})? (\d+)/m.exec(text)?.[1] ?? 0);
+    })
+    .toBeGreaterThan(0);
 });

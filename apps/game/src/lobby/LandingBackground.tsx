@@ -35,16 +35,16 @@ export function LandingBackground({ onFirstFrame }: { onFirstFrame?: () => void 
     gl.setPixelRatio(1);
     const sdf = new SdfRenderer(gl, {
       settings: {
-        backgroundColor: srgb([90, 50, 70]),
-        ambientLight: new Color(0.3, 0.25, 0.35),
+        backgroundColor: srgb([150, 90, 120]),
+        ambientLight: new Color(0.45, 0.38, 0.5),
         distanceScale: 0.35,
         lightsScale: 0.5,
       },
     });
     const blobs = BLOBS.map((b) => new MetaCircle(new Vector2(), b.r, { color: srgb(b.rgb) }));
     const lights = [
-      new CircleLight(new Vector2(), new Color(1, 0.8, 0.6), 300),
-      new CircleLight(new Vector2(), new Color(0.5, 0.6, 1), 250),
+      new CircleLight(new Vector2(), new Color(1, 0.8, 0.6), 600),
+      new CircleLight(new Vector2(), new Color(0.5, 0.6, 1), 500),
     ];
     sdf.add(...([...blobs, ...lights] as unknown as Drawable[]));
     const still = new URLSearchParams(window.location.search).has('still');
