@@ -2,7 +2,6 @@ import {
   type Camera,
   HalfFloatType,
   LinearSRGBColorSpace,
-  type OrthographicCamera,
   type Scene,
   Vector2,
   type WebGLRenderer,
@@ -20,8 +19,9 @@ import {
   type SdfSettings,
 } from 'three-sdf2d';
 import type { Drawable } from '../drawable.js';
+import { frameOrthographic } from './camera.js';
 import { FrameClock } from './frame-clock.js';
-import { resolveViewArea, type SdfViewArea } from './view-area.js';
+import { resolveViewArea, type SdfViewArea, sameView } from './view-area.js';
 
 /** Options of {@link SdfLayerController}; fixed for its lifetime (a change needs a new controller). */
 export interface SdfLayerControllerOptions {
@@ -223,25 +223,9 @@ export class SdfLayerController {
     gl.autoClear = autoClear;
   }
 
-  /**
-   * Frames an orthographic camera on the view area (world units, y-up) so three.js content at world
-   * coordinates overlays the SDF scene exactly: the camera moves to the view centre (z is kept),
-   * looks down −z and spans the view. Other cameras are left alone.
-   */
+  /** Frames an orthographic camera on the view area (see {@link frameOrthographic}). */
   frameCamera(camera: Camera): void {
-    if (!(camera as OrthographicCamera).isOrthographicCamera) return;
-    const ortho = camera as OrthographicCamera & { manual?: boolean };
-    const { bottomLeft: bl, size } = this.sdf.view;
-    // r3f re-frames non-manual orthographic cameras on resize; this one is ours now.
-    ortho.manual = true;
-    ortho.position.set(bl.x + 0.5 * size.x, bl.y + 0.5 * size.y, ortho.position.z);
-    ortho.rotation.set(0, 0, 0);
-    ortho.left = -0.5 * size.x;
-    ortho.right = 0.5 * size.x;
-    ortho.bottom = -0.5 * size.y;
-    ortho.top = 0.5 * size.y;
-    ortho.zoom = 1;
-    ortho.updateProjectionMatrix();
+    frameOrthographic(camera, this.sdf.view.bottomLeft, this.sdf.view.size);
   }
 
   /** Frees the SDF renderer and the texture target; safe to call twice. */
@@ -258,25 +242,4 @@ export class SdfLayerController {
     this.target?.dispose();
     this.target = null;
   }
-}
-
-function sameValue(a: unknown, b: unknown): boolean {
-  if (Object.is(a, b)) return true;
-  if (typeof a !== 'object' || typeof b !== 'object' || a === null || b === null) return false;
-  const x = a as Record<string, unknown>;
-  const y = b as Record<string, unknown>;
-  return (
-    Array.isArray(a) === Array.isArray(b) &&
-    (Array.isArray(a) ? ['0', '1'] : ['x', 'y']).every((k) => Object.is(x[k], y[k]))
-  );
-}
-
-/** Compares two view areas field by field (vectors by component): a cheap test at every render. */
-function sameView(a: SdfViewArea | undefined, b: SdfViewArea | undefined): boolean {
-  if (a === b) return true;
-  if (!a || !b) return false;
-  const x = a as Record<string, unknown>;
-  const y = b as Record<string, unknown>;
-  const keys = Object.keys(x);
-  return keys.length === Object.keys(y).length && keys.every((k) => sameValue(x[k], y[k]));
 }

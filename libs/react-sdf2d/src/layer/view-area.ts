@@ -50,3 +50,24 @@ export function resolveViewArea(
   if (view.center === undefined) bottomLeft.set(0, 0);
   else copyVector2(bottomLeft, view.center).addScaledVector(size, -0.5);
 }
+
+function sameValue(a: unknown, b: unknown): boolean {
+  if (Object.is(a, b)) return true;
+  if (typeof a !== 'object' || typeof b !== 'object' || a === null || b === null) return false;
+  const x = a as Record<string, unknown>;
+  const y = b as Record<string, unknown>;
+  return (
+    Array.isArray(a) === Array.isArray(b) &&
+    (Array.isArray(a) ? ['0', '1'] : ['x', 'y']).every((k) => Object.is(x[k], y[k]))
+  );
+}
+
+/** Compares two view areas field by field (vectors by component): a cheap test at every render. */
+export function sameView(a: SdfViewArea | undefined, b: SdfViewArea | undefined): boolean {
+  if (a === b) return true;
+  if (!a || !b) return false;
+  const x = a as Record<string, unknown>;
+  const y = b as Record<string, unknown>;
+  const keys = Object.keys(x);
+  return keys.length === Object.keys(y).length && keys.every((k) => sameValue(x[k], y[k]));
+}

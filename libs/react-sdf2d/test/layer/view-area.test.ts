@@ -1,6 +1,6 @@
 import { Vector2 } from 'three';
 import { describe, expect, test } from 'vitest';
-import { resolveViewArea, type SdfViewArea } from '../../src/layer/view-area.js';
+import { resolveViewArea, type SdfViewArea, sameView } from '../../src/layer/view-area.js';
 
 function resolve(view: SdfViewArea | undefined, width = 400, height = 200) {
   const bottomLeft = new Vector2(NaN, NaN);
@@ -49,4 +49,13 @@ describe('resolveViewArea', () => {
       size: [200, 100],
     });
   });
+});
+
+test('sameView compares view areas by value (inline objects at every render are equal)', () => {
+  expect(sameView({ center: [0, 0], height: 10 }, { center: [0, 0], height: 10 })).toBe(true);
+  expect(sameView({ center: { x: 1, y: 2 }, area: 5 }, { center: { x: 1, y: 2 }, area: 5 })).toBe(true);
+  expect(sameView({ center: [0, 0], height: 10 }, { center: [0, 1], height: 10 })).toBe(false);
+  expect(sameView({ center: [0, 0], height: 10 }, { center: [0, 0], width: 10 })).toBe(false);
+  expect(sameView(undefined, { pixelSize: 1 })).toBe(false);
+  expect(sameView(undefined, undefined)).toBe(true);
 });
