@@ -24,6 +24,7 @@ const { values: flags } = parseArgs({
     'sweep-lights': { type: 'string', default: '1,2,4,8,16,32' },
     'sweep-frames': { type: 'string', default: '5' },
     'sdf2d-steps': { type: 'string', default: '0,1,2,4,8,16,32,64' },
+    'sweep-variants': { type: 'string', default: 'memoised,tiled,sdf2d' },
     'no-sweep': { type: 'boolean', default: false },
     'no-naive': { type: 'boolean', default: false },
     seed: { type: 'string', default: '1' },
@@ -83,7 +84,9 @@ function makeScene(objects: number, lights: number, coverage = false) {
     width,
     height,
     circles,
-    lights: lightList,
+    // Coverage is geometric: no lights, ambient 1, no penetration loss, so a pixel shows as object
+    // (red over blue) exactly when the renderer's coverage of it exceeds one half.
+    lights: coverage ? [] : lightList,
     shadowTraceCount: num('steps'),
     distanceScale: num('distance-scale'),
     coverage,
@@ -220,7 +223,8 @@ try {
   if (!flags['no-sweep']) {
     const sweepFrames = num('sweep-frames');
     const point = async (axis: 'objects' | 'lights', value: number, scene: object) => {
-      for (const [variant, t] of await timeInterleaved(page, fast, scene, sweepFrames, 1)) {
+      const chosen = String(flags['sweep-variants']).split(',') as Variant[];
+      for (const [variant, t] of await timeInterleaved(page, chosen, scene, sweepFrames, 1)) {
         sweep.push({ axis, value, variant, ms: t.ms });
         console.log(
           `sweep ${axis.padEnd(7)} ${String(value).padStart(5)} ${variant.padEnd(9)} ${t.ms.toFixed(1)} ms`,

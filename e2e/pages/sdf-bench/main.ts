@@ -67,6 +67,7 @@ async function setupThree(variant: Variant, scene: BenchScene): Promise<Active> 
       lightsScale: 1,
       shadowTraceCount: scene.shadowTraceCount,
       backgroundColor: new THREE.Color(...backgroundColor(scene.coverage)),
+      ...(scene.coverage ? { ambientLight: new THREE.Color(1, 1, 1), lightPenetrationRatio: 1 } : {}),
     },
   });
   sdf.setViewArea(new THREE.Vector2(0, 0), new THREE.Vector2(scene.width, scene.height));
@@ -118,6 +119,7 @@ async function setupSdf2d(scene: BenchScene, circleSteps: number[]): Promise<Act
   const renderer = await compile(canvas, [Circle2d.descriptor, Sdf2dCircleLight.descriptor], {
     shadowTraceCount: scene.shadowTraceCount,
     backgroundColor: [...backgroundColor(scene.coverage), 1],
+    ...(scene.coverage ? { lightPenetrationRatio: 1 } : {}),
   });
   renderer.setRuntimeSettings({
     distanceRenderScale: scene.distanceScale,
@@ -125,6 +127,7 @@ async function setupSdf2d(scene: BenchScene, circleSteps: number[]): Promise<Act
     motionBlur: 0,
     tileMultiplier: 8,
     enableHighDpiRendering: false,
+    ...(scene.coverage ? { ambientLight: [1, 1, 1] } : {}),
   });
   renderer.setViewArea([0, scene.height], [scene.width, scene.height]);
   const circles = scene.circles.map(([x, y, r]) => new Circle2d([x, y], r));

@@ -290,7 +290,11 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     stats.variantsPending = this.distance.pendingCount;
     stats.variantsReady = this.distance.variants.size - stats.variantsPending;
     if (this.distance.hasQueued) {
-      this.distance.compilePending(r).then(() => this.dispatchEvent({ type: 'compiled' }));
+      this.distance.compilePending(r).then(
+        () => this.dispatchEvent({ type: 'compiled' }),
+        // A lost context rejects pending compiles; rebuild() recompiles everything.
+        () => undefined,
+      );
     }
     stats.cpuMs = performance.now() - start;
     this.dispatchEvent({ type: 'render', stats });
