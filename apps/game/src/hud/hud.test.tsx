@@ -7,6 +7,7 @@ import { StoreProvider } from '../store/context.js';
 import { createGameStore } from '../store/game-store.js';
 import { emptyFrame } from '../world/frame.js';
 import { Announcements } from './Announcements.js';
+import { RoundEndCard } from './RoundEndCard.js';
 import { ScoreBar } from './ScoreBar.js';
 import { edgePoint, WorldHud } from './world-hud.js';
 
@@ -52,6 +53,39 @@ describe('HUD', () => {
     expect(screen.getByRole('status').textContent).toBe('Reviving in 4');
     act(() => store.getState().patch({ round: { ...store.getState().round, phase: 'ended', winner: 1 } }));
     expect(screen.getByRole('status').textContent).toBe('red won the round');
+  });
+
+  it('shows the round-end card with the winner, scores and best players only while ended', () => {
+    const store = createGameStore();
+    const { container } = render(
+      <StoreProvider store={store}>
+        <RoundEndCard />
+      </StoreProvider>,
+    );
+    expect(container.textContent).toBe('');
+    act(() =>
+      store.getState().patch({
+        round: {
+          number: 2,
+          phase: 'ended',
+          winner: 0,
+          nextRoundIn: 5,
+          scores: [1000, 640],
+          scoreLimit: 1000,
+        },
+        players: {
+          a: { id: 'a', name: 'Ann', team: 0, isBot: false, kills: 7, deaths: 1 },
+          b: { id: 'b', name: 'Bob', team: 1, isBot: false, kills: 9, deaths: 3 },
+        },
+      }),
+    );
+    expect(screen.getByRole('heading').textContent).toBe('decla wins');
+    expect(container.textContent).toContain('1000 : 640');
+    expect(screen.getAllByRole('listitem').map((li) => li.textContent?.split(' —')[0])).toEqual([
+      'Bob',
+      'Ann',
+    ]);
+    expect(container.textContent).toContain('Next world in 5 s');
   });
 
   it('places tags over heads and arrows on the screen edge, reusing elements between frames', () => {
