@@ -5,6 +5,8 @@ import { Chart, type Series } from './Chart.js';
 import { type BenchResult, runBenchmark } from './run.js';
 
 const COLORS = ['#d15652', '#4069a5', '#52a540', '#c9a227'];
+/** Canvas sizes to pick from; 2560×1080 is the thesis' measurement size. */
+const SIZES = ['640x360', '1280x720', '1920x1080', '2560x1080'];
 
 /** `?counts=50,200` etc. override the defaults (the browser test runs a tiny benchmark). */
 function listParam(name: string, fallback: number[]): number[] {
@@ -25,6 +27,7 @@ export function BenchmarkPage() {
   const [progress, setProgress] = useState('Not started.');
   const [gpu, setGpu] = useState('');
   const [running, setRunning] = useState(false);
+  const [size, setSize] = useState(() => `${numberParam('w') ?? 640}x${numberParam('h') ?? 360}`);
 
   const start = () => {
     if (!host.current) return;
@@ -35,8 +38,8 @@ export function BenchmarkPage() {
     setRunning(true);
     resetReady();
     runBenchmark(host.current, {
-      width: numberParam('w') ?? 640,
-      height: numberParam('h') ?? 360,
+      width: Number(size.split('x')[0]),
+      height: Number(size.split('x')[1]),
       counts: listParam('counts', [100, 250, 500, 1000, 2000, 4000, 8000]),
       lightCounts: listParam('lights', [2, 8]),
       frames: numberParam('frames') ?? 30,
@@ -74,10 +77,22 @@ export function BenchmarkPage() {
         <p>
           Renders scenes of random circles in your browser and measures the median time of a frame — the
           distance pass, the lighting pass and a one-pixel read-back that waits for the GPU to finish — for a
-          growing number of objects, with 2 and 8 lights. The thesis measured sdf-2d at 1.85 ms for 200
-          objects and 2 lights at 2560×1080 on an RX 590.
+          growing number of objects, with 2 and 8 lights, at the default settings (distance field at half
+          resolution, shadows at half the lighting resolution, 16 shadow steps, 8×8 tiles), one pixel per CSS
+          pixel. The thesis measured sdf-2d at 1.85 ms for 200 objects and 2 lights at 2560×1080 on an RX 590.
+          The full-size canvas is shown scaled down.
         </p>
         <p>
+          <label>
+            Canvas{' '}
+            <select value={size} disabled={running} onChange={(e) => setSize(e.target.value)}>
+              {[...new Set([size, ...SIZES])].map((s) => (
+                <option key={s} value={s}>
+                  {s.replace('x', '×')}
+                </option>
+              ))}
+            </select>
+          </label>{' '}
           <button type="button" onClick={start} disabled={running}>
             {running ? 'Running…' : results.length > 0 ? 'Run again' : 'Run benchmark'}
           </button>{' '}

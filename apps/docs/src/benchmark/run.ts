@@ -46,7 +46,8 @@ export function gpuName(renderer: WebGLRenderer): string {
  */
 export async function runBenchmark(canvasHost: HTMLElement, options: BenchOptions): Promise<string> {
   const renderer = new WebGLRenderer({ preserveDrawingBuffer: false });
-  renderer.setSize(options.width, options.height);
+  // No inline CSS size: large canvases are drawn at full resolution but shown scaled to the page.
+  renderer.setSize(options.width, options.height, false);
   canvasHost.replaceChildren(renderer.domElement);
   const gl = renderer.getContext();
   const pixel = new Uint8Array(4);
