@@ -77,7 +77,7 @@ try {
     frameMsP50: pick(0.5),
     frameMsP95: pick(0.95),
     fps: times.length > 0 ? 1000 / mean(times) : 0,
-    cpuRenderMsMean: mean(cpu),
+    cpuHudMsMean: mean(cpu),
     renderer: await page.evaluate(() => {
       const gl = document.createElement('canvas').getContext('webgl2');
       const info = gl?.getExtension('WEBGL_debug_renderer_info');
@@ -88,7 +88,7 @@ try {
     `decla.red client, ${width}×${height}, ${result.charactersOnScreenMean.toFixed(1)} characters on screen (min ${result.charactersOnScreenMin}):`,
   );
   console.log(
-    `  frame time mean ${result.frameMsMean.toFixed(1)} ms, p50 ${result.frameMsP50.toFixed(1)} ms, p95 ${result.frameMsP95.toFixed(1)} ms (${result.fps.toFixed(1)} fps); CPU per frame ${result.cpuRenderMsMean.toFixed(2)} ms; ${result.renderer}`,
+    `  frame time mean ${result.frameMsMean.toFixed(1)} ms, p50 ${result.frameMsP50.toFixed(1)} ms, p95 ${result.frameMsP95.toFixed(1)} ms (${result.fps.toFixed(1)} fps); HUD + overlay CPU per frame ${result.cpuHudMsMean.toFixed(2)} ms; ${result.renderer}`,
   );
   const out = resolve(import.meta.dirname, '../bench-results');
   mkdirSync(out, { recursive: true });
