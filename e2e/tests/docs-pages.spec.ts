@@ -52,3 +52,25 @@ test('the API reference is part of the site and covers both libraries', async ({
       await expect(page.locator(`a:text-is("${symbol}")`).first()).toBeAttached();
   }
 });
+
+test('links inside the guides point at pages that exist', async ({ page, docs, request }) => {
+  await page.goto(docs.url(''));
+  await waitForReady(page);
+  const pages = new Set(
+    await page.locator('nav a[href^="#/"]').evaluateAll((as) => as.map((a) => a.getAttribute('href') ?? '')),
+  );
+  const guides = [...pages].filter((href) => href.startsWith('#/guide/'));
+  for (const guide of ['#/', ...guides]) {
+    await page.goto(docs.url(guide));
+    await waitForReady(page);
+    const hrefs = await page
+      .locator('article a')
+      .evaluateAll((as) => as.map((a) => a.getAttribute('href') ?? ''));
+    for (const href of hrefs) {
+      if (href.startsWith('#/')) expect(pages.has(href) || href === '#/', `${guide} → ${href}`).toBe(true);
+      else if (href.startsWith('api/')) {
+        expect((await request.get(docs.url(href))).status(), `${guide} → ${href}`).toBe(200);
+      }
+    }
+  }
+});
