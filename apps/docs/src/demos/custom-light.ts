@@ -3,10 +3,12 @@ import {
   Capsule,
   circleLightDescriptor,
   defineLight,
-  Hexagon,
+  defineShape,
   Light,
   runSdfAnimation,
   SdfRenderer,
+  Shape,
+  type ShapeColorOptions,
 } from 'three-sdf2d';
 import type { DemoHost } from './types.js';
 
@@ -37,6 +39,28 @@ class WheelLight extends Light {
   }
 }
 
+// A custom shape too: a ring. GLSL distance, property layout, and a CPU lower bound for tiling.
+const ringDescriptor = defineShape<Ring>({
+  name: 'ring',
+  properties: { center: 'position', radius: 'float', width: 'float' },
+  glsl: `float sdf(vec2 p, vec2 center, float radius, float width) {
+  return abs(length(p - center) - radius) - width;
+}`,
+  lowerBound: (ring, p) => Math.abs(p.distanceTo(ring.center) - ring.radius) - ring.width,
+});
+
+class Ring extends Shape {
+  readonly descriptor = ringDescriptor;
+  constructor(
+    public center: Vector2,
+    public radius: number,
+    public width: number,
+    options?: ShapeColorOptions,
+  ) {
+    super(options);
+  }
+}
+
 export default function customLight({ container, width, height, drawn }: DemoHost): () => void {
   const renderer = new WebGLRenderer();
   renderer.setSize(width, height);
@@ -61,10 +85,10 @@ export default function customLight({ container, width, height, drawn }: DemoHos
       { color: 0xdddddd },
     );
   });
-  const rocks = [0.15, 0.85].map(
-    (x) => new Hexagon(new Vector2(view.x * x, view.y * 0.5), 45, { color: 0xbbbbbb }),
+  const rings = [0.15, 0.85].map(
+    (x) => new Ring(new Vector2(view.x * x, view.y * 0.5), 40, 8, { color: 0xbbbbbb }),
   );
-  sdf.add(...spokes, ...rocks);
+  sdf.add(...spokes, ...rings);
 
   const wheel = new WheelLight(center.clone(), 0xffffff, 220);
   sdf.add(wheel);
@@ -76,6 +100,7 @@ export default function customLight({ container, width, height, drawn }: DemoHos
   const animation = runSdfAnimation(sdf, ({ time }) => {
     wheel.phase = time * 0.1;
     wheel.center.set(center.x + 40 * Math.cos(time * 0.7), center.y + 30 * Math.sin(time * 0.9));
+    for (const ring of rings) ring.radius = 40 + 10 * Math.sin(time * 1.5); // fields are live
   });
 
   return () => {

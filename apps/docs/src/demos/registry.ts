@@ -75,9 +75,10 @@ export const demos: readonly DemoEntry[] = [
   },
   {
     id: 'custom-light',
-    title: 'Custom light',
+    title: 'Custom light and shape',
     file: 'custom-light.ts',
-    summary: 'A colour-wheel light defined with defineLight and a few lines of GLSL; shadows come for free.',
+    summary:
+      'A colour-wheel light made with defineLight and a ring made with defineShape, each a few lines of GLSL; shadows come for free.',
     beyond: true,
     load: () => import('./custom-light.js'),
     source: () => import('./custom-light.ts?raw'),

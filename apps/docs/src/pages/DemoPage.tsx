@@ -17,7 +17,7 @@ function stageSize(): { width: number; height: number } {
 function describe(ms: number, s: Readonly<SdfFrameStats>): string {
   const lights = s.lightsDrawn + s.lightsCulled;
   return (
-    `${ms.toFixed(1)} ms per frame · ${s.shapes} shapes · ${lights} lights · ` +
+    `${ms.toFixed(1)} ms per frame · ${s.shapes} shapes · ${lights} light${lights === 1 ? '' : 's'} · ` +
     `${s.tilesDrawn} tiles (max ${s.maxObjectsPerTile} objects) · ${s.drawCalls} draw calls · ` +
     `distance field ${s.distanceWidth}×${s.distanceHeight}`
   );
