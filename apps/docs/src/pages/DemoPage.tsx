@@ -68,7 +68,13 @@ export function DemoPage({ demo }: { demo: DemoEntry }) {
       </header>
       <div className="demo-grid">
         <figure>
-          <div ref={stage} className="demo-stage" style={{ width: size.width, height: size.height }} />
+          <div
+            ref={stage}
+            className="demo-stage"
+            role="img"
+            aria-label={`${demo.title} demo`}
+            style={{ width: size.width, height: size.height }}
+          />
           <figcaption aria-live="polite" style={{ maxWidth: size.width }}>
             {status}
           </figcaption>
