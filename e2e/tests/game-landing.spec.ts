@@ -1,7 +1,10 @@
 import { expect, test, waitForReady } from '../support/fixtures.js';
-import { gameState, openLobby } from '../support/game-helpers.js';
+import { gameState, openLobby, quickPlay, secondPlayer } from '../support/game-helpers.js';
 
-test.use({ gameServerArgs: ['--bot-count', '0', '--seed', '7'], viewport: { width: 640, height: 560 } });
+test.use({
+  gameServerArgs: ['--bot-count', '0', '--seed', '7', '--score-limit', '100'],
+  viewport: { width: 640, height: 560 },
+});
 
 test('landing page: name remembered, live room list, baseline screenshot', async ({ page, gameServer }) => {
   await openLobby(page, gameServer, 'Ada', '?still');
@@ -20,4 +23,19 @@ test('landing page: name remembered, live room list, baseline screenshot', async
   await expect(page).toHaveScreenshot('landing.png');
   const state = await gameState(page);
   expect(state.screen).toBe('lobby');
+});
+
+test('the room list stays live: a player joining elsewhere shows up', async ({
+  page,
+  browser,
+  gameServer,
+}) => {
+  await openLobby(page, gameServer, 'Watcher');
+  await expect(page.locator('.room-card').first()).toContainText('0/16 players');
+  const other = await secondPlayer(browser, gameServer, 'Joiner');
+  await quickPlay(other.page);
+  await expect(page.locator('.room-card').first()).toContainText('1/16 players', { timeout: 15_000 });
+  // The joiner holds a planet: the round progress on the card moves too.
+  await expect(page.locator('.room-card').first()).not.toContainText('· 0 %', { timeout: 30_000 });
+  await other.context.close();
 });
