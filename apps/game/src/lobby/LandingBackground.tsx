@@ -39,7 +39,6 @@ function Drift({ still, onFirstFrame }: { still: boolean; onFirstFrame?: () => v
     <>
       {BLOBS.map((b, i) => (
         <MetaCircle
-          // biome-ignore lint/suspicious/noArrayIndexKey: a fixed list
           key={i}
           ref={(shape) => {
             blobs.current[i] = shape;

@@ -23,6 +23,7 @@ export function RoomList({ rooms, canJoin, onJoin }: RoomListProps) {
             <div className="room-phase">{phaseLabel(room)}</div>
             <button
               type="button"
+              className="room-join"
               disabled={!canJoin || full}
               aria-label={`Join ${room.name} (${room.players} of ${room.playerLimit} players)`}
               onClick={() => onJoin(room.roomId)}

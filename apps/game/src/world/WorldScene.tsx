@@ -99,7 +99,6 @@ function Projectiles({ index }: { index: SceneIndex }) {
     <>
       {Array.from({ length: PROJECTILE_POOL }, (_, i) => (
         <CircleLight
-          // biome-ignore lint/suspicious/noArrayIndexKey: a fixed pool; slots never reorder
           key={i}
           ref={(light) => {
             refs.current[i] = light;
