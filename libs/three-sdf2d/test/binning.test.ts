@@ -108,6 +108,25 @@ describe('planTile', () => {
     }
   });
 
+  it('splits crowded tiles (adaptive tiles) down to maxSplits, fewer objects per leaf', () => {
+    const objects = circles(200, 4, 1000, 20);
+    const tile = { x0: 0, y0: 0, x1: 1000, y1: 1000 };
+    const input = {
+      objects: [objects],
+      clamp: 20,
+      steps: [[0, 1, 2, 4, 8, 16, 32, 64, 256]],
+      maxSplits: 2,
+      minTileSize: 1,
+    };
+    const whole = planTile(tile, input);
+    const adaptive = planTile(tile, { ...input, splitAbove: 16 });
+    expect(whole).toHaveLength(1);
+    expect(adaptive.length).toBeGreaterThan(4);
+    const mean = (ls: typeof adaptive) => ls.reduce((a, l) => a + l.counts[0]!, 0) / ls.length;
+    expect(mean(adaptive)).toBeLessThan(mean(whole) / 4);
+    for (const leaf of adaptive) if (leaf.depth < 2) expect(leaf.counts[0]).toBeLessThanOrEqual(16);
+  });
+
   it('does not split a tile that fits', () => {
     const objects = circles(3, 2);
     const leaves = planTile(
