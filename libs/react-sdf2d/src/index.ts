@@ -29,7 +29,7 @@ export {
 export { SdfLayer, type SdfLayerProps } from './components/SdfLayer.js';
 export { SdfQualityMonitor, type SdfQualityMonitorProps } from './components/SdfQualityMonitor.js';
 export { SdfScene, type SdfSceneProps } from './components/SdfScene.js';
-export type { SdfSettingsProp } from './components/settings-props.js';
+export type { SdfColorSettingKeys, SdfSettingsProp } from './components/settings-props.js';
 export { SdfLayerContext } from './context.js';
 export type { Drawable } from './drawable.js';
 export { useSdfInsights } from './hooks/insights.js';
@@ -48,10 +48,12 @@ export {
   useSdfTexture,
   useWorldToDisplay,
 } from './hooks/renderer.js';
+export { frameOrthographic } from './layer/camera.js';
 export { SdfLayerController, type SdfLayerControllerOptions } from './layer/controller.js';
 export { FrameClock, type FrameSink } from './layer/frame-clock.js';
 export { resolveViewArea, type SdfViewArea } from './layer/view-area.js';
 export {
+  type DrawableFieldKeys,
   type DrawableFieldProps,
   type FieldInput,
   toVector2,

@@ -23,6 +23,7 @@ export {
   type CombineMode,
   defineShape,
   type PropertyKind,
+  type PropertyLayout,
   type PropertySpec,
   type ShapeDescriptor,
   type ShapeDescriptorInput,

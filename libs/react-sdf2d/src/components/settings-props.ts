@@ -2,11 +2,12 @@ import { Color, type ColorRepresentation } from 'three';
 import type { SdfSettings } from 'three-sdf2d';
 
 /** Colour fields of {@link SdfSettings}; props accept any ColorRepresentation for them. */
-type ColorKeys = 'ambientLight' | 'backgroundColor';
+/** Settings that take any three.js colour representation in props. */
+export type SdfColorSettingKeys = 'ambientLight' | 'backgroundColor';
 
 /** `settings` prop of `<SdfLayer>` / `<SdfScene>`: three-sdf2d's settings, colours as ColorRepresentation. */
-export type SdfSettingsProp = Partial<Omit<SdfSettings, ColorKeys>> & {
-  readonly [K in ColorKeys]?: ColorRepresentation;
+export type SdfSettingsProp = Partial<Omit<SdfSettings, SdfColorSettingKeys>> & {
+  readonly [K in SdfColorSettingKeys]?: ColorRepresentation;
 };
 
 /**
