@@ -36,7 +36,7 @@ async function main(argv: string[]): Promise<void> {
   const game = createGameServer({
     room: config.room,
     redisUrl: config.redisUrl,
-    ...(config.redisUrl ? { publicAddress: `${config.host}:${port}` } : {}),
+    ...(config.redisUrl ? { publicAddress: config.publicAddress ?? `${config.host}:${port}` } : {}),
     gameDir,
     docsDir,
     handleSignals: true,

@@ -13,6 +13,17 @@ function problemsOf(fn: () => unknown): readonly string[] {
 }
 
 describe('parseServerConfig', () => {
+  it('takes a public address for proxied processes and rejects one with a scheme', () => {
+    expect(parseServerConfig([], {}).publicAddress).toBeNull();
+    expect(parseServerConfig(['--public-address', 'play.example.com/p1'], {}).publicAddress).toBe(
+      'play.example.com/p1',
+    );
+    expect(parseServerConfig([], { PUBLIC_ADDRESS: '10.0.0.2:3001' }).publicAddress).toBe('10.0.0.2:3001');
+    expect(problemsOf(() => parseServerConfig(['--public-address', 'wss://x.example'], {}))).toEqual([
+      expect.stringContaining('--public-address (PUBLIC_ADDRESS)'),
+    ]);
+  });
+
   it('uses the documented defaults', () => {
     const config = parseServerConfig([], {});
     expect(config.port).toBe(3000);

@@ -15,6 +15,11 @@ export interface ServerConfig {
   host: string;
   /** Redis URL; when set, rooms are shared with other processes through RedisPresence + RedisDriver. */
   redisUrl: string | null;
+  /**
+   * Address clients use to reach this process when rooms are shared over Redis (`host:port` or
+   * `host/path` behind a reverse proxy); null = the bound host and port.
+   */
+  publicAddress: string | null;
   /** Rooms created in this process at start so the lobby is never empty. */
   initialRooms: number;
   /** Options of every room this process hosts. */
@@ -61,6 +66,11 @@ export const FLAGS: Readonly<Record<string, FlagSpec>> = {
     env: 'REDIS_URL',
     kind: 'string',
     description: 'share matchmaking over Redis (default off)',
+  },
+  'public-address': {
+    env: 'PUBLIC_ADDRESS',
+    kind: 'string',
+    description: 'address clients reach this process at behind a proxy (with --redis-url)',
   },
 };
 
@@ -148,6 +158,13 @@ export function parseServerConfig(
   if (redisUrl !== null && !/^rediss?:\/\/.+/.test(redisUrl)) {
     problems.push(`--redis-url (REDIS_URL) must start with redis:// or rediss:// (got ${redisUrl})`);
   }
+  const publicAddress = raw('public-address') ?? null;
+  // Colyseus prefixes it with the client's scheme, so it must be a bare host[:port][/path].
+  if (publicAddress !== null && !/^[A-Za-z0-9.-]+(:\d{1,5})?(\/[\w./-]*)?$/.test(publicAddress)) {
+    problems.push(
+      `--public-address (PUBLIC_ADDRESS) must look like host:port or host/path (got ${publicAddress})`,
+    );
+  }
   let resolved: ResolvedRoomOptions | undefined;
   try {
     resolved = resolveRoomOptions(room);
@@ -166,6 +183,7 @@ export function parseServerConfig(
     port: port ?? 3000,
     host,
     redisUrl,
+    publicAddress,
     initialRooms: rooms ?? 1,
     room: resolved,
   } satisfies ServerConfig;
