@@ -4,6 +4,7 @@ import { resolveServerUrl } from './server-url.js';
 
 const room = (roomId: string, players: number, playerLimit = 16, roundProgress = 0) => ({
   roomId,
+  processId: 'p1',
   name: roomId,
   players,
   playerLimit,

@@ -1,15 +1,6 @@
-/** A room in the lobby listing, as the server's `GET /rooms` and `/rooms/stream` send it. */
-export interface RoomListing {
-  roomId: string;
-  name: string;
-  players: number;
-  playerLimit: number;
-  bots: number;
-  round: number;
-  phase: string;
-  roundProgress: number;
-  locked: boolean;
-}
+import type { RoomListing } from '@decla-red/game-core';
+
+export type { RoomListing };
 
 function isListing(value: unknown): value is RoomListing {
   if (typeof value !== 'object' || value === null) return false;
@@ -26,6 +17,7 @@ export function parseListings(body: unknown): RoomListing[] {
   if (!Array.isArray(body)) return [];
   return body.filter(isListing).map((room) => ({
     roomId: room.roomId,
+    processId: typeof room.processId === 'string' ? room.processId : '',
     name: typeof room.name === 'string' ? room.name : 'decla.red',
     players: room.players,
     playerLimit: room.playerLimit,

@@ -31,14 +31,8 @@ export interface ProjectileEntry {
   readonly strength: number;
 }
 
-export interface PlayerInfoEntry {
-  readonly id: string;
-  readonly name: string;
-  readonly team: number;
-  readonly isBot: boolean;
-  readonly kills: number;
-  readonly deaths: number;
-}
+/** A player as the state reader sees it: the scoreboard line. */
+export type PlayerInfoEntry = PlayerEntry;
 
 export interface RoundEntry {
   readonly number: number;

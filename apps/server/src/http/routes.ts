@@ -1,26 +1,11 @@
 import { matchMaker } from '@colyseus/core';
-import { ROOM_NAME } from '@decla-red/game-core';
+import { ROOM_NAME, type RoomListing } from '@decla-red/game-core';
 import type express from 'express';
 import type { RoomMetadata } from '../room/metadata.js';
 import { gameMetrics } from './metrics.js';
 import { serveStatic, staticRoots } from './static.js';
 
-/** One room in the lobby listing (`GET /rooms`, `GET /rooms/stream`). */
-export interface RoomListing {
-  roomId: string;
-  /** Process hosting the room; differs between rooms when several processes share Redis. */
-  processId: string;
-  name: string;
-  /** Connected humans and the most the room takes. */
-  players: number;
-  playerLimit: number;
-  bots: number;
-  round: number;
-  phase: string;
-  /** Leading team's score as a percentage of the score limit, 0–100. */
-  roundProgress: number;
-  locked: boolean;
-}
+export type { RoomListing };
 
 /** Reads every listed game room from the matchmaker (all processes when Redis is used). */
 export async function listRooms(): Promise<RoomListing[]> {
