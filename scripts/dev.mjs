@@ -8,7 +8,7 @@ const children = [
     stdio: 'inherit',
     env: { ...process.env, PORT: serverPort },
   }),
-  spawn('pnpm', ['--filter', '@decla-red/game', 'run', 'dev', '--', '--host', '127.0.0.1'], {
+  spawn('pnpm', ['--filter', '@decla-red/game', 'exec', 'vite', '--host', '127.0.0.1'], {
     stdio: 'inherit',
     env: { ...process.env, VITE_SERVER_URL: `http://127.0.0.1:${serverPort}` },
   }),
