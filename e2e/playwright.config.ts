@@ -26,7 +26,9 @@ export default defineConfig({
   },
   fullyParallel: true,
   workers: 2,
-  retries: process.env['CI'] ? 1 : 0,
+  // SwiftShader on shared CPUs makes timing-based tests (autoscaling, netcode) occasionally slow; a
+  // retry is reported as "flaky" in the summary, so it stays visible.
+  retries: 1,
   reporter: [['list'], ['html', { open: 'never', outputFolder: 'playwright-report' }]],
   use: {
     viewport: { width: 480, height: 320 },
