@@ -115,6 +115,9 @@ describe('GameRoom', () => {
     if (!ch) throw new Error('no character');
     ch.kills = 3;
     ch.deaths = 1;
+    // The score reaches the schema at the next patch; drop only once it has, so the test is about
+    // what survives the reconnection rather than about patch timing.
+    await until(() => room.state.players.get(a.sessionId)?.kills === 3, 3000, 'score synced');
     const token = a.reconnectionToken;
     a.reconnection.enabled = false;
     a.connection.close(3000, 'network lost');
