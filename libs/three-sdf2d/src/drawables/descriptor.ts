@@ -71,7 +71,8 @@ export interface PropertyLayout {
   readonly isArray: boolean;
 }
 
-const identifier = /^[A-Za-z][A-Za-z0-9]*$/;
+/** Names of user types and their properties become GLSL identifiers: a letter, then letters and digits. */
+export const glslIdentifier = /^[A-Za-z][A-Za-z0-9]*$/;
 
 /** Packs properties into vec4 slots: vec2s never straddle a slot, floats fill gaps. */
 export function layoutProperties(properties: Readonly<Record<string, PropertySpec>>): {
@@ -81,7 +82,8 @@ export function layoutProperties(properties: Readonly<Record<string, PropertySpe
   const layout: PropertyLayout[] = [];
   let cursor = 0;
   for (const [name, spec] of Object.entries(properties)) {
-    if (!identifier.test(name)) throw new Error(`three-sdf2d: property name "${name}" must be alphanumeric`);
+    if (!glslIdentifier.test(name))
+      throw new Error(`three-sdf2d: property name "${name}" must be alphanumeric`);
     const kind = typeof spec === 'string' ? spec : spec.kind;
     const count = typeof spec === 'string' ? 1 : spec.count;
     const isArray = typeof spec !== 'string';
@@ -116,7 +118,7 @@ export function layoutProperties(properties: Readonly<Record<string, PropertySpe
  * ```
  */
 export function defineShape<S>(input: ShapeDescriptorInput<S>): ShapeDescriptor<S> {
-  if (!identifier.test(input.name))
+  if (!glslIdentifier.test(input.name))
     throw new Error(`three-sdf2d: shape name "${input.name}" must be alphanumeric`);
   if (!/\bsdf\s*\(/.test(input.glsl))
     throw new Error(`three-sdf2d: shape "${input.name}" GLSL must define sdf(...)`);

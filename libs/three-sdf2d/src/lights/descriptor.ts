@@ -1,5 +1,10 @@
 import type { Color, Vector2 } from 'three';
-import { layoutProperties, type PropertyLayout, type PropertySpec } from '../drawables/descriptor.js';
+import {
+  glslIdentifier,
+  layoutProperties,
+  type PropertyLayout,
+  type PropertySpec,
+} from '../drawables/descriptor.js';
 
 /** Everything the renderer needs to shade with a user or built-in light type. */
 export interface LightDescriptorInput {
@@ -44,7 +49,7 @@ export interface LightDescriptor {
  * ```
  */
 export function defineLight(input: LightDescriptorInput): LightDescriptor {
-  if (!/^[A-Za-z][A-Za-z0-9]*$/.test(input.name))
+  if (!glslIdentifier.test(input.name))
     throw new Error(`three-sdf2d: light name "${input.name}" must be alphanumeric`);
   if (input.properties['center'] !== 'position') {
     throw new Error(`three-sdf2d: light "${input.name}" needs a property center: 'position'`);
