@@ -28,6 +28,8 @@ const { values: flags } = parseArgs({
     'no-sweep': { type: 'boolean', default: false },
     'no-naive': { type: 'boolean', default: false },
     seed: { type: 'string', default: '1' },
+    // JSON merged into the tiled variant's settings, e.g. '{"shadowScale":0.35}' (experiments).
+    'tiled-settings': { type: 'string', default: '{}' },
   },
 });
 const num = (k: keyof typeof flags) => Number(flags[k]);
@@ -186,7 +188,8 @@ try {
   const page = await browser.newPage({ viewport: { width, height }, deviceScaleFactor: 1 });
   page.on('pageerror', (e) => console.error('page error:', e.message));
   page.on('console', (m) => m.type() === 'error' && console.error('console:', m.text()));
-  await page.goto(`${server.url}sdf-bench/`);
+  const query = `settings=${encodeURIComponent(String(flags['tiled-settings']))}`;
+  await page.goto(`${server.url}sdf-bench/?${query}`);
   await page.waitForFunction(() => (window as unknown as W).__ready === true);
   const objects = num('objects');
   const lights = num('lights');
@@ -214,6 +217,25 @@ try {
       `${variant.padEnd(9)} ${t.ms.toFixed(1).padStart(9)} ms  coverage ${(100 * c.coverage).toFixed(3)} %  extra ${(100 * c.extra).toFixed(3)} %  frames ${t.times.map((x) => x.toFixed(0)).join(' ')}`,
     );
   }
+  // Where a tiled frame's time goes: 1-pixel read-backs after the distance pass and at the end
+  // (a separate page load: the read-backs themselves cost a little).
+  await page.goto(`${server.url}sdf-bench/?profile&${query}`);
+  await page.waitForFunction(() => (window as unknown as W).__ready === true);
+  await setup(page, 'tiled', thesis);
+  await runFrames(page, 'tiled', num('warmup'));
+  const distanceSplit: number[] = [];
+  const lightsSplit: number[] = [];
+  for (let i = 0; i < 5; i++) {
+    await runFrames(page, 'tiled', 1);
+    const s = await page.evaluate(() => (window as unknown as W).bench.stats());
+    distanceSplit.push(s['distanceMs']!);
+    lightsSplit.push(s['lightsMs']!);
+  }
+  const split = { distanceMs: median(distanceSplit), lightsMs: median(lightsSplit) };
+  console.log(
+    `tiled split: distance pass ${split.distanceMs.toFixed(1)} ms, light + shading ${split.lightsMs.toFixed(1)} ms`,
+  );
+  await page.evaluate(() => (window as unknown as W).bench.teardown());
   writeFileSync(
     resolve(results, 'tiled-vs-sdf2d.png'),
     sideBySide(await capture(page, 'tiled'), await capture(page, 'sdf2d')),
@@ -256,6 +278,7 @@ try {
     sdf2dOverTiled: ms('sdf2d') && ms('tiled') ? ms('sdf2d')! / ms('tiled')! : null,
     coverage: Object.fromEntries(rows.map((r) => [r.variant, r.coverage])),
     tiledStats: rows.find((r) => r.variant === 'tiled')?.stats ?? null,
+    tiledSplit: split,
     sweep,
   };
   writeFileSync(resolve(results, 'render.json'), JSON.stringify(summary, null, 2));

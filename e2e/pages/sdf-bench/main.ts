@@ -1,7 +1,7 @@
 // Benchmark page: sets up one variant at a time and times frames in the page (e2e/bench/render.ts drives it).
 import { CircleFactory, compile, CircleLight as Sdf2dCircleLight } from 'sdf-2d';
 import * as THREE from 'three';
-import { Circle, CircleLight, SdfRenderer } from 'three-sdf2d';
+import { Circle, CircleLight, SdfRenderer, type SdfSettings } from 'three-sdf2d';
 import { createNaive } from './naive.js';
 import {
   type BenchScene,
@@ -36,6 +36,13 @@ function makeCanvas(scene: BenchScene): HTMLCanvasElement {
   return canvas;
 }
 
+function tiledOverrides(): Partial<SdfSettings> {
+  const given: unknown = JSON.parse(new URLSearchParams(location.search).get('settings') ?? '{}');
+  if (typeof given !== 'object' || given === null || Array.isArray(given))
+    throw new Error('?settings must be a JSON object');
+  return given as Partial<SdfSettings>;
+}
+
 async function setupThree(variant: Variant, scene: BenchScene): Promise<Active> {
   const canvas = makeCanvas(scene);
   const renderer = new THREE.WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
@@ -68,6 +75,8 @@ async function setupThree(variant: Variant, scene: BenchScene): Promise<Active> 
       shadowTraceCount: scene.shadowTraceCount,
       backgroundColor: new THREE.Color(...backgroundColor(scene.coverage)),
       ...(scene.coverage ? { ambientLight: new THREE.Color(1, 1, 1), lightPenetrationRatio: 1 } : {}),
+      // Experiments (render.ts --tiled-settings): ?settings={"shadowScale":0.35} overrides the tiled variant's.
+      ...(variant === 'tiled' ? tiledOverrides() : {}),
     },
   });
   sdf.setViewArea(new THREE.Vector2(0, 0), new THREE.Vector2(scene.width, scene.height));

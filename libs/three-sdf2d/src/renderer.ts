@@ -24,7 +24,7 @@ import {
   type SdfRendererOptions,
   type SdfSettings,
 } from './settings.js';
-import { lightBaseUniform, lightCountUniform, lightDataUniform } from './shaders/lights-glsl.js';
+import { lightCountUniform, lightDataUniform } from './shaders/lights-glsl.js';
 import { createPaletteTexture, createValueNoiseTexture, updatePalette } from './textures.js';
 import { gridTiles } from './tiles/binning.js';
 import { type PlannedTile, planTile } from './tiles/plan.js';
@@ -243,10 +243,8 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     const u = l.uniforms;
     const dt = this.distance.target;
     const used = this.distance.used;
-    u['u_colorField']!.value = dt.textures[0];
-    u['u_distanceField']!.value = dt.textures[1];
-    (u['u_fieldUvScale']!.value as Vector2).set(used.x / dt.width, used.y / dt.height);
-    (u['u_fieldUvClamp']!.value as Vector2).set((used.x - 0.5) / dt.width, (used.y - 0.5) / dt.height);
+    size.set(dt.width, dt.height);
+    l.setField(dt.textures[0]!, dt.textures[1]!, used, size, this.view.size);
     l.setShadowTraceCount(s.shadowTraceCount);
     this.uploadLights();
     const eightBit = target ? target.texture.type === UnsignedByteType : true;
@@ -258,7 +256,7 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     const lightsW = direct ? outW : Math.max(1, Math.round(outW * lScale));
     const lightsH = direct ? outH : Math.max(1, Math.round(outH * lScale));
     const shadowScale = Math.min(1, Math.max(0.1, s.shadowScale));
-    l.drawShadows(r, stats.lightsDrawn, lightsW * shadowScale, lightsH * shadowScale, this.view.size.x);
+    l.drawLight(r, lightsW * shadowScale, lightsH * shadowScale, this.view.size.x);
     if (direct) {
       u['u_pixelSize']!.value = this.view.size.x / outW;
       u['u_encodeSrgb']!.value = srgb;
@@ -433,6 +431,7 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     const s = this.settings;
     const v = this.view;
     const u = this.lighting.uniforms;
+    const lu = this.lighting.lightUniforms;
     const counts = this.lightTypes.map(() => 0);
     let culled = 0;
     const x0 = v.bottomLeft.x;
@@ -449,23 +448,20 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
         culled++;
         continue;
       }
-      const data = u[lightDataUniform(type)]!.value as Float32Array;
+      const data = lu[lightDataUniform(type)]!.value as Float32Array;
       const base = counts[t]! * type.slots * 4;
       data[base] = fade;
       packProperties(type.layout, light, v, data, base);
       counts[t]!++;
     }
-    let base = 0;
     this.lightTypes.forEach((type, t) => {
-      u[lightCountUniform(type)]!.value = counts[t];
-      u[lightBaseUniform(type)]!.value = base;
-      base += counts[t]!;
+      lu[lightCountUniform(type)]!.value = counts[t];
     });
     this.stats.lightsDrawn = counts.reduce((a, b) => a + b, 0);
     this.stats.lightsCulled = culled;
     u['u_inverted']!.value = s.isWorldInverted ? -1 : 1;
     u['u_fieldUnscale']!.value = v.size.x / 1024;
-    (u['u_viewSize']!.value as Vector2).copy(v.size);
+    (lu['u_viewSize']!.value as Vector2).copy(v.size);
     (u['u_ambient']!.value as { set(r: number, g: number, b: number): void }).set(
       s.ambientLight.r,
       s.ambientLight.g,

@@ -18,7 +18,6 @@ import {
   blitFragmentShader,
   fullScreenVertexShader,
   type LightPart,
-  lightBaseUniform,
   lightCountUniform,
   lightDataUniform,
   lightsFragmentShader,
@@ -26,15 +25,32 @@ import {
 } from '../shaders/lights-glsl.js';
 import { QuadDrawer } from './quad.js';
 
+/** A target that only grows, with the part in use as its viewport. */
+function growTo(target: WebGLRenderTarget, used: Vector2, width: number, height: number): void {
+  const w = Math.max(1, Math.round(width));
+  const h = Math.max(1, Math.round(height));
+  if (w > target.width || h > target.height)
+    target.setSize(Math.max(w, target.width), Math.max(h, target.height));
+  used.set(w, h);
+  target.viewport.set(0, 0, w, h);
+  target.scissor.set(0, 0, w, h);
+}
+
 /**
- * Pass 2: lighting on the memoised field, in two steps. Shadows: sdf-2d's soft shadow trace, four
- * lights per draw, at `shadowScale` of the lighting resolution into an atlas (the expensive part,
- * and shadows are soft, so fewer texels suffice). Shading: full screen at lighting resolution,
- * sampling the atlas bilinearly. Below output resolution it renders into a growing half-float
- * target and is upscaled by a blit (which also encodes and dithers).
+ * Pass 2: lighting on the memoised field, in two steps.
+ * - Light: every light's radiance with sdf-2d's soft-shadow trace, and without it (for light
+ *   penetration), summed over all lights into two half-float attachments at `shadowScale` of the
+ *   lighting resolution. The traces are most of a frame's cost and soft light survives half
+ *   resolution well.
+ * - Shading: full screen at lighting resolution; reads the field and the two sums (bilinear), so
+ *   its cost does not depend on the number of lights.
+ *
+ * Below output resolution shading renders into a growing half-float target and is upscaled by a
+ * blit (which also encodes and dithers).
  */
 export class LightsPass {
-  readonly uniforms: Record<string, IUniform> = {
+  /** Uniforms of the light (shadow-trace) shader. */
+  readonly lightUniforms: Record<string, IUniform> = {
     u_colorField: { value: null as Texture | null },
     u_distanceField: { value: null as Texture | null },
     u_fieldUvScale: { value: new Vector2(1, 1) },
@@ -42,23 +58,20 @@ export class LightsPass {
     u_fieldUnscale: { value: 1 },
     u_inverted: { value: 1 },
     u_viewSize: { value: new Vector2(1, 1) },
-    u_pixelSize: { value: 1 },
-    u_ambient: { value: new Vector3() },
-    u_background: { value: new Vector3(1, 1, 1) },
-    u_backgroundOpacity: { value: 1 },
-    u_penetration: { value: 0.75 },
-    u_encodeSrgb: { value: false },
-    u_dither: { value: false },
-    u_shadows: { value: null as Texture | null },
-    u_shadowRegion: { value: new Vector2(1, 1) },
-    u_shadowHalfTexel: { value: 0.5 },
+    u_texelWorld: { value: 1 },
+    u_fieldUsed: { value: new Vector2(1, 1) },
+    u_worldToFieldTexel: { value: new Vector2(1, 1) },
+    u_nearestSlack: { value: 1 },
   };
-  readonly shadowUniforms = { u_group: { value: 0 }, u_texelWorld: { value: 1 } };
-  readonly shadowAtlas: WebGLRenderTarget;
-  private shadowMaterial: RawShaderMaterial;
+  /** Uniforms of the shading shader (field ones shared by reference with {@link lightUniforms}). */
+  readonly uniforms: Record<string, IUniform>;
+  /** Σ radiance × shadow transparency (0) and Σ radiance (1), half float. */
+  readonly lightTarget: WebGLRenderTarget;
   readonly lowResolution: WebGLRenderTarget;
   readonly used = new Vector2(1, 1);
+  readonly lightUsed = new Vector2(1, 1);
   readonly maxCounts: number[];
+  private lightMaterial: RawShaderMaterial;
   private readonly uvScale = new Vector2(1, 1);
   private material: RawShaderMaterial;
   private readonly blit: RawShaderMaterial;
@@ -77,18 +90,52 @@ export class LightsPass {
       Math.max(1, Math.min(t.maxCount, Math.floor(budget / Math.max(1, slots)))),
     );
     types.forEach((t, i) => {
-      this.uniforms[lightDataUniform(t)] = { value: new Float32Array(this.maxCounts[i]! * t.slots * 4) };
-      this.uniforms[lightCountUniform(t)] = { value: 0 };
-      this.uniforms[lightBaseUniform(t)] = { value: 0 };
+      this.lightUniforms[lightDataUniform(t)] = {
+        value: new Float32Array(this.maxCounts[i]! * t.slots * 4),
+      };
+      this.lightUniforms[lightCountUniform(t)] = { value: 0 };
     });
-    this.material = this.createMaterial();
-    this.shadowMaterial = this.createShadowMaterial(steps);
-    this.shadowAtlas = new WebGLRenderTarget(1, 1, {
+    this.lightTarget = new WebGLRenderTarget(1, 1, {
+      count: 2,
       depthBuffer: false,
+      type: HalfFloatType,
       minFilter: LinearFilter,
       magFilter: LinearFilter,
     });
-    this.shadowAtlas.texture.name = 'three-sdf2d.shadows';
+    this.lightTarget.textures[0]!.name = 'three-sdf2d.shadowed';
+    this.lightTarget.textures[1]!.name = 'three-sdf2d.unshadowed';
+    const l = this.lightUniforms;
+    this.uniforms = {
+      u_colorField: l['u_colorField']!,
+      u_distanceField: l['u_distanceField']!,
+      u_fieldUvScale: l['u_fieldUvScale']!,
+      u_fieldUvClamp: l['u_fieldUvClamp']!,
+      u_fieldUnscale: l['u_fieldUnscale']!,
+      u_inverted: l['u_inverted']!,
+      u_shadowed: { value: this.lightTarget.textures[0] },
+      u_unshadowed: { value: this.lightTarget.textures[1] },
+      u_lightUvScale: { value: new Vector2(1, 1) },
+      u_lightUvClamp: { value: new Vector2(1, 1) },
+      u_pixelSize: { value: 1 },
+      u_ambient: { value: new Vector3() },
+      u_background: { value: new Vector3(1, 1, 1) },
+      u_backgroundOpacity: { value: 1 },
+      u_penetration: { value: 0.75 },
+      u_encodeSrgb: { value: false },
+      u_dither: { value: false },
+    };
+    this.material = new RawShaderMaterial({
+      name: 'three-sdf2d.shading',
+      glslVersion: GLSL3,
+      vertexShader: fullScreenVertexShader,
+      fragmentShader: lightsFragmentShader,
+      uniforms: this.uniforms,
+      depthTest: false,
+      depthWrite: false,
+      transparent: true,
+      blending: NormalBlending,
+    });
+    this.lightMaterial = this.createLightMaterial(steps);
     this.blit = new RawShaderMaterial({
       name: 'three-sdf2d.blit',
       glslVersion: GLSL3,
@@ -119,10 +166,10 @@ export class LightsPass {
     return this.quad.camera;
   }
 
-  /** A scene holding the lighting and blit materials, for `renderer.compileAsync`. */
+  /** A scene holding the light, shading and blit materials, for `renderer.compileAsync`. */
   compileScene(): Scene {
     const scene = new Scene();
-    for (const m of [this.material, this.blit, this.shadowMaterial]) {
+    for (const m of [this.material, this.blit, this.lightMaterial]) {
       const mesh = new Mesh(this.quad.geometry, m);
       mesh.frustumCulled = false;
       scene.add(mesh);
@@ -130,58 +177,50 @@ export class LightsPass {
     return scene;
   }
 
-  /** Rebuilds the shadow shader when the step count changes (a define). */
+  /** Rebuilds the light shader when the step count changes (a define). */
   setShadowTraceCount(steps: number): void {
     const clamped = Math.round(Math.min(32, Math.max(1, steps)));
     if (clamped === this.steps) return;
-    this.shadowMaterial.dispose();
-    this.shadowMaterial = this.createShadowMaterial(clamped);
+    this.lightMaterial.dispose();
+    this.lightMaterial = this.createLightMaterial(clamped);
   }
 
   /**
-   * Traces shadows of `lightCount` lights into the atlas at `width × height` texels per group of
-   * four lights. Leaves the atlas bound.
+   * Points both shaders at the memoised field: `used` texels of `size`, covering `viewSize`
+   * world units.
    */
-  drawShadows(
-    renderer: WebGLRenderer,
-    lightCount: number,
-    width: number,
-    height: number,
-    viewWidth: number,
-  ): void {
-    const w = Math.max(1, Math.round(width));
-    const h = Math.max(1, Math.round(height));
-    const groups = Math.max(1, Math.ceil(lightCount / 4));
-    const atlas = this.shadowAtlas;
-    if (w * groups > atlas.width || h > atlas.height) {
-      atlas.setSize(Math.max(w * groups, atlas.width), Math.max(h, atlas.height));
-    }
-    this.shadowUniforms.u_texelWorld.value = viewWidth / w;
-    (this.uniforms['u_shadows'] as IUniform<Texture>).value = atlas.texture;
-    (this.uniforms['u_shadowRegion']!.value as Vector2).set(w / atlas.width, h / atlas.height);
-    this.uniforms['u_shadowHalfTexel']!.value = 0.5 / w;
-    if (lightCount === 0) return;
-    for (let g = 0; g < groups; g++) {
-      atlas.viewport.set(g * w, 0, w, h);
-      atlas.scissor.set(g * w, 0, w, h);
-      renderer.setRenderTarget(atlas);
-      this.shadowUniforms.u_group.value = g;
-      this.quad.draw(renderer, this.shadowMaterial);
-    }
+  setField(color: Texture, distance: Texture, used: Vector2, size: Vector2, viewSize: Vector2): void {
+    const l = this.lightUniforms;
+    l['u_colorField']!.value = color;
+    l['u_distanceField']!.value = distance;
+    (l['u_fieldUvScale']!.value as Vector2).set(used.x / size.x, used.y / size.y);
+    (l['u_fieldUvClamp']!.value as Vector2).set((used.x - 0.5) / size.x, (used.y - 0.5) / size.y);
+    (l['u_fieldUsed']!.value as Vector2).copy(used);
+    (l['u_worldToFieldTexel']!.value as Vector2).set(used.x / viewSize.x, used.y / viewSize.y);
+    l['u_nearestSlack']!.value = 0.5 * Math.hypot(viewSize.x / used.x, viewSize.y / used.y);
+  }
+
+  /** Sums the light of every uploaded light into the light target at `width × height` texels. */
+  drawLight(renderer: WebGLRenderer, width: number, height: number, viewWidth: number): void {
+    const target = this.lightTarget;
+    growTo(target, this.lightUsed, width, height);
+    const used = this.lightUsed;
+    this.lightUniforms['u_texelWorld']!.value = viewWidth / used.x;
+    (this.uniforms['u_lightUvScale']!.value as Vector2).set(used.x / target.width, used.y / target.height);
+    (this.uniforms['u_lightUvClamp']!.value as Vector2).set(
+      (used.x - 0.5) / target.width,
+      (used.y - 0.5) / target.height,
+    );
+    renderer.setRenderTarget(target);
+    this.quad.draw(renderer, this.lightMaterial);
   }
 
   /** Grows the low-resolution target and sets its viewport. */
   resizeLowResolution(width: number, height: number): void {
-    const w = Math.max(1, Math.round(width));
-    const h = Math.max(1, Math.round(height));
-    const t = this.lowResolution;
-    if (w > t.width || h > t.height) t.setSize(Math.max(w, t.width), Math.max(h, t.height));
-    this.used.set(w, h);
-    t.viewport.set(0, 0, w, h);
-    t.scissor.set(0, 0, w, h);
+    growTo(this.lowResolution, this.used, width, height);
   }
 
-  /** Draws the lighting into the currently bound target/viewport. */
+  /** Draws the shading into the currently bound target/viewport. */
   drawLights(renderer: WebGLRenderer): void {
     this.quad.draw(renderer, this.material);
   }
@@ -204,37 +243,23 @@ export class LightsPass {
     return this.types.map((type, i) => ({ type, max: this.maxCounts[i]! }));
   }
 
-  private createShadowMaterial(steps: number): RawShaderMaterial {
+  private createLightMaterial(steps: number): RawShaderMaterial {
     this.steps = steps;
     return new RawShaderMaterial({
-      name: 'three-sdf2d.shadows',
+      name: 'three-sdf2d.light',
       glslVersion: GLSL3,
       vertexShader: fullScreenVertexShader,
       fragmentShader: shadowFragmentShader(this.parts, steps),
-      uniforms: { ...this.uniforms, ...this.shadowUniforms },
+      uniforms: this.lightUniforms,
       depthTest: false,
       depthWrite: false,
-    });
-  }
-
-  private createMaterial(): RawShaderMaterial {
-    return new RawShaderMaterial({
-      name: 'three-sdf2d.lights',
-      glslVersion: GLSL3,
-      vertexShader: fullScreenVertexShader,
-      fragmentShader: lightsFragmentShader(this.parts),
-      uniforms: this.uniforms,
-      depthTest: false,
-      depthWrite: false,
-      transparent: true,
-      blending: NormalBlending,
     });
   }
 
   dispose(): void {
     this.material.dispose();
-    this.shadowMaterial.dispose();
-    this.shadowAtlas.dispose();
+    this.lightMaterial.dispose();
+    this.lightTarget.dispose();
     this.blit.dispose();
     this.lowResolution.dispose();
     this.quad.dispose();

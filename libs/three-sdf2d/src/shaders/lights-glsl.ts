@@ -13,7 +13,6 @@ void main() {
 
 export const lightDataUniform = (t: LightDescriptor) => `u_light_${t.name}`;
 export const lightCountUniform = (t: LightDescriptor) => `u_light_${t.name}Count`;
-export const lightBaseUniform = (t: LightDescriptor) => `u_light_${t.name}Base`;
 
 /** A light type with its uniform array length. */
 export interface LightPart {
@@ -25,7 +24,7 @@ function centerArgument(t: LightDescriptor, args: string[]): string {
   return args[t.layout.findIndex((p) => p.name === 'center')]!;
 }
 
-/** Declarations shared by the shadow and shading shaders: field look-up and light functions. */
+/** Declarations of the light pass: field look-up and light functions. */
 function common(parts: readonly LightPart[]): string {
   return /* glsl */ `
 precision highp float;
@@ -46,23 +45,21 @@ ${parts
   .map(
     ({ type, max }) => `uniform vec4 ${lightDataUniform(type)}[${max * type.slots}];
 uniform int ${lightCountUniform(type)};
-uniform int ${lightBaseUniform(type)};
 ${renameSnippet(type.glsl, 'light', type.name)}`,
   )
   .join('\n')}
 `;
 }
 
-/** Loop over one type's lights; `body` sees `radiance`, `center` and the global index `gi`. */
+/** Loop over one type's lights; `body` sees `radiance` and `center`. */
 function lightLoop({ type, max }: LightPart, body: string): string {
   const arr = lightDataUniform(type);
   const { declarations, args } = unpackArguments(arr, type.layout);
   return `for (int i = 0; i < ${max}; i++) {
     if (i >= ${lightCountUniform(type)}) break;
     int b = i * ${type.slots};
-    int gi = ${lightBaseUniform(type)} + i;
     ${declarations}
-    vec3 radiance = light_${type.name}(p, ${args.join(', ')}) * ${arr}[b].x;
+    vec3 radiance = light_${type.name}(lp, ${args.join(', ')}) * ${arr}[b].x;
     vec2 center = ${centerArgument(type, args)};
     ${body}
   }`;
@@ -72,70 +69,97 @@ function lightLoop({ type, max }: LightPart, body: string): string {
 const WEAK = '0.002';
 
 /**
- * Shadow pass, run at reduced resolution: for four lights at a time (`u_group`) writes the soft
- * shadow transparency of sdf-2d's heuristic trace into the four channels. Texels just inside an
- * object trace from just outside its nearest edge so bilinear upsampling has no halo at edges.
+ * Light pass, run at reduced resolution (the traces are most of a frame's cost and soft light is
+ * smooth): every light's radiance, with and without sdf-2d's heuristic soft-shadow trace, summed
+ * into two half-float attachments. The shading pass then reads two texels per pixel whatever the
+ * number of lights. Texels just inside an object trace from just outside its nearest edge, so
+ * bilinear upsampling has no halo at edges.
  */
 export function shadowFragmentShader(parts: readonly LightPart[], steps: number): string {
   return /* glsl */ `${common(parts)}
 #define SHADOW_TRACE_COUNT ${steps}
-uniform int u_group;
-uniform float u_texelWorld;
-out vec4 outShadow;
+uniform float u_texelWorld; // world size of one light texel
+uniform vec2 u_fieldUsed; // field texels in use
+uniform vec2 u_worldToFieldTexel;
+uniform float u_nearestSlack; // half a field texel diagonal, world units
+layout(location = 0) out vec4 outShadowed;
+layout(location = 1) out vec4 outUnshadowed;
+
+// The march reads the nearest field texel: one read instead of four filtered ones. A point is up
+// to half a texel diagonal (u_nearestSlack) from that texel's centre, so the first read, taken
+// just outside a surface, may say "inside": the ray then creeps on by the slack.
+float marchField(vec2 texel) {
+  ivec2 t = ivec2(clamp(texel, vec2(0.0), u_fieldUsed - 1.0));
+  return u_inverted * u_fieldUnscale * texelFetch(u_distanceField, t, 0).r;
+}
 
 float shadowTransparency(vec2 p, vec2 lightCenter) {
   vec2 toLight = lightCenter - p;
   float lightDistance = length(toLight);
   if (lightDistance < 1e-4) return 1.0;
   vec2 direction = toLight / lightDistance;
+  vec2 start = p * u_worldToFieldTexel + 0.5 * u_fieldUsed;
+  vec2 step = direction * u_worldToFieldTexel;
   float rayLength = 0.0;
   for (int j = 0; j < SHADOW_TRACE_COUNT; j++) {
-    float d = field(p + direction * rayLength);
+    float d = marchField(start + step * rayLength);
     // Early outs: stuck inside (the ray stops growing) or reached the light (saturates at 1).
-    if (d <= 0.0) break;
-    rayLength += d;
+    if (d <= 0.0 && j > 0) break;
+    rayLength += max(d, u_nearestSlack);
     if (rayLength >= lightDistance) return 1.0;
   }
   return min(1.0, pow(rayLength / lightDistance, 0.3));
 }
 
 void main() {
-  vec2 p = (vUv - 0.5) * u_viewSize;
+  vec2 lp = (vUv - 0.5) * u_viewSize;
+  vec2 p = lp;
   float d = field(p);
-  vec4 shadow = vec4(1.0);
-  outShadow = shadow;
-  if (d < 0.0) {
-    // Deep inside, nobody samples this texel for an outside pixel; near the edge, step outside.
-    if (-d > 2.0 * u_texelWorld) return;
+  // Deep inside, only the unshadowed sum is ever read (light penetration).
+  bool deep = -d > 2.0 * u_texelWorld;
+  if (d < 0.0 && !deep) {
     vec2 e = vec2(u_texelWorld, 0.0);
     vec2 g = vec2(field(p + e.xy) - field(p - e.xy), field(p + e.yx) - field(p - e.yx));
     p += normalize(g + 1e-6) * (-d + 0.5 * u_texelWorld);
+    lp = p;
   }
+  vec3 shadowed = vec3(0.0);
+  vec3 unshadowed = vec3(0.0);
   ${parts
     .map((part) =>
       lightLoop(
         part,
-        `if (gi / 4 != u_group) continue;
-    if (max(radiance.r, max(radiance.g, radiance.b)) < ${WEAK}) continue;
-    shadow[gi - 4 * u_group] = shadowTransparency(p, center);`,
+        `unshadowed += radiance;
+    // Weak lights are not traced.
+    bool traced = !deep && max(radiance.r, max(radiance.g, radiance.b)) >= ${WEAK};
+    shadowed += traced ? radiance * shadowTransparency(p, center) : radiance;`,
       ),
     )
     .join('\n  ')}
-  outShadow = shadow;
+  outShadowed = vec4(shadowed, 1.0);
+  outUnshadowed = vec4(unshadowed, 1.0);
 }
 `;
 }
 
 /**
- * Shading pass at lighting resolution: background and objects lit by ambient light and every light
- * (shadows from the shadow atlas), light penetration inside objects, antialiased edges, output
- * encoding and dithering.
+ * Shading pass at lighting resolution: background and objects lit by ambient light and the light
+ * pass's sums (upsampled bilinearly), light penetration inside objects, antialiased edges, output
+ * encoding and dithering. Its cost does not depend on the number of lights.
  */
-export function lightsFragmentShader(parts: readonly LightPart[]): string {
-  return /* glsl */ `${common(parts)}
-uniform sampler2D u_shadows;
-uniform vec2 u_shadowRegion; // one light group's share of the shadow atlas (uv)
-uniform float u_shadowHalfTexel; // half a shadow texel, in region uv
+export const lightsFragmentShader = /* glsl */ `
+precision highp float;
+in vec2 vUv;
+uniform sampler2D u_colorField;
+uniform sampler2D u_distanceField;
+uniform vec2 u_fieldUvScale;
+uniform vec2 u_fieldUvClamp;
+uniform float u_fieldUnscale;
+uniform float u_inverted;
+uniform sampler2D u_shadowed;
+uniform sampler2D u_unshadowed;
+uniform vec2 u_lightUvScale; // used part of the (growing) light target
+uniform vec2 u_lightUvClamp;
 uniform float u_pixelSize;
 uniform vec3 u_ambient;
 uniform vec3 u_background;
@@ -146,31 +170,15 @@ uniform bool u_dither;
 out vec4 outColor;
 ${outputChunk}
 
-float shadowOf(int gi, vec2 uv) {
-  int group = gi / 4;
-  float x = clamp(uv.x, u_shadowHalfTexel, 1.0 - u_shadowHalfTexel);
-  return texture(u_shadows, vec2((x + float(group)) * u_shadowRegion.x, uv.y * u_shadowRegion.y))[gi - 4 * group];
-}
-
 void main() {
-  vec2 p = (vUv - 0.5) * u_viewSize;
-  float d = field(p);
-  vec4 objectColor = texture(u_colorField, min(vUv * u_fieldUvScale, u_fieldUvClamp));
+  vec2 fieldUv = min(vUv * u_fieldUvScale, u_fieldUvClamp);
+  float d = u_inverted * u_fieldUnscale * texture(u_distanceField, fieldUv).r;
+  vec4 objectColor = texture(u_colorField, fieldUv);
+  vec2 lightUv = min(vUv * u_lightUvScale, u_lightUvClamp);
+  vec3 shadowed = texture(u_shadowed, lightUv).rgb;
+  vec3 unshadowed = texture(u_unshadowed, lightUv).rgb;
   // 1 inside, 0 outside, a ramp one output pixel wide across the edge.
   float coverage = clamp(0.5 - d / u_pixelSize, 0.0, 1.0);
-  vec3 unshadowed = vec3(0.0);
-  vec3 shadowed = vec3(0.0);
-  ${parts
-    .map((part) =>
-      lightLoop(
-        part,
-        `unshadowed += radiance;
-    // Inside objects light only penetrates; weak lights were not traced.
-    bool skip = coverage >= 1.0 || max(radiance.r, max(radiance.g, radiance.b)) < ${WEAK};
-    shadowed += skip ? radiance : radiance * shadowOf(gi, vUv);`,
-      ),
-    )
-    .join('\n  ')}
   vec3 outside = u_background * (u_ambient + shadowed);
   vec3 inside = objectColor.rgb * (u_ambient + unshadowed) * u_penetration;
   float insideAlpha = coverage * objectColor.a;
@@ -179,7 +187,6 @@ void main() {
   outColor = sdfEncodeOutput(vec4(rgb, alpha));
 }
 `;
-}
 
 /** Upscaling copy used when the lighting pass runs below output resolution. */
 export const blitFragmentShader = /* glsl */ `
