@@ -24,7 +24,7 @@ const { values: flags } = parseArgs({
     'sweep-lights': { type: 'string', default: '1,2,4,8,16,32' },
     'sweep-frames': { type: 'string', default: '5' },
     'sdf2d-steps': { type: 'string', default: '0,1,2,4,8,16,32,64' },
-    'sweep-variants': { type: 'string', default: 'memoised,tiled,sdf2d' },
+    'sweep-variants': { type: 'string', default: 'tiled,sdf2d' },
     'no-sweep': { type: 'boolean', default: false },
     'no-naive': { type: 'boolean', default: false },
     seed: { type: 'string', default: '1' },

@@ -6,7 +6,7 @@ export interface SceneImage {
   width: number;
   height: number;
   data: number[];
-  stats: SdfFrameStats;
+  stats: SdfFrameStats & { fieldEncoding: 'float' | 'byte' };
 }
 
 export interface SceneOptions {
@@ -14,6 +14,8 @@ export interface SceneOptions {
   offset?: number;
   show?: boolean;
   paletteAfter?: [number, number, number][];
+  encoding?: 'auto' | 'float' | 'byte';
+  withoutFloatTargets?: boolean;
 }
 
 /** Renders a named scene of e2e/pages/sdf-scenes in the page and returns its pixels. */

@@ -1,3 +1,5 @@
+import { META_CIRCLE_SMOOTHING } from 'three-sdf2d';
+import { metaClusterField } from '../pages/sdf-scenes/meta-cluster.js';
 import { expect, test, waitForReady } from '../support/fixtures.js';
 import { brightness, isRed, renderScene, world } from '../support/sdf-scenes.js';
 
@@ -183,4 +185,23 @@ test('colorful circles take per-instance palette colours; palette changes show n
   const [yr, yg, yb] = world(swapped, 220, 100);
   expect(Math.min(yr, yg)).toBeGreaterThan(150);
   expect(yb).toBeLessThan(90);
+});
+
+test('96 MetaCircles in one tile still blend as one smooth union (never cut into chunks)', async ({
+  page,
+}) => {
+  const image = await renderScene(page, 'metaCluster');
+  let checked = 0;
+  let wrong = 0;
+  for (let y = 0; y < image.height; y++) {
+    for (let x = 0; x < image.width; x++) {
+      // World = pixels here (320×200, y-up); skip the antialiased band at the edge.
+      const f = metaClusterField(x + 0.5, y + 0.5, META_CIRCLE_SMOOTHING);
+      if (Math.abs(f) < 2) continue;
+      checked++;
+      if (isRed(world(image, x + 0.5, y + 0.5)) !== f < 0) wrong++;
+    }
+  }
+  expect(checked).toBeGreaterThan(50_000);
+  expect(wrong / checked).toBeLessThan(0.002);
 });

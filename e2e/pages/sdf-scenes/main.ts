@@ -22,6 +22,29 @@ renderer.setSize(width, height);
 document.body.appendChild(renderer.domElement);
 const target = new THREE.WebGLRenderTarget(width, height, { colorSpace: THREE.SRGBColorSpace });
 
+/**
+ * A second renderer whose context pretends EXT_color_buffer_float does not exist. WebGL2 enables
+ * the extension only through getExtension, so float render targets really do not work on it.
+ */
+let noFloat: { renderer: THREE.WebGLRenderer; target: THREE.WebGLRenderTarget } | null = null;
+function noFloatRenderer() {
+  if (noFloat) return noFloat;
+  const canvas = document.createElement('canvas');
+  const gl = canvas.getContext('webgl2', { antialias: false, preserveDrawingBuffer: true });
+  if (!gl) throw new Error('no WebGL2');
+  const original = gl.getExtension.bind(gl);
+  gl.getExtension = ((name: string) =>
+    name === 'EXT_color_buffer_float' ? null : original(name)) as typeof gl.getExtension;
+  const r = new THREE.WebGLRenderer({ canvas, context: gl, antialias: false });
+  r.setPixelRatio(1);
+  r.setSize(width, height, false);
+  noFloat = {
+    renderer: r,
+    target: new THREE.WebGLRenderTarget(width, height, { colorSpace: THREE.SRGBColorSpace }),
+  };
+  return noFloat;
+}
+
 interface RenderOptions {
   settings?: Partial<SdfSettings>;
   /** World offset added to every position and the view (precision test). */
@@ -30,6 +53,10 @@ interface RenderOptions {
   show?: boolean;
   /** Extra renders before reading (palette-change test changes the palette in between). */
   paletteAfter?: [number, number, number][];
+  /** SdfRendererOptions.fieldEncoding. */
+  encoding?: 'auto' | 'float' | 'byte';
+  /** Render on a context without EXT_color_buffer_float. */
+  withoutFloatTargets?: boolean;
 }
 
 function withOffset(v: THREE.Vector2, offset: number) {
@@ -41,9 +68,11 @@ async function render(name: string, options: RenderOptions = {}) {
   const make = scenes[name];
   if (!make) throw new Error(`unknown scene ${name}`);
   const scene = make();
-  const sdf = new SdfRenderer(renderer, {
+  const on = options.withoutFloatTargets ? noFloatRenderer() : { renderer, target };
+  const sdf = new SdfRenderer(on.renderer, {
     settings: { ...scene.settings, ...options.settings },
     lights: [circleLightDescriptor, flashlightDescriptor, discLightDescriptor],
+    ...(options.encoding ? { fieldEncoding: options.encoding } : {}),
   });
   const offset = options.offset ?? 0;
   // Move every 'position' property (not sizes or directions) by the offset.
@@ -60,15 +89,15 @@ async function render(name: string, options: RenderOptions = {}) {
   sdf.setViewArea(new THREE.Vector2(offset, offset), new THREE.Vector2(width, height));
   sdf.add(...scene.drawables);
   await sdf.compile();
-  sdf.render(target);
+  sdf.render(on.target);
   if (options.paletteAfter) {
     sdf.settings.palette = options.paletteAfter.map(([r, g, b]) => new THREE.Color(r, g, b));
-    sdf.render(target);
+    sdf.render(on.target);
   }
   const data = new Uint8Array(width * height * 4);
-  renderer.readRenderTargetPixels(target, 0, 0, width, height, data);
+  on.renderer.readRenderTargetPixels(on.target, 0, 0, width, height, data);
   if (options.show) sdf.render(null);
-  const stats = { ...sdf.stats };
+  const stats = { ...sdf.stats, fieldEncoding: sdf.fieldEncoding };
   sdf.dispose();
   // Flip to top-row-first like screenshots.
   const rows: number[] = [];

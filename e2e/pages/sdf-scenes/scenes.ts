@@ -21,6 +21,7 @@ import {
   type SdfSettings,
   Shape,
 } from 'three-sdf2d';
+import { metaClusterCircles } from './meta-cluster.js';
 
 const V = (x: number, y: number) => new THREE.Vector2(x, y);
 const red = 0xff0000;
@@ -76,6 +77,8 @@ export const scenes: Record<string, () => Scene> = {
   circle: () => flat([new Circle(V(160, 100), 40, { color: red })]),
   metaCircle: () =>
     flat([new MetaCircle(V(130, 100), 30, { color: red }), new MetaCircle(V(190, 100), 30, { color: red })]),
+  metaCluster: () =>
+    flat(metaClusterCircles().map(([x, y, r]) => new MetaCircle(V(x, y), r, { color: red }))),
   hexagon: () => flat([new Hexagon(V(160, 100), 50, { color: red })]),
   rotatedRectangle: () => flat([new RotatedRectangle(V(160, 100), V(120, 30), Math.PI / 4, { color: red })]),
   roundedBox: () => flat([new RoundedBox(V(160, 100), V(120, 80), 20, 0, { color: red })]),

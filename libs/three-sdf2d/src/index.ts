@@ -51,6 +51,7 @@ export * from './runtime/index.js';
 export { SdfPass } from './sdf-pass.js';
 export {
   defaultSettings,
+  type FieldEncoding,
   type SdfFrameStats,
   type SdfRendererOptions,
   type SdfSettings,

@@ -20,6 +20,7 @@ import { LightsPass } from './passes/lights-pass.js';
 import {
   defaultSettings,
   emptyStats,
+  type FieldEncoding,
   type SdfFrameStats,
   type SdfRendererOptions,
   type SdfSettings,
@@ -29,6 +30,8 @@ import { createPaletteTexture, createValueNoiseTexture, updatePalette } from './
 import { gridTiles } from './tiles/binning.js';
 import { type PlannedTile, planTile } from './tiles/plan.js';
 import { chooseVariant, chunkLists, idealVariant, singleTypeVariants } from './tiles/variants.js';
+
+const powerOfTwoAbove = (n: number) => (n <= 0 ? 0 : 2 ** Math.ceil(Math.log2(n)));
 
 /** Anything `add()` accepts. */
 export type Drawable = Shape | Light;
@@ -82,6 +85,8 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
   private readonly paletteSize: number;
   private readonly extraTypes: ShapeDescriptor[];
   private disposed = false;
+  /** How the field and light sums are stored (resolved from the `fieldEncoding` option). */
+  readonly fieldEncoding: FieldEncoding;
 
   constructor(
     readonly renderer: WebGLRenderer,
@@ -92,6 +97,17 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     this.lightTypes = options.lights ?? [circleLightDescriptor, flashlightDescriptor];
     this.paletteSize = options.paletteSize ?? 256;
     this.extraTypes = options.shapes ?? [];
+    const encoding = options.fieldEncoding ?? 'auto';
+    if (encoding !== 'auto' && encoding !== 'float' && encoding !== 'byte')
+      throw new Error(
+        `three-sdf2d: fieldEncoding must be 'auto', 'float' or 'byte', not ${String(encoding)}`,
+      );
+    const floatTargets = renderer.extensions.has('EXT_color_buffer_float');
+    if (encoding === 'float' && !floatTargets)
+      throw new Error(
+        "three-sdf2d: fieldEncoding 'float' needs EXT_color_buffer_float; use 'auto' or 'byte'",
+      );
+    this.fieldEncoding = encoding === 'auto' ? (floatTargets ? 'float' : 'byte') : encoding;
     renderer.getSize(size);
     this.pixelRatio = options.pixelRatio ?? renderer.getPixelRatio();
     this.view.displaySize.set(options.width ?? size.x, options.height ?? size.y);
@@ -102,8 +118,9 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
   /** Creates every GPU-side object (also after a context restore, see {@link rebuild}). */
   private build(): void {
     const maxUniforms = this.renderer.capabilities.maxFragmentUniforms;
-    this.distance = new DistancePass(maxUniforms);
-    this.lighting = new LightsPass(this.lightTypes, maxUniforms, this.settings.shadowTraceCount);
+    const byte = this.fieldEncoding === 'byte';
+    this.distance = new DistancePass(maxUniforms, byte);
+    this.lighting = new LightsPass(this.lightTypes, maxUniforms, this.settings.shadowTraceCount, byte);
     this.palette = createPaletteTexture(this.paletteSize);
     this.distance.shared.u_palette.value = this.palette;
     this.distance.shared.u_paletteSize.value = this.paletteSize;
@@ -248,9 +265,9 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     l.setShadowTraceCount(s.shadowTraceCount);
     this.uploadLights();
     const eightBit = target ? target.texture.type === UnsignedByteType : true;
-    const srgb = target
-      ? target.texture.colorSpace === SRGBColorSpace
-      : r.outputColorSpace === SRGBColorSpace;
+    // Like three's own materials: encode for the canvas only. A render target holds linear values
+    // (an sRGB8 one is encoded by the GPU on write).
+    const srgb = !target && r.outputColorSpace === SRGBColorSpace;
     l.resetDraws();
     const direct = lScale >= 0.999;
     const lightsW = direct ? outW : Math.max(1, Math.round(outW * lScale));
@@ -358,9 +375,11 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     };
     const n = Math.max(1, Math.round(s.tileMultiplier));
     const leaves: PlannedTile[] = [];
+    const inverted = types.map((t) => t.combine === 'inverted');
     const input = {
       objects: this.byType,
       clamp,
+      inverted,
       steps,
       maxSplits: Math.max(0, Math.round(s.maxTileSplits)),
       minTileSize: (v.size.x / Math.max(1, pass.used.x)) * 8,
@@ -376,7 +395,6 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     stats.chunkedTiles = 0;
     stats.maxObjectsPerTile = 0;
     let total = 0;
-    const inverted = types.map((t) => t.combine === 'inverted');
     const ready = [...pass.variants.values()].filter((x) => x.ready).map((x) => x.counts);
     const slots = types.map((t) => t.slots);
     const maxReady = types.map((_, t) => {
@@ -385,6 +403,12 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
       return m > 0 ? m : Math.max(...steps[t]!);
     });
 
+    // Chunks are combined by min, which a smooth union is not: a smooth type is never cut while
+    // the uniform budget holds all of a tile's objects (one larger variant, compiled on demand).
+    const budgetCounts = types.map((type) => 2 ** Math.floor(Math.log2(pass.uniformBudget / type.slots)));
+    const chunkSizes = types.map((type, t) =>
+      typeof type.combine === 'object' ? Math.max(maxReady[t]!, budgetCounts[t]!) : maxReady[t]!,
+    );
     pass.begin(this.renderer);
     for (const leaf of leaves) {
       if (leaf.depth > 0) stats.splitTiles++;
@@ -415,11 +439,13 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
         continue;
       }
       stats.chunkedTiles++;
-      const draws = chunkLists(leaf.lists, maxReady, inverted);
+      const draws = chunkLists(leaf.lists, chunkSizes, inverted);
       draws.forEach((lists, i) => {
         const counts = lists.map((l) => l.length);
         if (i === 0 && draws.length > 1 && !solid && counts.every((c) => c === 0)) return;
-        const chunkVariant = pass.variant(idealVariant(counts, steps) ?? counts);
+        // Odd counts round up to a power of two, within the budget, so few extra variants exist.
+        const rounded = counts.map((c, t) => Math.max(c, Math.min(powerOfTwoAbove(c), budgetCounts[t]!)));
+        const chunkVariant = pass.variant(idealVariant(counts, steps) ?? rounded);
         pass.drawTile(this.renderer, chunkVariant, ndc, lists, this.packed, solid && i === 0);
       });
     }
@@ -460,7 +486,9 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     this.stats.lightsDrawn = counts.reduce((a, b) => a + b, 0);
     this.stats.lightsCulled = culled;
     u['u_inverted']!.value = s.isWorldInverted ? -1 : 1;
-    u['u_fieldUnscale']!.value = v.size.x / 1024;
+    // Float fields store d × 1024 / view width; byte fields d / (|d| + K), K = clamp / 8.
+    u['u_fieldUnscale']!.value =
+      this.fieldEncoding === 'byte' ? 0.125 * this.distance.shared.u_clamp.value : v.size.x / 1024;
     (lu['u_viewSize']!.value as Vector2).copy(v.size);
     (u['u_ambient']!.value as { set(r: number, g: number, b: number): void }).set(
       s.ambientLight.r,

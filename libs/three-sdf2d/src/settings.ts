@@ -50,6 +50,9 @@ export interface SdfSettings {
   tileSplitThreshold: number;
 }
 
+/** Storage of the memoised field and light sums: half float, or companded 8-bit. */
+export type FieldEncoding = 'float' | 'byte';
+
 /** Constructor options of {@link SdfRenderer}. */
 export interface SdfRendererOptions {
   /** Shape types to compile up front (built-ins are registered on first use too). */
@@ -60,6 +63,12 @@ export interface SdfRendererOptions {
   paletteSize?: number;
   /** Initial settings. */
   settings?: Partial<SdfSettings>;
+  /**
+   * How the memoised field and the light sums are stored. `'float'`: half-float targets (needs
+   * EXT_color_buffer_float). `'byte'`: 8-bit targets holding companded values (precision is
+   * finest at object edges and in dim light) for devices without float render targets. @defaultValue `'auto'`: float when the extension exists, else byte
+   */
+  fieldEncoding?: 'auto' | FieldEncoding;
   /** CSS size of the output; default the renderer's drawing-buffer size ÷ pixel ratio. */
   width?: number;
   height?: number;

@@ -1,7 +1,9 @@
 import { Vector2 } from 'three';
 import { describe, expect, it } from 'vitest';
-import { Circle } from '../src/drawables/circles.js';
-import { binTile, gridTiles, quarter, type Rect } from '../src/tiles/binning.js';
+import { Circle, Hexagon } from '../src/drawables/circles.js';
+import { Capsule } from '../src/drawables/segments.js';
+import type { Shape } from '../src/drawables/shape.js';
+import { binTile, binTileTypes, gridTiles, quarter, type Rect } from '../src/tiles/binning.js';
 import { planTile } from '../src/tiles/plan.js';
 
 function random(seed: number) {
@@ -31,6 +33,40 @@ function minDistanceIn(tile: Rect, c: Circle): number {
     }
   }
   return min;
+}
+
+/** Exact field of `objects` (true distances on the CPU: every test shape has upper = lower bound or a closed form), clamped. */
+function fieldAt(p: Vector2, objects: Shape[], clamp: number): number {
+  let d = clamp;
+  for (const o of objects) d = Math.min(d, trueDistance(o, p));
+  return Math.max(-clamp, d);
+}
+
+function trueDistance(o: Shape, p: Vector2): number {
+  if (o instanceof Hexagon) {
+    // Flat-topped regular hexagon, the GLSL function on the CPU.
+    const r = o.radius * 0.866025404;
+    let qx = Math.abs(p.x - o.center.x);
+    let qy = Math.abs(p.y - o.center.y);
+    const kx = -0.866025404;
+    const ky = 0.5;
+    const kz = 0.577350269;
+    const dot = Math.min(kx * qx + ky * qy, 0);
+    qx -= 2 * dot * kx;
+    qy -= 2 * dot * ky;
+    qx -= Math.min(Math.max(qx, -kz * r), kz * r);
+    qy -= r;
+    return Math.hypot(qx, qy) * Math.sign(qy);
+  }
+  return o.lowerBound(p); // circles and capsules: the lower bound is exact
+}
+
+function samplePoints(tile: Rect, n = 12): Vector2[] {
+  const out: Vector2[] = [];
+  for (let i = 0; i <= n; i++)
+    for (let j = 0; j <= n; j++)
+      out.push(new Vector2(tile.x0 + ((tile.x1 - tile.x0) * i) / n, tile.y0 + ((tile.y1 - tile.y0) * j) / n));
+  return out;
 }
 
 describe('gridTiles', () => {
@@ -81,6 +117,44 @@ describe('binTile', () => {
   });
 });
 
+describe('binTileTypes', () => {
+  it('drops objects that are never the nearest in the tile, and the field stays exactly the same', () => {
+    const rnd = random(11);
+    const at = () => new Vector2(rnd() * 1000, rnd() * 1000);
+    const round = circles(600, 12, 1000, 25);
+    const hexagons = Array.from({ length: 200 }, () => new Hexagon(at(), 5 + rnd() * 20));
+    const capsules = Array.from({ length: 100 }, () => {
+      const a = at();
+      return new Capsule(a, a.clone().add(new Vector2(rnd() * 60 - 30, rnd() * 60 - 30)), 2 + rnd() * 8);
+    });
+    const objects: Shape[][] = [round, hexagons, capsules];
+    const clamp = 120;
+    let loose = 0;
+    let tight = 0;
+    // Small tiles, as the planner makes of crowded ones.
+    for (const tile of gridTiles({ x0: 0, y0: 0, x1: 1000, y1: 1000 }, 32, 32)) {
+      const lists = binTileTypes(tile, objects, clamp, [false, false, false]);
+      for (const list of objects) loose += binTile(tile, list, clamp).length;
+      tight += lists.reduce((a, l) => a + l.length, 0);
+      const kept = lists.flatMap((l, t) => l.map((i) => objects[t]![i]!));
+      const all = objects.flat();
+      for (const p of samplePoints(tile, 4))
+        expect(fieldAt(p, kept, clamp)).toBeCloseTo(fieldAt(p, all, clamp), 9);
+    }
+    // Crowded: far fewer objects per tile than clamp binning keeps.
+    expect(tight).toBeLessThan(loose / 2);
+  });
+
+  it('only clamp-bins inverted types, and keeps everything when no type gives an upper bound', () => {
+    const objects = circles(300, 13, 1000, 25);
+    const tile = { x0: 0, y0: 0, x1: 125, y1: 125 };
+    const asInverted = binTileTypes(tile, [objects], 120, [true]);
+    expect(asInverted[0]).toEqual(binTile(tile, objects, 120));
+    const noUpper = objects.map((c) => ({ lowerBound: (p: Vector2) => c.lowerBound(p) }));
+    expect(binTileTypes(tile, [noUpper], 120, [false])[0]).toEqual(binTile(tile, objects, 120));
+  });
+});
+
 describe('planTile', () => {
   it('splits over-full tiles and never drops an object', () => {
     // 300 circles packed into a small corner overflow the largest step (8).
@@ -99,10 +173,10 @@ describe('planTile', () => {
     const area = leaves.reduce((a, l) => a + (l.tile.x1 - l.tile.x0) * (l.tile.y1 - l.tile.y0), 0);
     expect(area).toBeCloseTo(400 * 400, 6);
     for (const leaf of leaves) {
-      const kept = new Set(leaf.lists[0]);
-      objects.forEach((c, i) => {
-        if (!kept.has(i)) expect(minDistanceIn(leaf.tile, c)).toBeGreaterThanOrEqual(clamp - 1e-9);
-      });
+      // Every object that shapes the field in the leaf is kept.
+      const kept = leaf.lists[0]!.map((i) => objects[i]!);
+      for (const p of samplePoints(leaf.tile, 8))
+        expect(fieldAt(p, kept, clamp)).toBeCloseTo(fieldAt(p, objects, clamp), 9);
       if (leaf.counts[0]! > 8) expect(leaf.ideal).toBeUndefined();
       else expect(leaf.ideal![0]).toBeGreaterThanOrEqual(leaf.counts[0]!);
     }

@@ -17,6 +17,8 @@ export const rotatedRectangleDescriptor = defineShape<RotatedRectangle>({
   glsl: `${boxGlsl}
 float sdf(vec2 p, vec2 center, vec2 size, float rotation) { return sdfBox(p, center, 0.5 * size, rotation); }`,
   lowerBound: (s, p) => p.distanceTo(s.center) - 0.5 * Math.hypot(s.size.x, s.size.y),
+  // The inscribed disc lies inside the box (rounded corners do not reach it).
+  upperBound: (s, p) => p.distanceTo(s.center) - 0.5 * Math.min(Math.abs(s.size.x), Math.abs(s.size.y)),
 });
 
 /** A rectangle of full `size`, rotated counter-clockwise by `rotation` radians around `center`. */
@@ -42,6 +44,8 @@ float sdf(vec2 p, vec2 center, vec2 size, float rotation, float r) {
   return sdfBox(p, center, 0.5 * size - rr, rotation) - rr;
 }`,
   lowerBound: (s, p) => p.distanceTo(s.center) - 0.5 * Math.hypot(s.size.x, s.size.y),
+  // The inscribed disc lies inside the box (rounded corners do not reach it).
+  upperBound: (s, p) => p.distanceTo(s.center) - 0.5 * Math.min(Math.abs(s.size.x), Math.abs(s.size.y)),
 });
 
 /** A rotated rectangle with rounded corners of `cornerRadius`. */

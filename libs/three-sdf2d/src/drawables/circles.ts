@@ -10,6 +10,7 @@ export const circleDescriptor = defineShape<Circle>({
   properties: { center: 'position', radius: 'float' },
   glsl: circleGlsl,
   lowerBound: (s, p) => p.distanceTo(s.center) - s.radius,
+  upperBound: (s, p) => p.distanceTo(s.center) - s.radius,
   steps: [0, 1, 2, 4, 8, 16, 32, 64],
 });
 
@@ -51,6 +52,8 @@ export const metaCircleDescriptor = defineShape<MetaCircle>({
   combine: { mode: 'smooth', smoothing: META_CIRCLE_SMOOTHING },
   // The smooth union reaches at most smoothing·log2(n) beyond the nearest member; n ≤ 256 here.
   lowerBound: (s, p) => p.distanceTo(s.center) - s.radius - META_CIRCLE_SMOOTHING * 8,
+  // The smooth union is never above any member's own distance.
+  upperBound: (s, p) => p.distanceTo(s.center) - s.radius,
 });
 
 /** A circle that melts into nearby MetaCircles (smooth union). */
@@ -79,6 +82,8 @@ export const hexagonDescriptor = defineShape<Hexagon>({
   return length(q) * sign(q.y);
 }`,
   lowerBound: (s, p) => p.distanceTo(s.center) - s.radius,
+  // The inscribed disc (radius = apothem) lies inside the hexagon.
+  upperBound: (s, p) => p.distanceTo(s.center) - s.radius * 0.866025404,
 });
 
 /** A regular hexagon with flat top and bottom; `radius` is centre to corner. */

@@ -35,6 +35,12 @@ export interface ShapeDescriptorInput<S> {
   readonly glsl: string;
   /** A CPU lower bound of the distance from world point `p` to the shape; must never exceed the truth. */
   readonly lowerBound: (shape: S, p: Vector2) => number;
+  /**
+   * Optional CPU upper bound of the distance from `p`: must never be below the truth (for a shape
+   * containing a disc, the distance to that disc). Tiles then skip objects that cannot be the
+   * nearest anywhere in them, which matters in crowded scenes. Ignored for inverted types.
+   */
+  readonly upperBound?: (shape: S, p: Vector2) => number;
   /** @defaultValue `'union'` */
   readonly combine?: CombineMode;
   /** Names of `settings.textures` entries the GLSL samples as `uniform sampler2D <name>`. */
@@ -58,6 +64,8 @@ export interface ShapeDescriptor<S = unknown> {
   readonly layout: ReadonlyArray<PropertyLayout>;
   /** CPU lower bound (method syntax: a descriptor of a subclass is a descriptor of Shape). */
   lowerBound(shape: S, p: Vector2): number;
+  /** CPU upper bound; `Infinity` when the type gives none. */
+  upperBound(shape: S, p: Vector2): number;
 }
 
 /** Where a property sits in an object's packed vec4 data. */
@@ -129,6 +137,7 @@ export function defineShape<S>(input: ShapeDescriptorInput<S>): ShapeDescriptor<
     properties: input.properties,
     glsl: input.glsl,
     lowerBound: input.lowerBound,
+    upperBound: input.upperBound ?? (() => Number.POSITIVE_INFINITY),
     combine: input.combine ?? 'union',
     textures: input.textures ?? [],
     steps: input.steps ?? [0, 1, 2, 4, 8, 16, 32],

@@ -12,6 +12,7 @@ export const capsuleDescriptor = defineShape<Capsule>({
   return length(w - e * t) - r;
 }`,
   lowerBound: (s, p) => segmentDistance(p, s.from, s.to) - s.radius,
+  upperBound: (s, p) => segmentDistance(p, s.from, s.to) - s.radius,
 });
 
 /** A segment with round caps (a stadium). */
@@ -55,6 +56,8 @@ export const dropletDescriptor = defineShape<Droplet>({
   glsl: `${taperedGlsl}
 float sdf(vec2 p, vec2 a, vec2 b, float ra, float rb) { return sdfTapered(p, a, b, ra, rb); }`,
   lowerBound: taperedBound,
+  // Both end discs lie inside the droplet.
+  upperBound: (s, p) => Math.min(p.distanceTo(s.from) - s.fromRadius, p.distanceTo(s.to) - s.toRadius),
 });
 
 /** A tapered capsule from a circle of `fromRadius` at `from` to one of `toRadius` at `to`. */

@@ -36,6 +36,11 @@ export abstract class Shape {
   lowerBound(p: Vector2): number {
     return this.descriptor.lowerBound(this, p);
   }
+
+  /** An upper bound of that distance (never below the truth; `Infinity` when unknown). */
+  upperBound(p: Vector2): number {
+    return this.descriptor.upperBound(this, p);
+  }
 }
 
 /** Distance from `p` to the segment a–b (CPU helper for lower bounds). */

@@ -60,7 +60,11 @@ export class DistancePass {
   private pending: Variant[] = [];
   private compiling: Promise<void> | null = null;
 
-  constructor(private readonly maxUniformVectors: number) {
+  constructor(
+    private readonly maxUniformVectors: number,
+    /** Store the distance as companded 8-bit (no float render targets). */
+    private readonly byteField = false,
+  ) {
     this.target = new WebGLRenderTarget(1, 1, {
       count: 2,
       depthBuffer: true,
@@ -69,7 +73,7 @@ export class DistancePass {
       type: UnsignedByteType,
     });
     const distance = this.target.textures[1]!;
-    distance.type = HalfFloatType;
+    distance.type = byteField ? UnsignedByteType : HalfFloatType;
     distance.format = RedFormat;
     distance.name = 'three-sdf2d.distance';
     this.target.textures[0]!.name = 'three-sdf2d.color';
@@ -226,7 +230,7 @@ export class DistancePass {
       name: `three-sdf2d.distance[${parts.map((p) => `${p.type.name}:${p.count}`).join(',')}]`,
       glslVersion: GLSL3,
       vertexShader: tileVertexShader,
-      fragmentShader: distanceFragmentShader(parts),
+      fragmentShader: distanceFragmentShader(parts, this.byteField),
       uniforms,
       depthTest: true,
       depthWrite: true,

@@ -8,6 +8,7 @@ import {
   RawShaderMaterial,
   Scene,
   type Texture,
+  UnsignedByteType,
   Vector2,
   Vector3,
   type WebGLRenderer,
@@ -65,7 +66,7 @@ export class LightsPass {
   };
   /** Uniforms of the shading shader (field ones shared by reference with {@link lightUniforms}). */
   readonly uniforms: Record<string, IUniform>;
-  /** Σ radiance × shadow transparency (0) and Σ radiance (1), half float. */
+  /** Σ radiance × shadow transparency (0) and Σ radiance (1), half float (or companded bytes). */
   readonly lightTarget: WebGLRenderTarget;
   readonly lowResolution: WebGLRenderTarget;
   readonly used = new Vector2(1, 1);
@@ -82,7 +83,10 @@ export class LightsPass {
     readonly types: readonly LightDescriptor[],
     maxUniformVectors: number,
     steps: number,
+    /** 8-bit targets with companded values (no float render targets). */
+    private readonly byteField = false,
   ) {
+    const storage = byteField ? UnsignedByteType : HalfFloatType;
     // Share the uniform budget between light types.
     const budget = Math.max(16, maxUniformVectors - 32);
     const slots = types.reduce((s, t) => s + t.slots, 0);
@@ -98,7 +102,7 @@ export class LightsPass {
     this.lightTarget = new WebGLRenderTarget(1, 1, {
       count: 2,
       depthBuffer: false,
-      type: HalfFloatType,
+      type: storage,
       minFilter: LinearFilter,
       magFilter: LinearFilter,
     });
@@ -128,7 +132,7 @@ export class LightsPass {
       name: 'three-sdf2d.shading',
       glslVersion: GLSL3,
       vertexShader: fullScreenVertexShader,
-      fragmentShader: lightsFragmentShader,
+      fragmentShader: lightsFragmentShader(byteField),
       uniforms: this.uniforms,
       depthTest: false,
       depthWrite: false,
@@ -154,7 +158,7 @@ export class LightsPass {
     });
     this.lowResolution = new WebGLRenderTarget(1, 1, {
       depthBuffer: false,
-      type: HalfFloatType,
+      type: storage,
       minFilter: LinearFilter,
       magFilter: LinearFilter,
     });
@@ -249,7 +253,7 @@ export class LightsPass {
       name: 'three-sdf2d.light',
       glslVersion: GLSL3,
       vertexShader: fullScreenVertexShader,
-      fragmentShader: shadowFragmentShader(this.parts, steps),
+      fragmentShader: shadowFragmentShader(this.parts, steps, this.byteField),
       uniforms: this.lightUniforms,
       depthTest: false,
       depthWrite: false,

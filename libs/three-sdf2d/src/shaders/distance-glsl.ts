@@ -67,7 +67,7 @@ function loop(part: VariantPart): string {
  * object's colour to attachment 0 and the clamped distance to attachment 1, and the distance as
  * depth so over-full tiles can be drawn in chunks combined by the depth test (min).
  */
-export function distanceFragmentShader(parts: readonly VariantPart[]): string {
+export function distanceFragmentShader(parts: readonly VariantPart[], byteField = false): string {
   const textures = new Set<string>();
   for (const { type } of parts) for (const t of type.textures) textures.add(t);
   const declarations = parts
@@ -107,7 +107,11 @@ void main() {
   ${parts.map(loop).join('\n  ')}
   d = clamp(d, -u_clamp, u_clamp);
   outColor = color.a > 1.5 ? vec4(color.rgb, color.a - 2.0) : sdfColor(color);
-  outDistance = vec4(d * u_fieldScale, 0.0, 0.0, 1.0);
+  ${
+    byteField
+      ? '// 8-bit field: t = d / (|d| + K), K = clamp / 8: linear, so finely resolved and filtered\n  // correctly, near edges; coarser far away, where only shadow rays read it.\n  outDistance = vec4(0.5 + 0.5 * d / (abs(d) + 0.125 * u_clamp), 0.0, 0.0, 1.0);'
+      : 'outDistance = vec4(d * u_fieldScale, 0.0, 0.0, 1.0);'
+  }
   gl_FragDepth = 0.5 + 0.5 * d / u_clamp;
 }
 `;

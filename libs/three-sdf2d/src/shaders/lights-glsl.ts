@@ -14,6 +14,21 @@ void main() {
 export const lightDataUniform = (t: LightDescriptor) => `u_light_${t.name}`;
 export const lightCountUniform = (t: LightDescriptor) => `u_light_${t.name}Count`;
 
+/**
+ * Decoding of the stored field (world units, sign flipped for inverted worlds) and encoding of the
+ * light sums: scaled for float targets; companded for 8-bit ones, where the field is stored as
+ * d / (|d| + K) with K = u_fieldUnscale (clamp / 8) and light sums x as sqrt(x / (1 + x)).
+ */
+function storageChunk(byteField: boolean): string {
+  return byteField
+    ? `float sdfDecodeField(float raw) { float t = 2.0 * raw - 1.0; return u_inverted * u_fieldUnscale * t / max(1.0 - abs(t), 1e-3); }
+vec4 sdfEncodeLight(vec3 x) { return vec4(sqrt(x / (1.0 + x)), 1.0); }
+vec3 sdfDecodeLight(vec4 e) { vec3 y = e.rgb * e.rgb; return y / max(1.0 - y, 1e-3); }`
+    : `float sdfDecodeField(float raw) { return u_inverted * u_fieldUnscale * raw; }
+vec4 sdfEncodeLight(vec3 x) { return vec4(x, 1.0); }
+vec3 sdfDecodeLight(vec4 e) { return e.rgb; }`;
+}
+
 /** A light type with its uniform array length. */
 export interface LightPart {
   readonly type: LightDescriptor;
@@ -25,7 +40,7 @@ function centerArgument(t: LightDescriptor, args: string[]): string {
 }
 
 /** Declarations of the light pass: field look-up and light functions. */
-function common(parts: readonly LightPart[]): string {
+function common(parts: readonly LightPart[], byteField: boolean): string {
   return /* glsl */ `
 precision highp float;
 precision highp int;
@@ -37,9 +52,10 @@ uniform vec2 u_fieldUvClamp; // last texel centre of that part
 uniform float u_fieldUnscale;
 uniform float u_inverted;
 uniform vec2 u_viewSize;
+${storageChunk(byteField)}
 float field(vec2 p) {
   vec2 uv = min((p / u_viewSize + 0.5) * u_fieldUvScale, u_fieldUvClamp);
-  return u_inverted * u_fieldUnscale * texture(u_distanceField, uv).r;
+  return sdfDecodeField(texture(u_distanceField, uv).r);
 }
 ${parts
   .map(
@@ -75,8 +91,8 @@ const WEAK = '0.002';
  * number of lights. Texels just inside an object trace from just outside its nearest edge, so
  * bilinear upsampling has no halo at edges.
  */
-export function shadowFragmentShader(parts: readonly LightPart[], steps: number): string {
-  return /* glsl */ `${common(parts)}
+export function shadowFragmentShader(parts: readonly LightPart[], steps: number, byteField = false): string {
+  return /* glsl */ `${common(parts, byteField)}
 #define SHADOW_TRACE_COUNT ${steps}
 uniform float u_texelWorld; // world size of one light texel
 uniform vec2 u_fieldUsed; // field texels in use
@@ -90,7 +106,7 @@ layout(location = 1) out vec4 outUnshadowed;
 // just outside a surface, may say "inside": the ray then creeps on by the slack.
 float marchField(vec2 texel) {
   ivec2 t = ivec2(clamp(texel, vec2(0.0), u_fieldUsed - 1.0));
-  return u_inverted * u_fieldUnscale * texelFetch(u_distanceField, t, 0).r;
+  return sdfDecodeField(texelFetch(u_distanceField, t, 0).r);
 }
 
 float shadowTransparency(vec2 p, vec2 lightCenter) {
@@ -136,8 +152,8 @@ void main() {
       ),
     )
     .join('\n  ')}
-  outShadowed = vec4(shadowed, 1.0);
-  outUnshadowed = vec4(unshadowed, 1.0);
+  outShadowed = sdfEncodeLight(shadowed);
+  outUnshadowed = sdfEncodeLight(unshadowed);
 }
 `;
 }
@@ -147,7 +163,7 @@ void main() {
  * pass's sums (upsampled bilinearly), light penetration inside objects, antialiased edges, output
  * encoding and dithering. Its cost does not depend on the number of lights.
  */
-export const lightsFragmentShader = /* glsl */ `
+export const lightsFragmentShader = (byteField = false) => /* glsl */ `
 precision highp float;
 in vec2 vUv;
 uniform sampler2D u_colorField;
@@ -169,14 +185,15 @@ uniform bool u_encodeSrgb;
 uniform bool u_dither;
 out vec4 outColor;
 ${outputChunk}
+${storageChunk(byteField)}
 
 void main() {
   vec2 fieldUv = min(vUv * u_fieldUvScale, u_fieldUvClamp);
-  float d = u_inverted * u_fieldUnscale * texture(u_distanceField, fieldUv).r;
+  float d = sdfDecodeField(texture(u_distanceField, fieldUv).r);
   vec4 objectColor = texture(u_colorField, fieldUv);
   vec2 lightUv = min(vUv * u_lightUvScale, u_lightUvClamp);
-  vec3 shadowed = texture(u_shadowed, lightUv).rgb;
-  vec3 unshadowed = texture(u_unshadowed, lightUv).rgb;
+  vec3 shadowed = sdfDecodeLight(texture(u_shadowed, lightUv));
+  vec3 unshadowed = sdfDecodeLight(texture(u_unshadowed, lightUv));
   // 1 inside, 0 outside, a ramp one output pixel wide across the edge.
   float coverage = clamp(0.5 - d / u_pixelSize, 0.0, 1.0);
   vec3 outside = u_background * (u_ambient + shadowed);

@@ -8,9 +8,10 @@ export interface Rect {
   y1: number;
 }
 
-/** Anything with a CPU lower bound of its distance (world units). */
+/** Anything with a CPU lower bound of its distance (world units), and optionally an upper bound. */
 export interface Bounded {
   lowerBound(p: Vector2): number;
+  upperBound?(p: Vector2): number;
 }
 
 /** Cuts `area` into `columns × rows` equal tiles, row by row from the bottom-left. */
@@ -69,4 +70,58 @@ export function binTile(
     if (objects[i]!.lowerBound(center) < reach) out.push(i);
   }
   return out;
+}
+
+const lowerBounds: number[] = [];
+
+/**
+ * {@link binTile} for every type at once, then tighter: objects of non-inverted types that cannot
+ * be the nearest anywhere in the tile are dropped too.
+ *
+ * Why this is exact: with c the tile centre and h its half diagonal, the field anywhere in the tile
+ * is at most U = min ubᵢ(c) + h (it is a min, or a smooth union, below every member's distance, and
+ * distances are 1-Lipschitz). An object with lb(c) ≥ U + h is at least U away from every point of
+ * the tile, so it is never nearer than what is already there. In crowded scenes U is far below the
+ * clamp, and tiles hold a fraction of the objects. Inverted types (−min) are only clamp-binned.
+ */
+export function binTileTypes(
+  tile: Rect,
+  objects: ReadonlyArray<ArrayLike<Bounded>>,
+  clampDistance: number,
+  inverted: readonly boolean[],
+  candidates?: ReadonlyArray<ArrayLike<number>>,
+): number[][] {
+  center.set(0.5 * (tile.x0 + tile.x1), 0.5 * (tile.y0 + tile.y1));
+  const half = 0.5 * Math.hypot(tile.x1 - tile.x0, tile.y1 - tile.y0);
+  const reach = half + clampDistance;
+  let upper = Number.POSITIVE_INFINITY;
+  const lists: number[][] = [];
+  lowerBounds.length = 0;
+  objects.forEach((list, t) => {
+    const out: number[] = [];
+    const from = candidates?.[t];
+    const n = from ? from.length : list.length;
+    for (let k = 0; k < n; k++) {
+      const i = from ? from[k]! : k;
+      const object = list[i]!;
+      const lb = object.lowerBound(center);
+      if (lb >= reach) continue;
+      out.push(i);
+      if (inverted[t]) continue;
+      lowerBounds.push(lb);
+      const ub = object.upperBound?.(center);
+      if (ub !== undefined && ub < upper) upper = ub;
+    }
+    lists.push(out);
+  });
+  const limit = upper + 2 * half;
+  if (limit >= reach) return lists;
+  let b = 0;
+  lists.forEach((out, t) => {
+    if (inverted[t]) return;
+    let kept = 0;
+    for (let k = 0; k < out.length; k++) if (lowerBounds[b++]! < limit) out[kept++] = out[k]!;
+    out.length = kept;
+  });
+  return lists;
 }

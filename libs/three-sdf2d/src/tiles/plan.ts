@@ -1,4 +1,4 @@
-import { type Bounded, binTile, quarter, type Rect } from './binning.js';
+import { type Bounded, binTileTypes, quarter, type Rect } from './binning.js';
 import { idealVariant } from './variants.js';
 
 /** What the planner needs to know about the frame. */
@@ -7,6 +7,8 @@ export interface PlanInput {
   readonly objects: ReadonlyArray<ArrayLike<Bounded>>;
   /** Field clamp distance D (world units). */
   readonly clamp: number;
+  /** Per type: combined by −min (carves solid), so only clamp-binned. @defaultValue none */
+  readonly inverted?: readonly boolean[];
   /** Variant steps per type (already limited to the uniform budget). */
   readonly steps: ReadonlyArray<readonly number[]>;
   /** Quad-tree splits allowed for an over-full tile. */
@@ -42,7 +44,7 @@ export function planTile(
   depth = 0,
   candidates?: ReadonlyArray<readonly number[]>,
 ): PlannedTile[] {
-  const lists = input.objects.map((objects, t) => binTile(tile, objects, input.clamp, candidates?.[t], []));
+  const lists = binTileTypes(tile, input.objects, input.clamp, input.inverted ?? [], candidates);
   const counts = lists.map((l) => l.length);
   const ideal = idealVariant(counts, input.steps);
   const small = tile.x1 - tile.x0 < 2 * input.minTileSize || tile.y1 - tile.y0 < 2 * input.minTileSize;
