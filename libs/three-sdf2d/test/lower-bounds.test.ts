@@ -182,3 +182,74 @@ describe('lower bounds never exceed the true distance', () => {
     );
   });
 });
+
+function checkUpper(make: () => Shape, truth: (s: Shape, p: Vector2) => number, n = 60) {
+  for (let k = 0; k < n; k++) {
+    const s = make();
+    for (let i = 0; i < 50; i++) {
+      const p = point();
+      expect(s.upperBound(p)).toBeGreaterThanOrEqual(truth(s, p) - 1e-3);
+    }
+  }
+}
+
+describe('upper bounds are never below the true distance', () => {
+  it('Circle, Hexagon, boxes, Capsule and Droplet', () => {
+    checkUpper(
+      () => new Circle(point(200), r(1, 80)),
+      (s, p) => p.distanceTo((s as Circle).center) - (s as Circle).radius,
+    );
+    checkUpper(
+      () => new Hexagon(point(200), r(1, 80)),
+      (s, p) => hexagon(p, (s as Hexagon).center, (s as Hexagon).radius),
+    );
+    checkUpper(
+      () => new RotatedRectangle(point(200), new Vector2(r(1, 100), r(1, 100)), r(0, 6)),
+      (s, p) => {
+        const b = s as RotatedRectangle;
+        return box(p, b.center, b.size.clone().multiplyScalar(0.5), b.rotation);
+      },
+    );
+    checkUpper(
+      () => new RoundedBox(point(200), new Vector2(r(10, 100), r(10, 100)), r(0, 50), r(0, 6)),
+      (s, p) => {
+        const b = s as RoundedBox;
+        const rr = Math.min(b.cornerRadius, 0.5 * Math.min(b.size.x, b.size.y));
+        return box(p, b.center, b.size.clone().multiplyScalar(0.5).subScalar(rr), b.rotation) - rr;
+      },
+    );
+    checkUpper(
+      () => new Capsule(point(200), point(200), r(1, 40)),
+      (s, p) => segment(p, (s as Capsule).from, (s as Capsule).to) - (s as Capsule).radius,
+    );
+    checkUpper(
+      () => new Droplet(point(200), point(200), r(1, 40), r(1, 40)),
+      (s, p) => {
+        const d = s as Droplet;
+        return tapered(p, d.from, d.to, d.fromRadius, d.toRadius);
+      },
+      20,
+    );
+  });
+
+  it('MetaCircle members are above the smooth union of their group', () => {
+    for (let k = 0; k < 20; k++) {
+      const members = Array.from(
+        { length: 1 + Math.floor(rnd() * 60) },
+        () => new MetaCircle(point(200), r(1, 30)),
+      );
+      for (let i = 0; i < 30; i++) {
+        const p = point();
+        const k2 = META_CIRCLE_SMOOTHING;
+        const smooth =
+          -k2 * Math.log2(members.reduce((a, m) => a + 2 ** (-(p.distanceTo(m.center) - m.radius) / k2), 0));
+        for (const m of members) expect(m.upperBound(p)).toBeGreaterThanOrEqual(smooth - 1e-6);
+      }
+    }
+  });
+
+  it('types without one report Infinity (culled by the clamp distance only)', () => {
+    const square = [new Vector2(0, 0), new Vector2(10, 0), new Vector2(10, 10), new Vector2(0, 10)];
+    expect(new Polygon(square).upperBound(new Vector2(50, 50))).toBe(Number.POSITIVE_INFINITY);
+  });
+});
