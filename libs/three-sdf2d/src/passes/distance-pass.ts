@@ -22,6 +22,7 @@ import {
   tileVertexShader,
 } from '../shaders/distance-glsl.js';
 import type { Counts } from '../tiles/variants.js';
+import { growTo } from './grow.js';
 import { QuadDrawer } from './quad.js';
 
 /** A compiled (or compiling) distance shader for fixed maximum counts per type. */
@@ -104,14 +105,7 @@ export class DistancePass {
 
   /** Grows the target if needed and sets the used viewport. */
   resize(width: number, height: number): void {
-    const w = Math.max(1, Math.round(width));
-    const h = Math.max(1, Math.round(height));
-    if (w > this.target.width || h > this.target.height) {
-      this.target.setSize(Math.max(w, this.target.width), Math.max(h, this.target.height));
-    }
-    this.used.set(w, h);
-    this.target.viewport.set(0, 0, w, h);
-    this.target.scissor.set(0, 0, w, h);
+    growTo(this.target, this.used, width, height);
   }
 
   /** The variant for `counts` (aligned with `types`), created and queued for compilation if new. */

@@ -24,18 +24,8 @@ import {
   lightsFragmentShader,
   shadowFragmentShader,
 } from '../shaders/lights-glsl.js';
+import { growTo } from './grow.js';
 import { QuadDrawer } from './quad.js';
-
-/** A target that only grows, with the part in use as its viewport. */
-function growTo(target: WebGLRenderTarget, used: Vector2, width: number, height: number): void {
-  const w = Math.max(1, Math.round(width));
-  const h = Math.max(1, Math.round(height));
-  if (w > target.width || h > target.height)
-    target.setSize(Math.max(w, target.width), Math.max(h, target.height));
-  used.set(w, h);
-  target.viewport.set(0, 0, w, h);
-  target.scissor.set(0, 0, w, h);
-}
 
 /**
  * Pass 2: lighting on the memoised field, in two steps.
