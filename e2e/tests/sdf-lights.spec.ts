@@ -18,6 +18,25 @@ test('circle light falls off with distance and a circle casts a shadow', async (
   expect(world(image, 143, 100)[0]).toBeGreaterThan(60);
 });
 
+test('secondShadows: false — an object already in shadow casts no second shadow', async ({ page }) => {
+  const settings = { secondShadows: false };
+  const both = await renderScene(page, 'shadowInShadow', { settings });
+  const onlyA = await renderScene(page, 'shadowInShadowWithoutB', { settings });
+  const sdf2dLike = await renderScene(page, 'shadowInShadow');
+  const behindB = (image: typeof both) => brightness(world(image, 240, 100));
+  // Behind B, inside A's shadow: as bright as without B.
+  for (const x of [225, 240, 260, 290]) {
+    for (const y of [96, 100, 104]) {
+      const difference = Math.abs(brightness(world(both, x, y)) - brightness(world(onlyA, x, y)));
+      expect(difference, `${x},${y}`).toBeLessThan(6);
+    }
+  }
+  // The default keeps sdf-2d's look, where B darkens its part of A's shadow.
+  expect(behindB(sdf2dLike)).toBeLessThan(behindB(onlyA) - 6);
+  // A's shadow is real: right behind A it is much darker than the open at the same distance.
+  expect(brightness(world(onlyA, 125, 100))).toBeLessThan(brightness(world(onlyA, 100, 160)) - 30);
+});
+
 test('flashlight lights a cone along its direction only', async ({ page }) => {
   const image = await renderScene(page, 'flashlight');
   const ahead = brightness(world(image, 140, 100));

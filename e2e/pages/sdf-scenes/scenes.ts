@@ -101,6 +101,19 @@ export const scenes: Record<string, () => Scene> = {
     drawables: [new Circle(V(160, 100), 20, { color: red }), new CircleLight(V(60, 100), 0xffffff, 60)],
     settings: { ambientLight: new THREE.Color(0, 0, 0) },
   }),
+  // B (r 10 at x 200) stands in the shadow of A (r 15 at x 100) of a light at x 40.
+  shadowInShadow: () => ({
+    drawables: [
+      new Circle(V(100, 100), 15, { color: red }),
+      new Circle(V(200, 100), 10, { color: red }),
+      new CircleLight(V(40, 100), 0xffffff, 200),
+    ],
+    settings: { ambientLight: new THREE.Color(0, 0, 0) },
+  }),
+  shadowInShadowWithoutB: () => ({
+    drawables: [new Circle(V(100, 100), 15, { color: red }), new CircleLight(V(40, 100), 0xffffff, 200)],
+    settings: { ambientLight: new THREE.Color(0, 0, 0) },
+  }),
   flashlight: () => ({
     drawables: [new Flashlight(V(40, 100), 0xffffff, 200, V(1, 0))],
     settings: { ambientLight: new THREE.Color(0, 0, 0) },

@@ -262,7 +262,7 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     const used = this.distance.used;
     size.set(dt.width, dt.height);
     l.setField(dt.textures[0]!, dt.textures[1]!, used, size, this.view.size);
-    l.setShadowTraceCount(s.shadowTraceCount);
+    l.setShadowTrace(s.shadowTraceCount, !s.secondShadows);
     this.uploadLights();
     const eightBit = target ? target.texture.type === UnsignedByteType : true;
     // Like three's own materials: encode for the canvas only. A render target holds linear values

@@ -35,6 +35,14 @@ export interface SdfSettings {
   lightPenetrationRatio: number;
   /** Sphere-trace steps per light (8–32); recompiles the lighting shader. @defaultValue 16 */
   shadowTraceCount: number;
+  /**
+   * sdf-2d's soft shadows stop at the first occluder, so an object standing in another's shadow
+   * casts a second, darker shadow inside it. `false`: rays cross occluders and the one nearest the
+   * light decides, so shadowed objects cast no shadow of their own; occluded rays get up to twice
+   * `shadowTraceCount` steps (the light pass costs up to ~1.7× as much). Recompiles the light shader.
+   * @defaultValue true
+   */
+  secondShadows: boolean;
   /** Interleaved-gradient-noise dithering of the output, removes banding. @defaultValue true */
   dithering: boolean;
   /**
@@ -122,6 +130,7 @@ export function defaultSettings(): SdfSettings {
     shadowScale: 0.5,
     lightPenetrationRatio: 0.75,
     shadowTraceCount: 16,
+    secondShadows: true,
     dithering: true,
     fieldClampDistance: 0,
     maxTileSplits: 2,

@@ -53,6 +53,7 @@ export class LightsPass {
     u_fieldUsed: { value: new Vector2(1, 1) },
     u_worldToFieldTexel: { value: new Vector2(1, 1) },
     u_nearestSlack: { value: 1 },
+    u_crossStep: { value: 4 },
   };
   /** Uniforms of the shading shader (field ones shared by reference with {@link lightUniforms}). */
   readonly uniforms: Record<string, IUniform>;
@@ -68,6 +69,7 @@ export class LightsPass {
   private readonly blit: RawShaderMaterial;
   private readonly quad: QuadDrawer;
   private steps = 0;
+  private occluderNearestLight = false;
 
   constructor(
     readonly types: readonly LightDescriptor[],
@@ -171,11 +173,12 @@ export class LightsPass {
     return scene;
   }
 
-  /** Rebuilds the light shader when the step count changes (a define). */
-  setShadowTraceCount(steps: number): void {
+  /** Rebuilds the light shader when the step count or the occluder rule changes (defines). */
+  setShadowTrace(steps: number, occluderNearestLight: boolean): void {
     const clamped = Math.round(Math.min(32, Math.max(1, steps)));
-    if (clamped === this.steps) return;
+    if (clamped === this.steps && occluderNearestLight === this.occluderNearestLight) return;
     this.lightMaterial.dispose();
+    this.occluderNearestLight = occluderNearestLight;
     this.lightMaterial = this.createLightMaterial(clamped);
   }
 
@@ -192,6 +195,8 @@ export class LightsPass {
     (l['u_fieldUsed']!.value as Vector2).copy(used);
     (l['u_worldToFieldTexel']!.value as Vector2).set(used.x / viewSize.x, used.y / viewSize.y);
     l['u_nearestSlack']!.value = 0.5 * Math.hypot(viewSize.x / used.x, viewSize.y / used.y);
+    // Three texels: exits overshoot by little, and crossing an object takes a few steps.
+    l['u_crossStep']!.value = 6 * (l['u_nearestSlack']!.value as number);
   }
 
   /** Sums the light of every uploaded light into the light target at `width × height` texels. */
@@ -243,7 +248,7 @@ export class LightsPass {
       name: 'three-sdf2d.light',
       glslVersion: GLSL3,
       vertexShader: fullScreenVertexShader,
-      fragmentShader: shadowFragmentShader(this.parts, steps, this.byteField),
+      fragmentShader: shadowFragmentShader(this.parts, steps, this.byteField, this.occluderNearestLight),
       uniforms: this.lightUniforms,
       depthTest: false,
       depthWrite: false,

@@ -91,13 +91,20 @@ const WEAK = '0.002';
  * number of lights. Texels just inside an object trace from just outside its nearest edge, so
  * bilinear upsampling has no halo at edges.
  */
-export function shadowFragmentShader(parts: readonly LightPart[], steps: number, byteField = false): string {
+export function shadowFragmentShader(
+  parts: readonly LightPart[],
+  steps: number,
+  byteField = false,
+  occluderNearestLight = false,
+): string {
   return /* glsl */ `${common(parts, byteField)}
 #define SHADOW_TRACE_COUNT ${steps}
+${occluderNearestLight ? '#define OCCLUDER_NEAREST_LIGHT' : ''}
 uniform float u_texelWorld; // world size of one light texel
 uniform vec2 u_fieldUsed; // field texels in use
 uniform vec2 u_worldToFieldTexel;
 uniform float u_nearestSlack; // half a field texel diagonal, world units
+uniform float u_crossStep; // smallest step through an occluder, world units
 layout(location = 0) out vec4 outShadowed;
 layout(location = 1) out vec4 outUnshadowed;
 
@@ -109,6 +116,10 @@ float marchField(vec2 texel) {
   return sdfDecodeField(texelFetch(u_distanceField, t, 0).r);
 }
 
+// sdf-2d's heuristic: a ray from p stopped by an occluder r away lets (r / L)^0.3 through, so a
+// shadow fades with distance from its occluder. Stopping at the first occluder (the default) lets
+// an object standing in another's shadow cast a second, darker shadow inside it. With
+// OCCLUDER_NEAREST_LIGHT the ray crosses occluders and the one nearest the light decides.
 float shadowTransparency(vec2 p, vec2 lightCenter) {
   vec2 toLight = lightCenter - p;
   float lightDistance = length(toLight);
@@ -117,6 +128,7 @@ float shadowTransparency(vec2 p, vec2 lightCenter) {
   vec2 start = p * u_worldToFieldTexel + 0.5 * u_fieldUsed;
   vec2 step = direction * u_worldToFieldTexel;
   float rayLength = 0.0;
+#ifndef OCCLUDER_NEAREST_LIGHT
   for (int j = 0; j < SHADOW_TRACE_COUNT; j++) {
     float d = marchField(start + step * rayLength);
     // Early outs: stuck inside (the ray stops growing) or reached the light (saturates at 1).
@@ -125,6 +137,25 @@ float shadowTransparency(vec2 p, vec2 lightCenter) {
     if (rayLength >= lightDistance) return 1.0;
   }
   return min(1.0, pow(rayLength / lightDistance, 0.3));
+#else
+  float lastHit = -1.0; // where the ray last entered an occluder
+  bool inside = false;
+  // Unoccluded rays get SHADOW_TRACE_COUNT steps (their penumbra depends on it); once a ray is
+  // occluded it gets as many again to look for occluders nearer the light.
+  for (int j = 0; j < 2 * SHADOW_TRACE_COUNT; j++) {
+    if (j >= SHADOW_TRACE_COUNT && lastHit < 0.0) break;
+    float d = marchField(start + step * rayLength);
+    bool hit = d <= 0.0 && j > 0;
+    if (hit && !inside) lastHit = rayLength;
+    inside = hit;
+    // Inside, -d is the way out (at least u_crossStep, so the exit is not approached forever).
+    rayLength += hit ? max(-d, u_crossStep) : max(d, u_nearestSlack);
+    if (rayLength >= lightDistance) break;
+  }
+  // Unoccluded: lit if the light was reached, else a penumbra from how far the ray got.
+  float r = lastHit >= 0.0 ? lastHit : min(rayLength, lightDistance);
+  return min(1.0, pow(r / lightDistance, 0.3));
+#endif
 }
 
 void main() {
