@@ -39,7 +39,7 @@ export interface SdfSettings {
    * sdf-2d's soft shadows stop at the first occluder, so an object standing in another's shadow
    * casts a second, darker shadow inside it. `false`: rays cross occluders and the one nearest the
    * light decides, so shadowed objects cast no shadow of their own; occluded rays get up to twice
-   * `shadowTraceCount` steps (the light pass costs up to ~1.7× as much). Recompiles the light shader.
+   * `shadowTraceCount` steps (the thesis scene takes ~1.4× as long a frame). Recompiles the light shader.
    * @defaultValue true
    */
   secondShadows: boolean;
