@@ -148,8 +148,13 @@ describe('binTileTypes', () => {
   it('only clamp-bins inverted types, and keeps everything when no type gives an upper bound', () => {
     const objects = circles(300, 13, 1000, 25);
     const tile = { x0: 0, y0: 0, x1: 125, y1: 125 };
-    const asInverted = binTileTypes(tile, [objects], 120, [true]);
-    expect(asInverted[0]).toEqual(binTile(tile, objects, 120));
+    const asInverted = binTileTypes(tile, [objects], 120, [true])[0]!;
+    const kept = new Set(asInverted);
+    objects.forEach((c, i) => {
+      if (!kept.has(i)) expect(minDistanceIn(tile, c)).toBeGreaterThanOrEqual(120 - 1e-9);
+    });
+    // Not tightened: the same objects as a union type would keep fewer.
+    expect(binTileTypes(tile, [objects], 120, [false])[0]!.length).toBeLessThan(asInverted.length);
     const noUpper = objects.map((c) => ({ lowerBound: (p: Vector2) => c.lowerBound(p) }));
     expect(binTileTypes(tile, [noUpper], 120, [false])[0]).toEqual(binTile(tile, objects, 120));
   });

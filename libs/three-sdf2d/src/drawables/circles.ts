@@ -3,14 +3,17 @@ import { defineShape } from './descriptor.js';
 import { Shape, type ShapeColorOptions } from './shape.js';
 
 const circleGlsl = 'float sdf(vec2 p, vec2 center, float radius) { return length(p - center) - radius; }';
+/** The exact distance to a disc: a lower and an upper bound at once. */
+const discDistance = (s: { center: Vector2; radius: number }, p: Vector2) =>
+  p.distanceTo(s.center) - s.radius;
 
 /** Descriptor of {@link Circle} (and {@link ColorfulCircle}). */
 export const circleDescriptor = defineShape<Circle>({
   name: 'circle',
   properties: { center: 'position', radius: 'float' },
   glsl: circleGlsl,
-  lowerBound: (s, p) => p.distanceTo(s.center) - s.radius,
-  upperBound: (s, p) => p.distanceTo(s.center) - s.radius,
+  lowerBound: discDistance,
+  upperBound: discDistance,
   steps: [0, 1, 2, 4, 8, 16, 32, 64],
 });
 
@@ -53,7 +56,7 @@ export const metaCircleDescriptor = defineShape<MetaCircle>({
   // The smooth union reaches at most smoothing·log2(n) beyond the nearest member; n ≤ 256 here.
   lowerBound: (s, p) => p.distanceTo(s.center) - s.radius - META_CIRCLE_SMOOTHING * 8,
   // The smooth union is never above any member's own distance.
-  upperBound: (s, p) => p.distanceTo(s.center) - s.radius,
+  upperBound: discDistance,
 });
 
 /** A circle that melts into nearby MetaCircles (smooth union). */

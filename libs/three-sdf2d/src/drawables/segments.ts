@@ -2,6 +2,8 @@ import { Vector2 } from 'three';
 import { defineShape } from './descriptor.js';
 import { Shape, type ShapeColorOptions, segmentDistance } from './shape.js';
 
+const capsuleDistance = (s: Capsule, p: Vector2) => segmentDistance(p, s.from, s.to) - s.radius;
+
 /** Descriptor of {@link Capsule}. */
 export const capsuleDescriptor = defineShape<Capsule>({
   name: 'capsule',
@@ -11,8 +13,9 @@ export const capsuleDescriptor = defineShape<Capsule>({
   float t = clamp(dot(w, e) / max(dot(e, e), 1e-12), 0.0, 1.0);
   return length(w - e * t) - r;
 }`,
-  lowerBound: (s, p) => segmentDistance(p, s.from, s.to) - s.radius,
-  upperBound: (s, p) => segmentDistance(p, s.from, s.to) - s.radius,
+  // Exact, so both bounds.
+  lowerBound: capsuleDistance,
+  upperBound: capsuleDistance,
 });
 
 /** A segment with round caps (a stadium). */

@@ -75,7 +75,7 @@ function lightLoop({ type, max }: LightPart, body: string): string {
     if (i >= ${lightCountUniform(type)}) break;
     int b = i * ${type.slots};
     ${declarations}
-    vec3 radiance = light_${type.name}(lp, ${args.join(', ')}) * ${arr}[b].x;
+    vec3 radiance = light_${type.name}(p, ${args.join(', ')}) * ${arr}[b].x;
     vec2 center = ${centerArgument(type, args)};
     ${body}
   }`;
@@ -159,8 +159,7 @@ float shadowTransparency(vec2 p, vec2 lightCenter) {
 }
 
 void main() {
-  vec2 lp = (vUv - 0.5) * u_viewSize;
-  vec2 p = lp;
+  vec2 p = (vUv - 0.5) * u_viewSize;
   float d = field(p);
   // Deep inside, only the unshadowed sum is ever read (light penetration).
   bool deep = -d > 2.0 * u_texelWorld;
@@ -168,7 +167,6 @@ void main() {
     vec2 e = vec2(u_texelWorld, 0.0);
     vec2 g = vec2(field(p + e.xy) - field(p - e.xy), field(p + e.yx) - field(p - e.yx));
     p += normalize(g + 1e-6) * (-d + 0.5 * u_texelWorld);
-    lp = p;
   }
   vec3 shadowed = vec3(0.0);
   vec3 unshadowed = vec3(0.0);

@@ -59,17 +59,9 @@ export function binTile(
   objects: ArrayLike<Bounded>,
   clampDistance: number,
   candidates?: ArrayLike<number>,
-  out: number[] = [],
 ): number[] {
-  center.set(0.5 * (tile.x0 + tile.x1), 0.5 * (tile.y0 + tile.y1));
-  const reach = 0.5 * Math.hypot(tile.x1 - tile.x0, tile.y1 - tile.y0) + clampDistance;
-  out.length = 0;
-  const n = candidates ? candidates.length : objects.length;
-  for (let k = 0; k < n; k++) {
-    const i = candidates ? candidates[k]! : k;
-    if (objects[i]!.lowerBound(center) < reach) out.push(i);
-  }
-  return out;
+  // An inverted type is binned by the clamp distance alone.
+  return binTileTypes(tile, [objects], clampDistance, [true], candidates && [candidates])[0]!;
 }
 
 const lowerBounds: number[] = [];
