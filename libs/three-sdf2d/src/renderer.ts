@@ -486,9 +486,7 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     this.stats.lightsDrawn = counts.reduce((a, b) => a + b, 0);
     this.stats.lightsCulled = culled;
     u['u_inverted']!.value = s.isWorldInverted ? -1 : 1;
-    // Float fields store d × 1024 / view width; byte fields d / (|d| + K), K = clamp / 8.
-    u['u_fieldUnscale']!.value =
-      this.fieldEncoding === 'byte' ? 0.125 * this.distance.shared.u_clamp.value : v.size.x / 1024;
+    u['u_fieldUnscale']!.value = this.distance.decodeScale;
     (lu['u_viewSize']!.value as Vector2).copy(v.size);
     (u['u_ambient']!.value as { set(r: number, g: number, b: number): void }).set(
       s.ambientLight.r,

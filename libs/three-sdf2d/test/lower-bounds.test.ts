@@ -70,6 +70,27 @@ function hexagon(p: Vector2, center: Vector2, radius: number): number {
   return polygon(q, vertices);
 }
 
+/** True signed distances of the built-in shapes, shared by the lower- and upper-bound tests. */
+const truth = {
+  circle: (s: Shape, p: Vector2) => p.distanceTo((s as Circle).center) - (s as Circle).radius,
+  hexagon: (s: Shape, p: Vector2) => hexagon(p, (s as Hexagon).center, (s as Hexagon).radius),
+  rectangle: (s: Shape, p: Vector2) => {
+    const b = s as RotatedRectangle;
+    return box(p, b.center, b.size.clone().multiplyScalar(0.5), b.rotation);
+  },
+  roundedBox: (s: Shape, p: Vector2) => {
+    const b = s as RoundedBox;
+    const rr = Math.min(b.cornerRadius, 0.5 * Math.min(b.size.x, b.size.y));
+    return box(p, b.center, b.size.clone().multiplyScalar(0.5).subScalar(rr), b.rotation) - rr;
+  },
+  capsule: (s: Shape, p: Vector2) =>
+    segment(p, (s as Capsule).from, (s as Capsule).to) - (s as Capsule).radius,
+  droplet: (s: Shape, p: Vector2) => {
+    const d = s as Droplet;
+    return tapered(p, d.from, d.to, d.fromRadius, d.toRadius);
+  },
+};
+
 function check(make: () => Shape, truth: (s: Shape, p: Vector2) => number, n = 60) {
   for (let k = 0; k < n; k++) {
     const s = make();
@@ -84,10 +105,7 @@ const r = (min: number, max: number) => min + rnd() * (max - min);
 
 describe('lower bounds never exceed the true distance', () => {
   it('Circle / ColorfulCircle', () => {
-    check(
-      () => new Circle(point(200), r(1, 80)),
-      (s, p) => p.distanceTo((s as Circle).center) - (s as Circle).radius,
-    );
+    check(() => new Circle(point(200), r(1, 80)), truth.circle);
     const c = new ColorfulCircle(new Vector2(3, 4), 5, 2);
     expect(c.lowerBound(new Vector2(3, 4))).toBe(-5);
     expect(c.paletteIndex).toBe(2);
@@ -114,43 +132,23 @@ describe('lower bounds never exceed the true distance', () => {
   });
 
   it('Hexagon', () => {
-    check(
-      () => new Hexagon(point(200), r(1, 80)),
-      (s, p) => hexagon(p, (s as Hexagon).center, (s as Hexagon).radius),
-    );
+    check(() => new Hexagon(point(200), r(1, 80)), truth.hexagon);
   });
 
   it('RotatedRectangle and RoundedBox', () => {
     check(
       () => new RotatedRectangle(point(200), new Vector2(r(1, 100), r(1, 100)), r(0, 6)),
-      (s, p) => {
-        const b = s as RotatedRectangle;
-        return box(p, b.center, b.size.clone().multiplyScalar(0.5), b.rotation);
-      },
+      truth.rectangle,
     );
     check(
       () => new RoundedBox(point(200), new Vector2(r(10, 100), r(10, 100)), r(0, 5), r(0, 6)),
-      (s, p) => {
-        const b = s as RoundedBox;
-        const rr = Math.min(b.cornerRadius, 0.5 * Math.min(b.size.x, b.size.y));
-        return box(p, b.center, b.size.clone().multiplyScalar(0.5).subScalar(rr), b.rotation) - rr;
-      },
+      truth.roundedBox,
     );
   });
 
   it('Capsule, Droplet and InvertedTunnel', () => {
-    check(
-      () => new Capsule(point(200), point(200), r(1, 40)),
-      (s, p) => segment(p, (s as Capsule).from, (s as Capsule).to) - (s as Capsule).radius,
-    );
-    check(
-      () => new Droplet(point(200), point(200), r(1, 40), r(1, 40)),
-      (s, p) => {
-        const d = s as Droplet;
-        return tapered(p, d.from, d.to, d.fromRadius, d.toRadius);
-      },
-      20,
-    );
+    check(() => new Capsule(point(200), point(200), r(1, 40)), truth.capsule);
+    check(() => new Droplet(point(200), point(200), r(1, 40), r(1, 40)), truth.droplet, 20);
     check(
       () => new InvertedTunnel(point(200), point(200), r(5, 40), r(5, 40), { noiseAmplitude: r(0, 10) }),
       // The noise moves the wall by at most ±amplitude.
@@ -195,41 +193,18 @@ function checkUpper(make: () => Shape, truth: (s: Shape, p: Vector2) => number, 
 
 describe('upper bounds are never below the true distance', () => {
   it('Circle, Hexagon, boxes, Capsule and Droplet', () => {
-    checkUpper(
-      () => new Circle(point(200), r(1, 80)),
-      (s, p) => p.distanceTo((s as Circle).center) - (s as Circle).radius,
-    );
-    checkUpper(
-      () => new Hexagon(point(200), r(1, 80)),
-      (s, p) => hexagon(p, (s as Hexagon).center, (s as Hexagon).radius),
-    );
+    checkUpper(() => new Circle(point(200), r(1, 80)), truth.circle);
+    checkUpper(() => new Hexagon(point(200), r(1, 80)), truth.hexagon);
     checkUpper(
       () => new RotatedRectangle(point(200), new Vector2(r(1, 100), r(1, 100)), r(0, 6)),
-      (s, p) => {
-        const b = s as RotatedRectangle;
-        return box(p, b.center, b.size.clone().multiplyScalar(0.5), b.rotation);
-      },
+      truth.rectangle,
     );
     checkUpper(
       () => new RoundedBox(point(200), new Vector2(r(10, 100), r(10, 100)), r(0, 50), r(0, 6)),
-      (s, p) => {
-        const b = s as RoundedBox;
-        const rr = Math.min(b.cornerRadius, 0.5 * Math.min(b.size.x, b.size.y));
-        return box(p, b.center, b.size.clone().multiplyScalar(0.5).subScalar(rr), b.rotation) - rr;
-      },
+      truth.roundedBox,
     );
-    checkUpper(
-      () => new Capsule(point(200), point(200), r(1, 40)),
-      (s, p) => segment(p, (s as Capsule).from, (s as Capsule).to) - (s as Capsule).radius,
-    );
-    checkUpper(
-      () => new Droplet(point(200), point(200), r(1, 40), r(1, 40)),
-      (s, p) => {
-        const d = s as Droplet;
-        return tapered(p, d.from, d.to, d.fromRadius, d.toRadius);
-      },
-      20,
-    );
+    checkUpper(() => new Capsule(point(200), point(200), r(1, 40)), truth.capsule);
+    checkUpper(() => new Droplet(point(200), point(200), r(1, 40), r(1, 40)), truth.droplet, 20);
   });
 
   it('MetaCircle members are above the smooth union of their group', () => {

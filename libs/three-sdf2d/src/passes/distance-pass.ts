@@ -16,6 +16,7 @@ import {
 } from 'three';
 import type { ShapeDescriptor } from '../drawables/descriptor.js';
 import {
+  BYTE_FIELD_KNEE,
   countUniform,
   dataUniform,
   distanceFragmentShader,
@@ -79,6 +80,11 @@ export class DistancePass {
     distance.name = 'three-sdf2d.distance';
     this.target.textures[0]!.name = 'three-sdf2d.color';
     this.quad = new QuadDrawer(new RawShaderMaterial());
+  }
+
+  /** Factor that turns a stored field value back into world units (see the encodings). */
+  get decodeScale(): number {
+    return this.byteField ? BYTE_FIELD_KNEE * this.shared.u_clamp.value : 1 / this.shared.u_fieldScale.value;
   }
 
   /** Uniform vectors a variant may use (the rest is kept for the fixed uniforms). */

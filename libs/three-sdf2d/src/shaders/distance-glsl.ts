@@ -20,6 +20,9 @@ void main() {
 }
 `;
 
+/** Byte fields store t = d / (|d| + K) with K = this × the clamp distance. */
+export const BYTE_FIELD_KNEE = 0.125;
+
 /** Uniform name of a type's packed data and count. */
 export const dataUniform = (t: ShapeDescriptor) => `u_${t.name}`;
 export const countUniform = (t: ShapeDescriptor) => `u_${t.name}Count`;
@@ -109,7 +112,9 @@ void main() {
   outColor = color.a > 1.5 ? vec4(color.rgb, color.a - 2.0) : sdfColor(color);
   ${
     byteField
-      ? '// 8-bit field: t = d / (|d| + K), K = clamp / 8: linear, so finely resolved and filtered\n  // correctly, near edges; coarser far away, where only shadow rays read it.\n  outDistance = vec4(0.5 + 0.5 * d / (abs(d) + 0.125 * u_clamp), 0.0, 0.0, 1.0);'
+      ? `// 8-bit field: t = d / (|d| + K), K = clamp / 8: linear, so finely resolved and filtered
+  // correctly, near edges; coarser far away, where only shadow rays read it.
+  outDistance = vec4(0.5 + 0.5 * d / (abs(d) + ${BYTE_FIELD_KNEE.toFixed(6)} * u_clamp), 0.0, 0.0, 1.0);`
       : 'outDistance = vec4(d * u_fieldScale, 0.0, 0.0, 1.0);'
   }
   gl_FragDepth = 0.5 + 0.5 * d / u_clamp;
