@@ -166,18 +166,12 @@ importers:
 
   apps/server:
     dependencies:
-      '@colyseus/core':
-        specifier: 'catalog:'
-        version: 0.18.17(@colyseus/better-call@1.3.3)(@colyseus/schema@5.0.34(typescript@6.0.3))(@colyseus/ws-transport@0.18.4)(@pm2/io@6.1.0)(express@5.3.0)
       '@colyseus/redis-driver':
         specifier: 'catalog:'
         version: 0.18.3(@colyseus/better-call@1.3.3)(@colyseus/schema@5.0.34(typescript@6.0.3))(@colyseus/ws-transport@0.18.4)(@pm2/io@6.1.0)(express@5.3.0)
       '@colyseus/redis-presence':
         specifier: 'catalog:'
         version: 0.18.5(@colyseus/better-call@1.3.3)(@colyseus/schema@5.0.34(typescript@6.0.3))(@colyseus/ws-transport@0.18.4)(@pm2/io@6.1.0)(express@5.3.0)
-      '@colyseus/schema':
-        specifier: 'catalog:'
-        version: 5.0.34(typescript@6.0.3)
       '@colyseus/tools':
         specifier: 0.18.4
         version: 0.18.4(@colyseus/core@0.18.17)(@colyseus/ws-transport@0.18.4)
@@ -197,6 +191,12 @@ importers:
         specifier: ^15.1.3
         version: 15.1.3
     devDependencies:
+      '@colyseus/core':
+        specifier: 'catalog:'
+        version: 0.18.17(@colyseus/better-call@1.3.3)(@colyseus/schema@5.0.34(typescript@6.0.3))(@colyseus/ws-transport@0.18.4)(@pm2/io@6.1.0)(express@5.3.0)
+      '@colyseus/schema':
+        specifier: 'catalog:'
+        version: 5.0.34(typescript@6.0.3)
       '@colyseus/sdk':
         specifier: 'catalog:'
         version: 0.18.4(@colyseus/core@0.18.17)(typescript@6.0.3)
@@ -261,12 +261,13 @@ importers:
 
   libs/game-core:
     dependencies:
-      '@colyseus/schema':
-        specifier: 'catalog:'
-        version: 5.0.34(typescript@6.0.3)
       flatbush:
         specifier: ^4.7.0
         version: 4.7.0
+    devDependencies:
+      '@colyseus/schema':
+        specifier: 'catalog:'
+        version: 5.0.34(typescript@6.0.3)
 
   libs/react-sdf2d:
     dependencies:
