@@ -1,7 +1,8 @@
+import { ownerOf } from '@decla-red/game-core';
 import type { PlayerEntry, PointPopup } from '../store/game-store.js';
 import { worldToScreen } from '../world/camera.js';
 import type { FrameState } from '../world/frame.js';
-import { ownerOf, TEAM_CSS } from '../world/palette.js';
+import { TEAM_CSS } from '../world/palette.js';
 
 /** How long a "+1" floats, ms. */
 export const POPUP_MS = 1200;

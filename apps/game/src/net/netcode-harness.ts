@@ -1,4 +1,4 @@
-import { createSimulation, TEAM_DECLA } from '@decla-red/game-core';
+import { createSimulation, Rng, TEAM_DECLA } from '@decla-red/game-core';
 import { CoreStepper } from './core-stepper.js';
 import { type MoveInput, Predictor, type PredictorOptions } from './predictor.js';
 
@@ -30,18 +30,6 @@ export interface LatencyReport {
   patches: number;
 }
 
-/** Small deterministic PRNG (mulberry32) so the scenario's jitter and inputs repeat exactly. */
-function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-
 interface InFlight<T> {
   at: number;
   value: T;
@@ -57,7 +45,9 @@ export function runLatencyScenario(scenario: LatencyScenario): LatencyReport {
   const duration = scenario.durationMs ?? 10_000;
   const frameMs = scenario.frameMs ?? 1000 / 60;
   const patchMs = scenario.patchMs ?? 50;
-  const random = rng(scenario.seed ?? 7);
+  // game-core's seeded generator, so the scenario's jitter and inputs repeat exactly.
+  const prng = new Rng(scenario.seed ?? 7);
+  const random = () => prng.next();
   const delay = () => scenario.oneWayMs + (random() * 2 - 1) * scenario.jitterMs;
 
   const server = createSimulation({ seed: scenario.seed ?? 7, botCount: 0, scoreLimit: 1e9 });

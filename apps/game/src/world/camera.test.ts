@@ -1,5 +1,6 @@
+import { FAIR_VIEW_AREA } from '@decla-red/game-core';
 import { describe, expect, it } from 'vitest';
-import { FollowCamera, fairView, screenToWorld, VIEW_AREA, worldToScreen } from './camera.js';
+import { FollowCamera, fairView, screenToWorld, worldToScreen } from './camera.js';
 
 describe('fair view', () => {
   it('shows the same world area on every aspect ratio within 1:3…3:1', () => {
@@ -10,7 +11,7 @@ describe('fair view', () => {
       [1024, 1024],
     ] as const) {
       const view = fairView(w, h);
-      expect(view.width * view.height).toBeCloseTo(VIEW_AREA, 0);
+      expect(view.width * view.height).toBeCloseTo(FAIR_VIEW_AREA, 0);
       expect(view.width / view.height).toBeCloseTo(w / h, 5);
     }
   });

@@ -1,18 +1,12 @@
+import { fairViewSize } from '@decla-red/game-core';
 import type { ViewRect } from './frame.js';
 
-/** Fair view: every window shows this many world units², decla.red's 1920×1080×4. */
-export const VIEW_AREA = 1920 * 1080 * 4;
-/** Aspect ratios beyond 1:3 and 3:1 are clamped so no window shape sees much further. */
-export const MAX_ASPECT = 3;
-
 /**
- * World size of the view for a canvas of `width`×`height` pixels: area fixed, shape following the
- * canvas (clamped), so a phone in portrait and a 21:9 monitor see the same amount of world.
+ * World size of the view for a canvas of `width`×`height` pixels: game-core's fair view (area
+ * fixed, shape following the canvas within 1:3…3:1), the same the server bounds every view by.
  */
 export function fairView(width: number, height: number): { width: number; height: number } {
-  const aspect = Math.min(MAX_ASPECT, Math.max(1 / MAX_ASPECT, width / Math.max(1, height)));
-  const h = Math.sqrt(VIEW_AREA / aspect);
-  return { width: h * aspect, height: h };
+  return fairViewSize(width / Math.max(1, height));
 }
 
 /** Pixels per world unit for a canvas showing `view` (the view covers the canvas). */

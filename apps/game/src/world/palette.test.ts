@@ -1,5 +1,6 @@
+import { ownerOf } from '@decla-red/game-core';
 import { describe, expect, it } from 'vitest';
-import { NEUTRAL_RGB, ownerOf, ownershipColor, TEAM_RGB } from './palette.js';
+import { NEUTRAL_RGB, ownershipColor, TEAM_RGB } from './palette.js';
 
 describe('planet colours', () => {
   it('are neutral green near 0.5 and the team colour when fully owned', () => {

@@ -1,3 +1,5 @@
+import { NEUTRAL_BAND, TEAM_COLORS } from '@decla-red/game-core';
+
 /** decla.red colours (reference facts): teams, neutral planets, background gradient. */
 export const TEAM_RGB: readonly [readonly [number, number, number], readonly [number, number, number]] = [
   [0x40, 0x69, 0xa5],
@@ -6,10 +8,8 @@ export const TEAM_RGB: readonly [readonly [number, number, number], readonly [nu
 export const NEUTRAL_RGB: readonly [number, number, number] = [82, 165, 64];
 export const BACKGROUND_TOP = 'rgb(90, 38, 43)';
 export const BACKGROUND_BOTTOM = 'rgb(43, 39, 73)';
-export const TEAM_CSS = ['#4069a5', '#d15652'] as const;
-
-/** Neutral while |ownership − 0.5| < 0.1 (game-core's band). */
-const NEUTRAL_BAND = 0.1;
+/** Team colours as CSS, game-core's `TEAM_COLORS`. */
+export const TEAM_CSS = TEAM_COLORS;
 
 /**
  * Planet colour (sRGB bytes) for an ownership in [0, 1]: green while neutral, then blending toward
@@ -28,12 +28,6 @@ export function ownershipColor(ownership: number): [number, number, number] {
     number,
     number,
   ];
-}
-
-/** Owner for an ownership value: 0 decla, 1 red, −1 neutral. */
-export function ownerOf(ownership: number): -1 | 0 | 1 {
-  if (Math.abs(ownership - 0.5) < NEUTRAL_BAND) return -1;
-  return ownership < 0.5 ? 0 : 1;
 }
 
 export function cssRgb(rgb: readonly number[]): string {
