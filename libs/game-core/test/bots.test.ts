@@ -1,5 +1,6 @@
 import { describe, expect, test } from 'vitest';
-import { BOT_NAME_PREFIX, TEAM_DECLA, TEAM_RED } from '../src/rules/constants.js';
+import { TEAM_DECLA, TEAM_RED } from '../src/rules/constants.js';
+import { BOT_NAMES } from '../src/sim/bots.js';
 import type { SimEvent } from '../src/sim/events.js';
 import { createSimulation } from '../src/sim/simulation.js';
 import { body, customWorld, regularPlanet } from './helpers.js';
@@ -14,11 +15,11 @@ function world(size = 100000) {
 const dist = (a: { x: number; y: number }, b: { x: number; y: number }) => Math.hypot(a.x - b.x, a.y - b.y);
 
 describe('bots', () => {
-  test('are named "🤖 " + a preset name', () => {
+  test('are named after a preset, with no marker in the name (clients draw it from isBot)', () => {
     const { sim } = world();
     const bot = sim.addBot(TEAM_RED);
-    expect(bot.name.startsWith(BOT_NAME_PREFIX)).toBe(true);
-    expect(bot.name.length).toBeGreaterThan(BOT_NAME_PREFIX.length);
+    expect(BOT_NAMES).toContain(bot.name);
+    expect(bot.name).toMatch(/^[A-Za-z]+$/);
     expect(bot.isBot).toBe(true);
   });
 

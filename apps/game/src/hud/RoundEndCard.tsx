@@ -1,4 +1,5 @@
 import { useGameStore } from '../store/context.js';
+import { PlayerName } from './PlayerName.js';
 
 const TEAM_NAMES = ['decla', 'red'] as const;
 
@@ -21,7 +22,7 @@ export function RoundEndCard() {
       <ol className="round-end-players">
         {best.map((p) => (
           <li key={p.id} className={`team-${TEAM_NAMES[p.team === 1 ? 1 : 0]}`}>
-            {p.name} — {p.kills} kills, {p.deaths} deaths
+            <PlayerName name={p.name} isBot={p.isBot} /> — {p.kills} kills, {p.deaths} deaths
           </li>
         ))}
       </ol>

@@ -75,16 +75,19 @@ describe('HUD', () => {
         },
         players: {
           a: { id: 'a', name: 'Ann', team: 0, isBot: false, kills: 7, deaths: 1 },
-          b: { id: 'b', name: 'Bob', team: 1, isBot: false, kills: 9, deaths: 3 },
+          b: { id: 'b', name: 'Bob', team: 1, isBot: true, kills: 9, deaths: 3 },
         },
       }),
     );
     expect(screen.getByRole('heading').textContent).toBe('decla wins');
     expect(container.textContent).toContain('1000 : 640');
     expect(screen.getAllByRole('listitem').map((li) => li.textContent?.split(' —')[0])).toEqual([
-      'Bob',
+      'bot Bob',
       'Ann',
     ]);
+    // The bot marker is the CSS icon class from isBot, never an emoji in the name.
+    const names = [...container.querySelectorAll('.player-name')];
+    expect(names.map((n) => n.classList.contains('is-bot'))).toEqual([true, false]);
     expect(container.textContent).toContain('Next world in 5 s');
   });
 
@@ -116,6 +119,9 @@ describe('HUD', () => {
     expect(tag?.dataset['health']).toBe('40');
     hud.update(frame, 1000, 500, players, [], 0);
     expect(root.querySelector('.tag')).toBe(tag);
+    expect(root.querySelector('.tag-name.is-bot')).toBeNull();
+    hud.update(frame, 1000, 500, { a: { ...players.a, isBot: true } }, [], 0);
+    expect(root.querySelector('.tag-name')?.classList.contains('is-bot')).toBe(true);
     expect(root.querySelectorAll('.arrow[data-kind="enemy"]')).toHaveLength(1);
     frame.characters.length = 0;
     hud.update(frame, 1000, 500, players, [], 0);

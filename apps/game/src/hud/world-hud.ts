@@ -96,6 +96,7 @@ export class WorldHud {
       el.classList.toggle('tag-self', c.isSelf);
       const info = players[c.id];
       setText(el.children[0], info?.name ?? '');
+      el.children[0]?.classList.toggle('is-bot', info?.isBot === true);
       const fill = el.children[1]?.firstElementChild as HTMLElement | null;
       if (fill) {
         const w = `${Math.max(0, Math.min(100, c.health))}%`;

@@ -138,7 +138,6 @@ export const BOT_SHOOT_DISTANCE = 1000;
 export const BOT_AIM_JITTER = 200;
 export const BOT_SHOOT_INTERVAL = 0.5;
 export const BOT_SHOOT_CHANCE = 0.5;
-export const BOT_NAME_PREFIX = '🤖 ';
 /** Default bot (NPC) count and player limit from the decla.red CLI. */
 export const BOT_COUNT = 16;
 export const PLAYER_LIMIT = 16;

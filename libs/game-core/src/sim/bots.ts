@@ -27,7 +27,7 @@ export interface BotBrain {
   targetId: string | null;
 }
 
-/** Preset bot names; shown as "🤖 " + name. */
+/** Preset bot names (clients mark bots by `isBot`, not by the name). */
 export const BOT_NAMES: readonly string[] = [
   'Ada',
   'Blaise',

@@ -1,5 +1,4 @@
 import {
-  BOT_NAME_PREFIX,
   END_CARD_SECONDS,
   PHYSICS_HZ,
   POINT_INTERVAL,
@@ -124,10 +123,13 @@ export class Simulation {
     return ch;
   }
 
-  /** Adds a bot named "🤖 " + a preset name to `team` (default: the smaller team). */
+  /**
+   * Adds a bot named after a preset to `team` (default: the smaller team). Names carry no marker:
+   * clients draw one from `isBot`, so it needs no emoji font and a human cannot fake it.
+   */
   addBot(team?: Team): CharacterView {
     const n = this.botSerial++;
-    const name = BOT_NAME_PREFIX + (BOT_NAMES[n % BOT_NAMES.length] as string);
+    const name = BOT_NAMES[n % BOT_NAMES.length] as string;
     return this.addPlayer(`bot-${n}`, name, team, true);
   }
 
