@@ -1,5 +1,5 @@
 import { createSimulation } from '@decla-red/game-core';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import { GameMetrics } from '../src/http/metrics.js';
 import { MAX_CATCH_UP_MS, SimClock } from '../src/room/sim-clock.js';
 
@@ -34,5 +34,24 @@ describe('SimClock', () => {
     const { stepMs, maxGapMs } = clock.drain();
     expect(stepMs).toHaveLength(sim.tick);
     expect(maxGapMs).toBe(1250);
+  });
+
+  it('reports the share of real time spent simulating over each second (tick health)', () => {
+    const sim = createSimulation({ seed: 4, botCount: 8 });
+    const clock = new SimClock();
+    let fake = 0;
+    // Each advance "takes" 3 ms of a 10 ms tick: 30 % load, whatever the machine does.
+    const spy = vi.spyOn(performance, 'now').mockImplementation(() => fake);
+    const advance = sim.advance.bind(sim);
+    vi.spyOn(sim, 'advance').mockImplementation((ms: number) => {
+      fake += 3;
+      return advance(ms);
+    });
+    expect(clock.loadPercent).toBe(0);
+    for (let i = 0; i < 99; i++) clock.run(sim, 10);
+    expect(clock.loadPercent).toBe(0); // the first window is not full yet
+    clock.run(sim, 10);
+    expect(clock.loadPercent).toBe(30);
+    spy.mockRestore();
   });
 });

@@ -27,6 +27,10 @@ describe('StateSync', () => {
     expect(state.planets.size).toBe(sim.world.planets.length);
     expect(state.lamps.size).toBe(sim.world.lamps.length);
     expect(state.round.seed).toBe(sim.round.seed);
+    const first = sim.characters[0];
+    if (first) (first as { captures: number }).captures = 3;
+    sync.sync();
+    expect(state.players.get(first?.id ?? '')?.captures).toBe(3);
     sim.advance(500);
     expect(sync.sync()).toBe(false);
     sim.removePlayer(sim.characters[0]?.id ?? '');

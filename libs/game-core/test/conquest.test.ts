@@ -41,6 +41,8 @@ describe('conquest', () => {
       expect.objectContaining({ planetId: 0, team: TEAM_DECLA, previous: -1 }),
     ]);
     expect(planet.ownership).toBeCloseTo(0, 9);
+    // The capture is credited to who stood there; falling back to neutral credits nobody.
+    expect(sim.character('d')?.captures).toBe(1);
     const pointsAt4s = sim.scores[TEAM_DECLA];
     expect(pointsAt4s).toBeGreaterThanOrEqual(2);
     const pops = sim.advance(3000).filter((e) => e.type === 'point');
@@ -53,6 +55,7 @@ describe('conquest', () => {
     const neutral = sim.advance(8000).filter((e) => e.type === 'captured');
     expect(neutral).toEqual([expect.objectContaining({ planetId: 0, team: -1, previous: TEAM_DECLA })]);
     expect(sim.scores[TEAM_RED]).toBe(0);
+    expect(sim.character('d')?.captures).toBe(1);
   });
 
   test('a contested planet does not move', () => {

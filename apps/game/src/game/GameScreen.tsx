@@ -2,8 +2,11 @@ import { useCallback, useEffect, useRef, useState } from 'react';
 import { useServices } from '../app/services-context.js';
 import { Announcements } from '../hud/Announcements.js';
 import { ConnectionBanner } from '../hud/ConnectionBanner.js';
+import { KillFeed } from '../hud/KillFeed.js';
+import { NetStatus } from '../hud/NetStatus.js';
 import { RoundEndCard } from '../hud/RoundEndCard.js';
 import { ScoreBar } from '../hud/ScoreBar.js';
+import { Scoreboard } from '../hud/Scoreboard.js';
 import { SettingsPanel } from '../hud/SettingsPanel.js';
 import { SceneIndex } from '../world/scene-index.js';
 import { WorldScene } from '../world/WorldScene.js';
@@ -46,6 +49,9 @@ export function GameScreen() {
       </div>
       <ScoreBar />
       <Announcements />
+      <KillFeed />
+      <NetStatus />
+      <Scoreboard />
       <RoundEndCard />
       <ConnectionBanner />
       <SettingsPanel />

@@ -3,6 +3,7 @@ import { renderStats } from '../app/test-hook.js';
 import { playEvents } from '../audio/game-feedback.js';
 import { InputController } from '../controls/input-controller.js';
 import { WorldHud } from '../hud/world-hud.js';
+import { KILL_FEED_MS } from '../store/game-store.js';
 import { fairView, worldToScreen } from '../world/camera.js';
 import type { FrameState } from '../world/frame.js';
 import type { SceneIndex } from '../world/scene-index.js';
@@ -60,6 +61,7 @@ export class GameLoop {
           if (e.type === 'hit' && e.targetId === selfId) renderStats.hitsTaken++;
           if (e.type === 'hit' && e.shooterId === selfId) renderStats.hitsLanded++;
           if (e.type === 'point') store.getState().addPopup(String(e.planetId), e.team, performance.now());
+          if (e.type === 'kill') store.getState().killed(e.killerId, e.victimId, selfId, performance.now());
         }
       }) ?? (() => undefined);
   }
@@ -91,6 +93,7 @@ export class GameLoop {
     const state = this.services.store.getState();
     this.hud.update(frame, width, height, state.players, state.popups, state.self.team);
     state.prunePopups(now - 2000);
+    state.pruneKillFeed(now - KILL_FEED_MS);
     renderStats.frames++;
     renderStats.lastFrameMs = performance.now() - start;
     renderStats.frameTimes.push(dt);

@@ -1,5 +1,5 @@
 // @vitest-environment jsdom
-import { act, render, screen } from '@testing-library/react';
+import { act, render, screen, within } from '@testing-library/react';
 import { Profiler } from 'react';
 import { describe, expect, it } from 'vitest';
 import { playersRecord } from '../net/state-reader.js';
@@ -7,8 +7,11 @@ import { StoreProvider } from '../store/context.js';
 import { createGameStore } from '../store/game-store.js';
 import { emptyFrame } from '../world/frame.js';
 import { Announcements } from './Announcements.js';
+import { KillFeed } from './KillFeed.js';
+import { NetStatus } from './NetStatus.js';
 import { RoundEndCard } from './RoundEndCard.js';
 import { ScoreBar } from './ScoreBar.js';
+import { Scoreboard } from './Scoreboard.js';
 import { edgePoint, WorldHud } from './world-hud.js';
 
 describe('HUD', () => {
@@ -47,7 +50,9 @@ describe('HUD', () => {
     act(() =>
       store.getState().patch({
         self: { id: 'me', team: 0, alive: false, health: 0, respawnIn: 4 },
-        players: { me: { id: 'me', name: 'me', team: 0, isBot: false, kills: 0, deaths: 1 } },
+        players: {
+          me: { id: 'me', name: 'me', team: 0, isBot: false, kills: 0, deaths: 1, captures: 0, ping: 0 },
+        },
       }),
     );
     expect(screen.getByRole('status').textContent).toBe('Reviving in 4');
@@ -74,8 +79,8 @@ describe('HUD', () => {
           scoreLimit: 1000,
         },
         players: {
-          a: { id: 'a', name: 'Ann', team: 0, isBot: false, kills: 7, deaths: 1 },
-          b: { id: 'b', name: 'Bob', team: 1, isBot: true, kills: 9, deaths: 3 },
+          a: { id: 'a', name: 'Ann', team: 0, isBot: false, kills: 7, deaths: 1, captures: 0, ping: 0 },
+          b: { id: 'b', name: 'Bob', team: 1, isBot: true, kills: 9, deaths: 3, captures: 0, ping: 0 },
         },
       }),
     );
@@ -111,7 +116,9 @@ describe('HUD', () => {
       lookY: 0,
     });
     frame.enemies = [Math.PI / 2];
-    const players = { a: { id: 'a', name: 'Ann', team: 1, isBot: false, kills: 2, deaths: 1 } };
+    const players = {
+      a: { id: 'a', name: 'Ann', team: 1, isBot: false, kills: 2, deaths: 1, captures: 0, ping: 0 },
+    };
     hud.update(frame, 1000, 500, players, [], 0);
     const tag = root.querySelector<HTMLElement>('.tag');
     expect(tag?.textContent).toContain('Ann');
@@ -129,5 +136,87 @@ describe('HUD', () => {
     const top = edgePoint(Math.PI / 2, 1000, 500, 20);
     expect(top.x).toBeCloseTo(500);
     expect(top.y).toBeCloseTo(20);
+  });
+
+  it('shows kills in the feed with team colours and the bot marker', () => {
+    const store = createGameStore();
+    const { container } = render(
+      <StoreProvider store={store}>
+        <KillFeed />
+      </StoreProvider>,
+    );
+    expect(container.textContent).toBe('');
+    act(() => {
+      store.getState().patch({
+        players: {
+          a: { id: 'a', name: 'Ann', team: 0, isBot: false, kills: 1, deaths: 0, captures: 0, ping: 0 },
+          b: { id: 'b', name: 'Dora', team: 1, isBot: true, kills: 0, deaths: 1, captures: 0, ping: 0 },
+        },
+      });
+      store.getState().killed('a', 'b', 'a', 1);
+    });
+    const item = within(container).getByRole('listitem');
+    expect(item.textContent).toBe('Ann hit bot Dora');
+    expect(item.classList.contains('mine')).toBe(true);
+    expect(item.querySelector('.team-decla')?.textContent).toBe('Ann');
+    expect(item.querySelector('.team-red .is-bot')).not.toBeNull();
+  });
+
+  it('opens the scoreboard while Tab is held and with the button, teams sorted by kills', () => {
+    const store = createGameStore();
+    render(
+      <StoreProvider store={store}>
+        <Scoreboard />
+      </StoreProvider>,
+    );
+    const p = (id: string, team: number, kills: number, ping: number) => ({
+      id,
+      name: id,
+      team,
+      isBot: ping === 0,
+      kills,
+      deaths: 1,
+      captures: 2,
+      ping,
+    });
+    act(() => {
+      store.getState().patch({
+        players: { a: p('a', 0, 1, 40), b: p('b', 0, 5, 90), c: p('c', 1, 3, 0) },
+        self: { ...store.getState().self, id: 'a' },
+      });
+    });
+    expect(screen.queryByRole('table')).toBeNull();
+    act(() => {
+      window.dispatchEvent(new KeyboardEvent('keydown', { key: 'Tab' }));
+    });
+    const [decla, red] = screen.getAllByRole('table');
+    const rows = (t: HTMLElement | undefined) =>
+      [...(t?.querySelectorAll('tbody tr') ?? [])].map((r) => r.textContent);
+    expect(rows(decla)).toEqual(['b51290', 'a11240']);
+    expect(rows(red)).toEqual(['bot c312bot']);
+    expect(decla?.querySelector('tr.self')?.textContent).toContain('a');
+    act(() => {
+      window.dispatchEvent(new KeyboardEvent('keyup', { key: 'Tab' }));
+    });
+    expect(screen.queryByRole('table')).toBeNull();
+    act(() => screen.getByRole('button', { name: 'Scores' }).click());
+    expect(screen.getAllByRole('table')).toHaveLength(2);
+  });
+
+  it('reads out ping and server tick health', () => {
+    const store = createGameStore();
+    render(
+      <StoreProvider store={store}>
+        <NetStatus />
+      </StoreProvider>,
+    );
+    const out = screen.getByTestId('net-status');
+    expect(out.textContent).toBe('— ms · server ok');
+    act(() => store.getState().netMeasured({ ping: 42, serverLoad: 12 }));
+    expect(out.textContent).toBe('42 ms · server ok');
+    expect(out.classList.contains('poor')).toBe(false);
+    act(() => store.getState().netMeasured({ serverLoad: 95 }));
+    expect(out.textContent).toBe('42 ms · server busy');
+    expect(out.classList.contains('poor')).toBe(true);
   });
 });

@@ -62,6 +62,7 @@ export class GameSession {
   private viewKey = '';
   private leaving = false;
   private lastAim = { x: 1, y: 0 };
+  private pinged = false;
 
   private constructor(
     readonly room: Room<unknown, GameState>,
@@ -199,6 +200,7 @@ export class GameSession {
       else this.predictor.stop();
     }
 
+    store.netMeasured({ serverLoad: state.tickLoad });
     const nextRound = roundInfo(round);
     if (!sameRound(store.round, nextRound)) store.patch({ round: nextRound });
     const players = playersRecord(store.players, state.players.values());
@@ -220,7 +222,10 @@ export class GameSession {
 
   private measureRtt(): void {
     this.room.ping((ms) => {
-      if (Number.isFinite(ms) && ms >= 0) this.rtt = this.rtt * 0.7 + ms * 0.3;
+      if (!Number.isFinite(ms) || ms < 0) return;
+      this.rtt = this.pinged ? this.rtt * 0.7 + ms * 0.3 : ms;
+      this.pinged = true;
+      this.store.getState().netMeasured({ ping: Math.round(this.rtt) });
     });
   }
 

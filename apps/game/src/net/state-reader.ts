@@ -124,12 +124,15 @@ export function playersRecord(
       old.team === p.team &&
       old.kills === p.kills &&
       old.deaths === p.deaths &&
+      old.captures === p.captures &&
+      old.ping === p.ping &&
       old.isBot === p.isBot
     ) {
       next[p.id] = old;
     } else {
       changed = true;
-      next[p.id] = { id: p.id, name: p.name, team: p.team, isBot: p.isBot, kills: p.kills, deaths: p.deaths };
+      const { id, name, team, isBot, kills, deaths, captures, ping } = p;
+      next[p.id] = { id, name, team, isBot, kills, deaths, captures, ping };
     }
   }
   if (!changed && count === Object.keys(previous).length) return previous;

@@ -15,7 +15,33 @@ export interface PlayerEntry {
   readonly isBot: boolean;
   readonly kills: number;
   readonly deaths: number;
+  /** Planets captured while standing on them. */
+  readonly captures: number;
+  /** Round trip the player's client reported, ms (0: unknown or a bot). */
+  readonly ping: number;
 }
+
+/** One line of the kill feed: names and teams as they were when it happened. */
+export interface KillFeedEntry {
+  readonly key: number;
+  readonly at: number;
+  readonly killer: { readonly name: string; readonly team: number; readonly isBot: boolean } | null;
+  readonly victim: { readonly name: string; readonly team: number; readonly isBot: boolean };
+  /** The kill involves you (as killer or victim): highlighted. */
+  readonly mine: boolean;
+}
+
+/** Connection health for the corner read-out. */
+export interface NetInfo {
+  /** Smoothed round trip, ms (0 until the first ping). */
+  readonly ping: number;
+  /** Share of real time the server spends simulating, % (100: it falls behind). */
+  readonly serverLoad: number;
+}
+
+/** How many kill-feed lines stay on screen, and for how long. */
+export const KILL_FEED_LINES = 5;
+export const KILL_FEED_MS = 6000;
 
 /** Round state shown by the score bar, the announcements and the end card. */
 export interface RoundInfo {
@@ -57,6 +83,11 @@ export interface GameStoreState {
   /** Players by id; replaced (not mutated) only when a line changed. */
   players: Readonly<Record<string, PlayerEntry>>;
   popups: readonly PointPopup[];
+  /** Newest last, at most {@link KILL_FEED_LINES}. */
+  killFeed: readonly KillFeedEntry[];
+  net: NetInfo;
+  /** The scoreboard is held open (Tab) or toggled (button on phones). */
+  scoreboardOpen: boolean;
 }
 
 export interface GameStoreActions {
@@ -65,6 +96,14 @@ export interface GameStoreActions {
   patch(partial: Partial<GameStoreState>): void;
   addPopup(planetId: string, team: number, at: number): void;
   prunePopups(before: number): void;
+  /** A kill event arrived: adds a feed line with the names and teams known now. */
+  killed(killerId: string, victimId: string, selfId: string, at: number): void;
+  /** Drops feed lines older than `before`. */
+  pruneKillFeed(before: number): void;
+  /** New round-trip or server-load reading. */
+  netMeasured(net: Partial<NetInfo>): void;
+  /** Opens or closes the scoreboard (no argument: toggles). */
+  showScoreboard(open?: boolean): void;
   resetGame(): void;
 }
 
@@ -81,6 +120,7 @@ export const INITIAL_ROUND: RoundInfo = {
 export const INITIAL_SELF: SelfInfo = { id: null, team: 0, alive: false, health: 100, respawnIn: 0 };
 
 let popupKey = 0;
+let killKey = 0;
 
 /** Creates the client store; `main.tsx` makes one, tests make their own. */
 export function createGameStore(): GameStore {
@@ -95,6 +135,9 @@ export function createGameStore(): GameStore {
     round: INITIAL_ROUND,
     players: {},
     popups: [],
+    killFeed: [],
+    net: { ping: 0, serverLoad: 0 },
+    scoreboardOpen: false,
     setName(name) {
       saveName(name);
       set({ name });
@@ -115,8 +158,46 @@ export function createGameStore(): GameStore {
       const popups = get().popups;
       if (popups.some((p) => p.at < before)) set({ popups: popups.filter((p) => p.at >= before) });
     },
+    killed(killerId, victimId, selfId, at) {
+      const { players } = get();
+      const who = (id: string) => {
+        const p = players[id];
+        return p ? { name: p.name, team: p.team, isBot: p.isBot } : null;
+      };
+      const victim = who(victimId) ?? { name: '?', team: 0, isBot: false };
+      killKey += 1;
+      const line: KillFeedEntry = {
+        key: killKey,
+        at,
+        killer: killerId && killerId !== victimId ? who(killerId) : null,
+        victim,
+        mine: killerId === selfId || victimId === selfId,
+      };
+      set({ killFeed: [...get().killFeed, line].slice(-KILL_FEED_LINES) });
+    },
+    pruneKillFeed(before) {
+      const feed = get().killFeed;
+      if (feed.some((k) => k.at < before)) set({ killFeed: feed.filter((k) => k.at >= before) });
+    },
+    netMeasured(net) {
+      const current = get().net;
+      const next = { ...current, ...net };
+      if (next.ping !== current.ping || next.serverLoad !== current.serverLoad) set({ net: next });
+    },
+    showScoreboard(open) {
+      set({ scoreboardOpen: open ?? !get().scoreboardOpen });
+    },
     resetGame() {
-      set({ self: INITIAL_SELF, round: INITIAL_ROUND, players: {}, popups: [], roomName: '' });
+      set({
+        self: INITIAL_SELF,
+        round: INITIAL_ROUND,
+        players: {},
+        popups: [],
+        killFeed: [],
+        net: { ping: 0, serverLoad: 0 },
+        scoreboardOpen: false,
+        roomName: '',
+      });
     },
   }));
 }

@@ -15,12 +15,14 @@ describe('store', () => {
   });
 
   it('keeps the same players object while nothing changed, so selectors do not fire', () => {
-    const entry = { id: 'a', name: 'Ann', team: 0, isBot: false, kills: 0, deaths: 0 };
+    const entry = { id: 'a', name: 'Ann', team: 0, isBot: false, kills: 0, deaths: 0, captures: 0, ping: 0 };
     const first = playersRecord({}, [entry]);
     expect(playersRecord(first, [{ ...entry }])).toBe(first);
     const changed = playersRecord(first, [{ ...entry, kills: 1 }]);
     expect(changed).not.toBe(first);
     expect(changed['a']?.kills).toBe(1);
+    expect(playersRecord(first, [{ ...entry, captures: 2 }])['a']?.captures).toBe(2);
+    expect(playersRecord(first, [{ ...entry, ping: 80 }])).not.toBe(first);
     expect(playersRecord(first, [])).toEqual({});
   });
 
@@ -45,5 +47,32 @@ describe('store', () => {
     store.getState().addPopup('4', 0, 2000);
     store.getState().prunePopups(1000);
     expect(store.getState().popups.map((p) => p.planetId)).toEqual(['4']);
+  });
+
+  it('keeps the last five kills with the names and teams of that moment, and prunes old ones', () => {
+    const store = createGameStore();
+    const line = (id: string, team: number) => ({
+      id,
+      name: id,
+      team,
+      isBot: id.startsWith('bot'),
+      kills: 0,
+      deaths: 0,
+      captures: 0,
+      ping: 0,
+    });
+    store.getState().patch({ players: { me: line('me', 0), bot1: line('bot1', 1) } });
+    store.getState().killed('bot1', 'me', 'me', 100);
+    expect(store.getState().killFeed[0]).toMatchObject({
+      killer: { name: 'bot1', team: 1, isBot: true },
+      victim: { name: 'me', team: 0, isBot: false },
+      mine: true,
+    });
+    store.getState().killed('', 'bot1', 'me', 200);
+    expect(store.getState().killFeed[1]).toMatchObject({ killer: null, mine: false });
+    for (let i = 0; i < 6; i++) store.getState().killed('me', 'bot1', 'me', 300 + i);
+    expect(store.getState().killFeed).toHaveLength(5);
+    store.getState().pruneKillFeed(303);
+    expect(store.getState().killFeed.map((k) => k.at)).toEqual([303, 304, 305]);
   });
 });

@@ -184,6 +184,7 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
   /** Patch-rate work: mirror the simulation, move each view, fan out events and directions. */
   override onBeforePatch(): void {
     this.sync.sync();
+    this.state.tickLoad = this.stepClock.loadPercent;
     const events = this.pending;
     this.pending = [];
     // Arrows to far characters at 5 Hz; the client smooths them.

@@ -17,6 +17,11 @@ export class SimClock {
   private samples: number[] = [];
   /** Longest gap between ticks seen since the last drain, ms. */
   maxGapMs = 0;
+  /** Busy and wall time of the current one-second load window, ms. */
+  private busyMs = 0;
+  private wallMs = 0;
+  /** Share of wall time spent simulating in the last full window, 0–100 (tick health). */
+  loadPercent = 0;
 
   /** Runs the steps due after `deltaMs` and returns their events. */
   run(sim: Simulation, deltaMs: number, metrics?: GameMetrics): SimEvent[] {
@@ -34,6 +39,13 @@ export class SimClock {
     const events = sim.advance(budget);
     const elapsed = performance.now() - started;
     const ran = sim.tick - before;
+    this.busyMs += elapsed;
+    this.wallMs += safe;
+    if (this.wallMs >= 1000) {
+      this.loadPercent = Math.min(100, Math.round((100 * this.busyMs) / this.wallMs));
+      this.busyMs = 0;
+      this.wallMs = 0;
+    }
     if (ran > 0) {
       const perStep = elapsed / ran;
       this.steps += ran;

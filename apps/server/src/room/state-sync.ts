@@ -162,6 +162,7 @@ export class StateSync {
       info.isBot = c.isBot;
       info.kills = clampInt(c.kills, 0, 65535);
       info.deaths = clampInt(c.deaths, 0, 65535);
+      info.captures = clampInt(c.captures, 0, 65535);
       const own = state.self.get(c.id);
       if (own) own.energy = clampInt(c.energy, 0, 255);
     }

@@ -96,4 +96,8 @@ export class PlayerInfo extends Schema {
   @type('boolean') connected = true;
   @type('uint16') kills = 0;
   @type('uint16') deaths = 0;
+  /** Planets captured while standing on them. */
+  @type('uint16') captures = 0;
+  /** Round trip the client last reported, ms (0 for bots and until the first report). */
+  @type('uint16') ping = 0;
 }

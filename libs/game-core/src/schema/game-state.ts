@@ -33,6 +33,8 @@ export class RoundStatus extends Schema {
  */
 export class GameState extends Schema {
   @type(RoundStatus) round = new RoundStatus();
+  /** Share of real time the room spends simulating, % over the last second (100: falling behind). */
+  @type('uint8') tickLoad = 0;
   @type({ map: PlayerInfo }) players = new MapSchema<PlayerInfo>();
   @view() @type({ map: CharacterState }) characters = new MapSchema<CharacterState>();
   @view() @type({ map: ProjectileState }) projectiles = new MapSchema<ProjectileState>();

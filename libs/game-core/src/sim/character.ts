@@ -48,6 +48,8 @@ export interface CharacterView {
   readonly energy: number;
   readonly kills: number;
   readonly deaths: number;
+  /** Planets this character helped capture: standing on one when its team took it. */
+  readonly captures: number;
   /** Frame origin (between the feet) and its mean velocity. */
   readonly x: number;
   readonly y: number;
@@ -80,6 +82,7 @@ export class Character implements CharacterView {
   energy = MAX_ENERGY;
   kills = 0;
   deaths = 0;
+  captures = 0;
   x = 0;
   y = 0;
   vx = 0;

@@ -41,6 +41,7 @@ export function stepConquest(sim: Simulation, dt: number, counts: Int32Array): v
     planet.ownership = Math.min(1, Math.max(0, o));
     const owner = ownerOf(planet.ownership);
     if (owner !== planet.owner) {
+      if (owner !== -1) creditCapture(sim, planet.id, owner);
       sim.emit({
         type: 'captured',
         tick: sim.tick,
@@ -51,6 +52,12 @@ export function stepConquest(sim: Simulation, dt: number, counts: Int32Array): v
       planet.owner = owner;
     }
   }
+}
+
+/** Counts a capture for every living character of `team` standing on the planet. */
+function creditCapture(sim: Simulation, planetId: number, team: Team): void {
+  for (const ch of sim.characters)
+    if (ch.alive && ch.planetId === planetId && ch.team === team) ch.captures++;
 }
 
 /** Gives each owned planet's team one point (called every 1.5 s of simulated time). */

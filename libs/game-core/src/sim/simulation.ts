@@ -266,6 +266,7 @@ export class Simulation {
     for (const ch of this.characters) {
       ch.kills = 0;
       ch.deaths = 0;
+      ch.captures = 0;
       ch.alive = false;
       ch.nearby.length = 0;
       if (ch.bot !== null) ch.bot = createBrain(this);

@@ -1,0 +1,45 @@
+import { expect, test } from '../support/fixtures.js';
+import { gameState, openLobby, quickPlay } from '../support/game-helpers.js';
+
+test.use({
+  gameServerArgs: ['--bot-count', '6', '--seed', '7', '--score-limit', '100000'],
+  viewport: { width: 640, height: 400 },
+});
+
+test('scoreboard on Tab and by button, bot markers without emoji, ping and tick health', async ({
+  page,
+  gameServer,
+}) => {
+  await openLobby(page, gameServer, 'Ada');
+  await quickPlay(page);
+  // Ping arrives with the first room.ping() answer; the server's load with the patches.
+  await expect(page.getByTestId('net-status')).toHaveText(/^\d+ ms · server (ok|busy)$/, { timeout: 15_000 });
+
+  await page.locator('[data-testid="play-field"]').click({ position: { x: 20, y: 380 } });
+  await page.keyboard.down('Tab');
+  const board = page.getByRole('region', { name: 'Scoreboard' });
+  await expect(board).toBeVisible();
+  await expect(board.locator('tbody tr')).toHaveCount(6);
+  await expect(board.locator('tr.self')).toContainText('Ada');
+  // Bots are marked by the CSS icon from isBot; no name carries an emoji.
+  const bots = board.locator('.player-name.is-bot');
+  await expect(bots).toHaveCount(5);
+  const marker = await bots.first().evaluate((el) => {
+    const before = getComputedStyle(el, '::before');
+    return { width: before.width, mask: before.maskImage || before.webkitMaskImage };
+  });
+  expect(marker.mask).toContain('data:image/svg+xml');
+  expect(Number.parseFloat(marker.width)).toBeGreaterThan(8);
+  const names = await board.locator('.player-name').allTextContents();
+  for (const name of names) expect(name).not.toMatch(/\p{Extended_Pictographic}/u);
+  await page.screenshot({ path: test.info().outputPath('scoreboard.png') });
+  await page.keyboard.up('Tab');
+  await expect(board).toBeHidden();
+
+  // Phones: the button toggles it.
+  await page.getByRole('button', { name: 'Scores' }).click();
+  await expect(board).toBeVisible();
+  await page.getByRole('button', { name: 'Scores' }).click();
+  await expect(board).toBeHidden();
+  expect((await gameState(page)).screen).toBe('game');
+});
