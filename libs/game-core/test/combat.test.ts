@@ -7,6 +7,7 @@ import {
   TEAM_RED,
 } from '../src/rules/constants.js';
 import type { HitEvent, SimEvent } from '../src/sim/events.js';
+import { viewFocus } from '../src/sim/interest.js';
 import { Projectile } from '../src/sim/projectile.js';
 import { createSimulation } from '../src/sim/simulation.js';
 import { body, customWorld, farAway, regularPlanet, standOn } from './helpers.js';
@@ -116,11 +117,17 @@ describe('damage, death and respawn', () => {
     expect(victim.alive).toBe(false);
     expect(victim.deaths).toBe(1);
     expect(body(sim, 'shooter').kills).toBe(1);
+    // Kill cam: the dead victim's view centres on the living shooter until the respawn.
+    expect(victim.killerId).toBe('shooter');
+    expect(viewFocus(sim, 'victim')?.id).toBe('shooter');
+    expect(viewFocus(sim, 'shooter')?.id).toBe('shooter');
     const respawns = ofType(sim.advance(4900), 'respawn');
     expect(respawns).toHaveLength(0);
     const later = ofType(sim.advance(200), 'respawn');
     expect(later.map((e) => e.id)).toEqual(['victim']);
     expect(victim.alive).toBe(true);
+    expect(victim.killerId).toBeNull();
+    expect(viewFocus(sim, 'victim')?.id).toBe('victim');
     expect(victim.health).toBe(MAX_HEALTH);
     const mate = body(sim, 'mate');
     const d = Math.hypot(victim.x - mate.x, victim.y - mate.y);

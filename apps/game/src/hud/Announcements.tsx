@@ -9,9 +9,13 @@ export function Announcements() {
   const alive = useGameStore((s) => s.self.alive);
   const respawnIn = useGameStore((s) => s.self.respawnIn);
   const joined = useGameStore((s) => s.self.id !== null && s.players[s.self.id] !== undefined);
+  const watching = useGameStore((s) => (s.self.watching ? s.players[s.self.watching]?.name : undefined));
   let text: string | null = null;
   if (phase === 'ended' && winner >= 0) text = `${TEAM_NAMES[winner === 1 ? 1 : 0]} won the round`;
-  else if (joined && !alive) text = respawnIn > 0 ? `Reviving in ${respawnIn}` : 'Reviving…';
+  else if (joined && !alive) {
+    text = respawnIn > 0 ? `Reviving in ${respawnIn}` : 'Reviving…';
+    if (watching) text += ` · watching ${watching}`;
+  }
   return (
     <div className="announcement" role="status" aria-live="polite">
       {text}

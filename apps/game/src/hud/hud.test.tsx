@@ -49,13 +49,23 @@ describe('HUD', () => {
     );
     act(() =>
       store.getState().patch({
-        self: { id: 'me', team: 0, alive: false, health: 0, respawnIn: 4 },
+        self: { id: 'me', team: 0, alive: false, health: 0, respawnIn: 4, watching: null },
         players: {
           me: { id: 'me', name: 'me', team: 0, isBot: false, kills: 0, deaths: 1, captures: 0, ping: 0 },
         },
       }),
     );
     expect(screen.getByRole('status').textContent).toBe('Reviving in 4');
+    act(() =>
+      store.getState().patch({
+        self: { ...store.getState().self, watching: 'k' },
+        players: {
+          ...store.getState().players,
+          k: { id: 'k', name: 'Kat', team: 1, isBot: false, kills: 1, deaths: 0, captures: 0, ping: 0 },
+        },
+      }),
+    );
+    expect(screen.getByRole('status').textContent).toBe('Reviving in 4 · watching Kat');
     act(() => store.getState().patch({ round: { ...store.getState().round, phase: 'ended', winner: 1 } }));
     expect(screen.getByRole('status').textContent).toBe('red won the round');
   });

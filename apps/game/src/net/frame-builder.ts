@@ -13,6 +13,8 @@ export interface FrameSource {
   readonly frame: FrameState;
   readonly selfId: string;
   readonly predictor: Predictor | null;
+  /** Who killed you, while you wait to respawn (null otherwise). */
+  readonly killerId: string | null;
   serverSelf(): { x: number; y: number; alive: boolean; team: number; health: number } | undefined;
 }
 
@@ -85,6 +87,16 @@ export function buildFrame(
   const server = source.serverSelf();
   let focusX = server?.x ?? 0;
   let focusY = server?.y ?? 0;
+  // Kill cam: while dead, follow the killer (the server centres your interest on them too).
+  frame.following = null;
+  if (server && !server.alive && source.killerId !== null) {
+    const killer = frame.characters.find((c) => c.id === source.killerId);
+    if (killer) {
+      frame.following = killer.id;
+      focusX = killer.x;
+      focusY = killer.y;
+    }
+  }
   const predictor = source.predictor;
   if (predictor?.active && server?.alive) {
     predictor.pose(pose);

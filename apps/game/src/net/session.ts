@@ -63,6 +63,8 @@ export class GameSession {
   private leaving = false;
   private lastAim = { x: 1, y: 0 };
   private pinged = false;
+  /** Who killed the own character, until it respawns (kill cam). */
+  killerId: string | null = null;
 
   private constructor(
     readonly room: Room<unknown, GameState>,
@@ -82,6 +84,11 @@ export class GameSession {
     });
     room.onMessage(ServerMessage.events, (events: SimEvent[]) => {
       if (!Array.isArray(events)) return;
+      for (const e of events) {
+        if (e.type === 'kill' && e.victimId === this.selfId && e.killerId !== this.selfId)
+          this.killerId = e.killerId;
+        if (e.type === 'respawn' && e.id === this.selfId) this.killerId = null;
+      }
       for (const listener of this.eventListeners) listener(events, this.selfId);
     });
     room.onMessage(ServerMessage.rejected, () => {
@@ -211,6 +218,7 @@ export class GameSession {
       alive: self?.alive ?? false,
       health: self?.health ?? 0,
       respawnIn: self?.respawnIn ?? 0,
+      watching: self?.alive ? null : this.killerId,
     };
     if (!sameSelf(store.self, nextSelf)) store.patch({ self: nextSelf });
   }

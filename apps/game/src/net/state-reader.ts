@@ -100,7 +100,8 @@ export function sameSelf(a: SelfInfo, b: SelfInfo): boolean {
     a.team === b.team &&
     a.alive === b.alive &&
     a.health === b.health &&
-    a.respawnIn === b.respawnIn
+    a.respawnIn === b.respawnIn &&
+    a.watching === b.watching
   );
 }
 

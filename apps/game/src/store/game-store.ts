@@ -60,6 +60,8 @@ export interface SelfInfo {
   readonly alive: boolean;
   readonly health: number;
   readonly respawnIn: number;
+  /** While dead: the killer the camera follows (kill cam), else null. */
+  readonly watching: string | null;
 }
 
 /** A "+1" over a planet whose team scored. */
@@ -117,7 +119,14 @@ export const INITIAL_ROUND: RoundInfo = {
   scores: [0, 0],
   scoreLimit: 1000,
 };
-export const INITIAL_SELF: SelfInfo = { id: null, team: 0, alive: false, health: 100, respawnIn: 0 };
+export const INITIAL_SELF: SelfInfo = {
+  id: null,
+  team: 0,
+  alive: false,
+  health: 100,
+  respawnIn: 0,
+  watching: null,
+};
 
 let popupKey = 0;
 let killKey = 0;

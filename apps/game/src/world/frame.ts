@@ -66,6 +66,8 @@ export interface FrameState {
   /** Directions (radians, 0 = +x, counter-clockwise) to living characters outside the view. */
   allies: number[];
   enemies: number[];
+  /** While you are dead: the killer the camera follows (kill cam), else null. */
+  following: string | null;
 }
 
 export function emptyFrame(): FrameState {
@@ -78,6 +80,7 @@ export function emptyFrame(): FrameState {
     projectiles: [],
     allies: [],
     enemies: [],
+    following: null,
   };
 }
 

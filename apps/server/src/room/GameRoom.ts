@@ -10,6 +10,7 @@ import {
   type Simulation,
   type ViewRect,
   validateJoinOptions,
+  viewFocus,
   type WelcomeMessage,
 } from '@decla-red/game-core';
 import {
@@ -223,10 +224,10 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
 
   /** The client's view rectangle: its bounded size around its own character. */
   viewRectOf(session: Session): ViewRect {
-    const self = this.sim.character(session.id);
+    const focus = viewFocus(this.sim, session.id);
     return clampViewArea({
-      x: self?.x ?? 0,
-      y: self?.y ?? 0,
+      x: focus?.x ?? 0,
+      y: focus?.y ?? 0,
       width: session.interest.width,
       height: session.interest.height,
     });

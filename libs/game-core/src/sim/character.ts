@@ -63,6 +63,8 @@ export interface CharacterView {
   readonly respawnIn: number;
   /** Id of the planet the character stands on, or -1. */
   readonly planetId: number;
+  /** While dead: who killed it (the camera and the server's interest follow them), else null. */
+  readonly killerId: string | null;
 }
 
 /** Input of one player, kept until replaced. */
@@ -90,6 +92,7 @@ export class Character implements CharacterView {
   angle = 0;
   respawnIn = 0;
   planetId = -1;
+  killerId: string | null = null;
   readonly circles: [CircleBody, CircleBody, CircleBody] = [
     new CircleBody(HEAD_RADIUS, 0, HEAD_OFFSET_Y, HEAD_SPRING),
     new CircleBody(FOOT_RADIUS, -FOOT_OFFSET_X, 0, FOOT_SPRING),

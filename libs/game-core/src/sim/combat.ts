@@ -85,6 +85,7 @@ export function damage(
   target.deaths++;
   target.respawnIn = sim.options.respawnSeconds;
   target.planetId = -1;
+  target.killerId = attackerId !== target.id && sim.byId.has(attackerId) ? attackerId : null;
   const killer = sim.byId.get(attackerId);
   if (killer !== undefined) killer.kills++;
   sim.scores[attackerTeam] += POINTS_PER_KILL;

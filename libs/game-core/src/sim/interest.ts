@@ -47,6 +47,20 @@ export function fairViewSize(aspect: number): { width: number; height: number } 
   return { width: height * clamped, height };
 }
 
+/**
+ * Whom a player's view centres on: their own character, or while they are dead their living
+ * killer (the kill cam, until respawn). Server interest and the client camera use the same rule.
+ */
+export function viewFocus(
+  sim: { character(id: string): CharacterView | undefined },
+  id: string,
+): CharacterView | undefined {
+  const self = sim.character(id);
+  if (!self || self.alive || self.killerId === null) return self;
+  const killer = sim.character(self.killerId);
+  return killer?.alive ? killer : self;
+}
+
 /** Bounds a client-provided view to the fair view (same centre; each side at most the fair one). */
 export function clampViewArea(rect: ViewRect): ViewRect {
   const w = Number.isFinite(rect.width) && rect.width > 0 ? rect.width : 0;

@@ -74,6 +74,7 @@ export function spawnCharacter(sim: Simulation, ch: Character): void {
   }
   ch.placeAt(x, y, uprightAngle(sim, x, y));
   ch.alive = true;
+  ch.killerId = null;
   ch.health = MAX_HEALTH;
   ch.energy = MAX_ENERGY;
   ch.respawnIn = 0;
