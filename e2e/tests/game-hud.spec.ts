@@ -43,3 +43,28 @@ test('scoreboard on Tab and by button, bot markers without emoji, ping and tick 
   await expect(board).toBeHidden();
   expect((await gameState(page)).screen).toBe('game');
 });
+
+test('the minimap shows planets in owner colours and you', async ({ page, gameServer }) => {
+  await openLobby(page, gameServer, 'Ada');
+  await quickPlay(page);
+  const minimap = page.getByTestId('minimap');
+  await expect(minimap).toBeVisible();
+  // Count pixels by kind: neutral green planets and the white dot that is you.
+  const counts = async () =>
+    minimap.evaluate((canvas: HTMLCanvasElement) => {
+      const ctx = canvas.getContext('2d');
+      if (!ctx) return { green: 0, white: 0 };
+      const { data } = ctx.getImageData(0, 0, canvas.width, canvas.height);
+      let green = 0;
+      let white = 0;
+      for (let i = 0; i < data.length; i += 4) {
+        const [r, g, b, a] = [data[i] ?? 0, data[i + 1] ?? 0, data[i + 2] ?? 0, data[i + 3] ?? 0];
+        if (a > 200 && Math.abs(r - 82) < 6 && Math.abs(g - 165) < 6 && Math.abs(b - 64) < 6) green++;
+        if (a > 200 && r > 245 && g > 245 && b > 245) white++;
+      }
+      return { green, white };
+    });
+  await expect.poll(async () => (await counts()).green, { timeout: 15_000 }).toBeGreaterThan(20);
+  await expect.poll(async () => (await counts()).white, { timeout: 15_000 }).toBeGreaterThan(3);
+  await minimap.screenshot({ path: test.info().outputPath('minimap.png') });
+});

@@ -18,6 +18,7 @@ export function GameScreen() {
   const rootRef = useRef<HTMLDivElement>(null);
   const overlayRef = useRef<HTMLCanvasElement>(null);
   const hudRef = useRef<HTMLDivElement>(null);
+  const minimapRef = useRef<HTMLCanvasElement>(null);
   const [index] = useState(() => new SceneIndex());
   const loopRef = useRef<GameLoop | null>(null);
   const scalesRef = useRef(() => ({ distanceScale: 0, lightsScale: 0 }));
@@ -26,7 +27,8 @@ export function GameScreen() {
     const overlay = overlayRef.current;
     const hud = hudRef.current;
     if (!root || !overlay || !hud) return;
-    const loop = new GameLoop(services, { root, overlay, hud }, index, () => scalesRef.current());
+    const minimap = minimapRef.current ?? undefined;
+    const loop = new GameLoop(services, { root, overlay, hud, minimap }, index, () => scalesRef.current());
     loopRef.current = loop;
     return () => {
       loop.dispose();
@@ -49,6 +51,7 @@ export function GameScreen() {
       </div>
       <ScoreBar />
       <Announcements />
+      <canvas ref={minimapRef} className="minimap" role="img" aria-label="Minimap" data-testid="minimap" />
       <KillFeed />
       <NetStatus />
       <Scoreboard />

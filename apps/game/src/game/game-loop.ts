@@ -2,6 +2,7 @@ import type { Services } from '../app/services.js';
 import { renderStats } from '../app/test-hook.js';
 import { playEvents } from '../audio/game-feedback.js';
 import { InputController } from '../controls/input-controller.js';
+import { MinimapView } from '../hud/minimap.js';
 import { WorldHud } from '../hud/world-hud.js';
 import { KILL_FEED_MS } from '../store/game-store.js';
 import { fairView, worldToScreen } from '../world/camera.js';
@@ -16,7 +17,11 @@ export interface LoopElements {
   root: HTMLElement;
   overlay: HTMLCanvasElement;
   hud: HTMLElement;
+  minimap?: HTMLCanvasElement | undefined;
 }
+
+/** The minimap redraws at this interval, ms (it moves slowly; no need for every frame). */
+const MINIMAP_MS = 100;
 
 /**
  * The game's per-frame work, called by the world scene before it renders: read input, advance the
@@ -26,6 +31,8 @@ export interface LoopElements {
 export class GameLoop {
   private readonly overlay: CanvasRenderingContext2D | null;
   private readonly hud: WorldHud;
+  private readonly minimap: MinimapView | null;
+  private minimapAt = -Infinity;
   private readonly input: InputController;
   private readonly stopEvents: () => void;
   private last = performance.now();
@@ -43,6 +50,7 @@ export class GameLoop {
   ) {
     this.overlay = el.overlay.getContext('2d');
     this.hud = new WorldHud(el.hud);
+    this.minimap = el.minimap ? new MinimapView(el.minimap) : null;
     this.input = new InputController(el.root);
     const session = services.session;
     const store = services.store;
@@ -92,6 +100,16 @@ export class GameLoop {
     if (this.overlay) drawOverlay(this.overlay, frame, width, height, this.input.joystick);
     const state = this.services.store.getState();
     this.hud.update(frame, width, height, state.players, state.popups, state.self.team);
+    if (this.minimap && now - this.minimapAt >= MINIMAP_MS) {
+      this.minimapAt = now;
+      this.minimap.draw({
+        world: session.roundWorld(),
+        data: session.minimap,
+        self: self ? { x: self.x, y: self.y } : null,
+        team: state.self.team,
+        view: frame.view,
+      });
+    }
     state.prunePopups(now - 2000);
     state.pruneKillFeed(now - KILL_FEED_MS);
     renderStats.frames++;

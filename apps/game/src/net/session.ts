@@ -4,10 +4,12 @@ import {
   type DirectionsMessage,
   GameState,
   type JoinOptions,
+  type MinimapMessage,
   ROOM_NAME,
   ServerMessage,
   type SimEvent,
   type WelcomeMessage,
+  type World,
 } from '@decla-red/game-core';
 import type { GameStore } from '../store/game-store.js';
 import { emptyFrame, type FrameState } from '../world/frame.js';
@@ -63,6 +65,8 @@ export class GameSession {
   private leaving = false;
   private lastAim = { x: 1, y: 0 };
   private pinged = false;
+  /** Latest minimap payload (planet owners, allies), or null before the first. */
+  minimap: MinimapMessage | null = null;
   /** Who killed the own character, until it respawns (kill cam). */
   killerId: string | null = null;
 
@@ -90,6 +94,9 @@ export class GameSession {
         if (e.type === 'respawn' && e.id === this.selfId) this.killerId = null;
       }
       for (const listener of this.eventListeners) listener(events, this.selfId);
+    });
+    room.onMessage(ServerMessage.minimap, (m: MinimapMessage) => {
+      if (m && Array.isArray(m.owners) && Array.isArray(m.allies)) this.minimap = m;
     });
     room.onMessage(ServerMessage.rejected, () => {
       // Rejections are counted by the server; nothing for the player to do.
@@ -221,6 +228,12 @@ export class GameSession {
       watching: self?.alive ? null : this.killerId,
     };
     if (!sameSelf(store.self, nextSelf)) store.patch({ self: nextSelf });
+  }
+
+  /** This round's world as the client generates it from the seed, or null before the first patch. */
+  roundWorld(): World | null {
+    const round = this.room.state?.round;
+    return round && round.seed !== 0 ? CoreStepper.worldFor(round.seed, round.worldSize) : null;
   }
 
   /** Own character's last authoritative state (for the camera while dead). */

@@ -22,6 +22,7 @@ import { gameMetrics } from '../http/metrics.js';
 import { compactEvent, directionsFor, eventsFor } from './fanout.js';
 import { applyMessage, type InboxType } from './inbox.js';
 import { metadataChanged, type RoomMetadata, roomMetadata } from './metadata.js';
+import { minimapFor } from './minimap.js';
 import { ClientBudget } from './rate-limit.js';
 import { Session } from './session.js';
 import { SimClock } from './sim-clock.js';
@@ -189,7 +190,10 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     const events = this.pending;
     this.pending = [];
     // Arrows to far characters at 5 Hz; the client smooths them.
-    const sendDirections = this.patches++ % 4 === 0;
+    const sendDirections = this.patches % 4 === 0;
+    // Planet owners and allies for the minimap once a second.
+    const minimap = this.patches % Math.max(1, this.config.patchRate) === 0 ? minimapFor(this.sim) : null;
+    this.patches++;
     for (const session of this.sessions.values()) {
       if (!session.connected) continue;
       // Sent with the first patch, not in onJoin, so a client's handlers registered right after
@@ -202,6 +206,8 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
         const team = this.sim.character(session.id)?.team ?? 0;
         session.client.send(ServerMessage.directions, directionsFor(offscreen, team));
       }
+      if (minimap)
+        session.client.send(ServerMessage.minimap, minimap[this.sim.character(session.id)?.team ?? 0]);
     }
     this.refreshMetadata();
   }

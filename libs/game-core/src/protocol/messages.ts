@@ -29,6 +29,8 @@ export const ServerMessage = {
    * hit, respawn, point) and those of global interest (kill, captured, roundEnd, roundStart).
    */
   events: 'events',
+  /** Planet owners and your allies' positions for the minimap, once a second. */
+  minimap: 'minimap',
   /** The server dropped one of your messages; `reason` says why. At most one per second. */
   rejected: 'rejected',
 } as const;
@@ -94,6 +96,20 @@ export interface DirectionsMessage {
   allies: number[];
   /** Directions to living characters of the other team outside your view. */
   enemies: number[];
+}
+
+/** World units per step of {@link MinimapMessage.allies}' coordinates. */
+export const MINIMAP_UNIT = 10;
+
+/**
+ * Payload of {@link ServerMessage.minimap}. The client generates the round's planets from the
+ * seed; this adds what changes: who owns each one, and where your team is (never the enemy).
+ */
+export interface MinimapMessage {
+  /** Owner of each planet by id: 0 decla, 1 red, −1 neutral. */
+  owners: number[];
+  /** Living allies (you included) as [x0, y0, x1, y1, …] in {@link MINIMAP_UNIT} steps. */
+  allies: number[];
 }
 
 /** Payload of {@link ServerMessage.rejected}. */
