@@ -1,4 +1,5 @@
 import type { Page } from '@playwright/test';
+import { PNG } from 'pngjs';
 import type { SdfFrameStats } from 'three-sdf2d';
 
 /** What the sdf-scenes page returns for one render (RGBA, top row first). */
@@ -54,4 +55,18 @@ export function compareImages(a: SceneImage, b: SceneImage, tolerance = 2): { ma
     if (d > tolerance) over++;
   }
   return { max, share: over / (a.data.length / 4) };
+}
+
+/** Encodes a scene image as PNG (to attach to a test and look at). */
+export function scenePng(image: SceneImage, scale = 1): Buffer {
+  const png = new PNG({ width: image.width * scale, height: image.height * scale });
+  for (let y = 0; y < png.height; y++) {
+    for (let x = 0; x < png.width; x++) {
+      const from = (Math.floor(y / scale) * image.width + Math.floor(x / scale)) * 4;
+      const to = (y * png.width + x) * 4;
+      for (let c = 0; c < 3; c++) png.data[to + c] = image.data[from + c]!;
+      png.data[to + 3] = 255;
+    }
+  }
+  return PNG.sync.write(png);
 }

@@ -21,6 +21,7 @@ import {
   type SdfSettings,
   Shape,
 } from 'three-sdf2d';
+import { lightScenes } from './light-scenes.js';
 import { metaClusterCircles } from './meta-cluster.js';
 
 const V = (x: number, y: number) => new THREE.Vector2(x, y);
@@ -152,4 +153,5 @@ export const scenes: Record<string, () => Scene> = {
     drawables.push(new CircleLight(V(80, 60), 0xffddaa, 120), new CircleLight(V(250, 150), 0x99bbff, 100));
     return { drawables };
   },
+  ...lightScenes,
 };

@@ -2,7 +2,6 @@ import {
   type DataTexture,
   EventDispatcher,
   SRGBColorSpace,
-  UnsignedByteType,
   Vector2,
   Vector4,
   type WebGLRenderer,
@@ -14,7 +13,7 @@ import type { Shape } from './drawables/shape.js';
 import type { LightDescriptor } from './lights/descriptor.js';
 import { Light } from './lights/descriptor.js';
 import { circleLightDescriptor, flashlightDescriptor } from './lights/lights.js';
-import { distanceToRect, lightFade, packProperties, packShapeColor } from './pack.js';
+import { packProperties, packShapeColor } from './pack.js';
 import { DistancePass, type Variant } from './passes/distance-pass.js';
 import { LightsPass } from './passes/lights-pass.js';
 import {
@@ -25,7 +24,6 @@ import {
   type SdfRendererOptions,
   type SdfSettings,
 } from './settings.js';
-import { lightCountUniform, lightDataUniform } from './shaders/lights-glsl.js';
 import { createPaletteTexture, createValueNoiseTexture, updatePalette } from './textures.js';
 import { gridTiles } from './tiles/binning.js';
 import { type PlannedTile, planTile } from './tiles/plan.js';
@@ -85,6 +83,7 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
   private readonly paletteSize: number;
   private readonly extraTypes: ShapeDescriptor[];
   private disposed = false;
+  private readonly fieldSize = new Vector2();
   /** How the field and light sums are stored (resolved from the `fieldEncoding` option). */
   readonly fieldEncoding: FieldEncoding;
 
@@ -120,7 +119,8 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     const maxUniforms = this.renderer.capabilities.maxFragmentUniforms;
     const byte = this.fieldEncoding === 'byte';
     this.distance = new DistancePass(maxUniforms, byte);
-    this.lighting = new LightsPass(this.lightTypes, maxUniforms, this.settings.shadowTraceCount, byte);
+    this.lighting = new LightsPass(this.lightTypes, byte);
+    this.lighting.setShadowTrace(this.settings.shadowTraceCount, this.settings.secondShadows);
     this.palette = createPaletteTexture(this.paletteSize);
     this.distance.shared.u_palette.value = this.palette;
     this.distance.shared.u_paletteSize.value = this.paletteSize;
@@ -257,51 +257,46 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     this.dispatchEvent({ type: 'afterdistance' });
 
     const l = this.lighting;
-    const u = l.uniforms;
     const dt = this.distance.target;
-    const used = this.distance.used;
-    size.set(dt.width, dt.height);
-    l.setField(dt.textures[0]!, dt.textures[1]!, used, size, this.view.size);
-    l.setShadowTrace(s.shadowTraceCount, !s.secondShadows);
-    this.uploadLights();
-    const eightBit = target ? target.texture.type === UnsignedByteType : true;
-    // Like three's own materials: encode for the canvas only. A render target holds linear values
-    // (an sRGB8 one is encoded by the GPU on write).
-    const srgb = !target && r.outputColorSpace === SRGBColorSpace;
-    l.resetDraws();
-    const direct = lScale >= 0.999;
-    const lightsW = direct ? outW : Math.max(1, Math.round(outW * lScale));
-    const lightsH = direct ? outH : Math.max(1, Math.round(outH * lScale));
-    const shadowScale = Math.min(1, Math.max(0.1, s.shadowScale));
-    l.drawLight(r, lightsW * shadowScale, lightsH * shadowScale, this.view.size.x);
-    if (direct) {
-      u['u_pixelSize']!.value = this.view.size.x / outW;
-      u['u_encodeSrgb']!.value = srgb;
-      u['u_dither']!.value = s.dithering && eightBit;
-      r.setRenderTarget(target);
-      l.drawLights(r);
-      stats.lightsWidth = outW;
-      stats.lightsHeight = outH;
-    } else {
-      l.resizeLowResolution(outW * lScale, outH * lScale);
-      u['u_pixelSize']!.value = this.view.size.x / l.used.x;
-      u['u_encodeSrgb']!.value = false;
-      u['u_dither']!.value = false;
-      r.setRenderTarget(l.lowResolution);
-      l.drawLights(r);
-      u['u_encodeSrgb']!.value = srgb;
-      u['u_dither']!.value = s.dithering && eightBit;
-      r.setRenderTarget(target);
-      l.drawBlit(r);
-      stats.lightsWidth = l.used.x;
-      stats.lightsHeight = l.used.y;
-    }
+    this.fieldSize.set(dt.width, dt.height);
+    l.render(
+      r,
+      {
+        field: {
+          color: dt.textures[0]!,
+          distance: dt.textures[1]!,
+          used: this.distance.used,
+          size: this.fieldSize,
+          decodeScale: this.distance.decodeScale,
+          viewSize: this.view.size,
+          inverted: s.isWorldInverted,
+        },
+        lights: this.lights,
+        view: this.view,
+        settings: s,
+        outputWidth: outW,
+        outputHeight: outH,
+        scale: lScale,
+        // Like three's own materials: encode for the canvas only. A render target holds linear
+        // values (an sRGB8 one is encoded by the GPU on write).
+        encodeSrgb: !target && r.outputColorSpace === SRGBColorSpace,
+      },
+      target,
+    );
+    const lit = l.lights;
+    stats.lightsDrawn = lit.drawn;
+    stats.lightsCulled = lit.culled;
+    stats.lightTiles = lit.tiling.leaves;
+    stats.maxLightsPerTile = lit.tiling.maxPerTile;
+    stats.averageLightsPerTile = lit.tiling.averagePerTile;
+    stats.lightsWidth = l.shadingSize.x;
+    stats.lightsHeight = l.shadingSize.y;
 
     r.setRenderTarget(previousTarget);
     r.autoClear = previousAutoClear;
     stats.drawCalls = this.distance.draws + l.draws;
-    stats.distanceWidth = used.x;
-    stats.distanceHeight = used.y;
+    stats.distanceWidth = this.distance.used.x;
+    stats.distanceHeight = this.distance.used.y;
     stats.variantsPending = this.distance.pendingCount;
     stats.variantsReady = this.distance.variants.size - stats.variantsPending;
     if (this.distance.hasQueued) {
@@ -450,55 +445,5 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
       });
     }
     stats.averageObjectsPerTile = leaves.length > 0 ? total / leaves.length : 0;
-  }
-
-  /** Culls, fades and packs the lights into the lighting pass uniforms. */
-  private uploadLights(): void {
-    const s = this.settings;
-    const v = this.view;
-    const u = this.lighting.uniforms;
-    const lu = this.lighting.lightUniforms;
-    const counts = this.lightTypes.map(() => 0);
-    let culled = 0;
-    const x0 = v.bottomLeft.x;
-    const y0 = v.bottomLeft.y;
-    for (const light of this.lights) {
-      if (!light.visible) continue;
-      const t = this.lightTypes.indexOf(light.descriptor as LightDescriptor);
-      if (t < 0)
-        throw new Error(`three-sdf2d: light type "${light.descriptor.name}" not given to the renderer`);
-      const type = this.lightTypes[t]!;
-      const dist = distanceToRect(light.center.x, light.center.y, x0, y0, x0 + v.size.x, y0 + v.size.y);
-      const fade = lightFade(dist, s.lightCutoffDistance);
-      if (fade <= 0 || counts[t]! >= this.lighting.maxCounts[t]!) {
-        culled++;
-        continue;
-      }
-      const data = lu[lightDataUniform(type)]!.value as Float32Array;
-      const base = counts[t]! * type.slots * 4;
-      data[base] = fade;
-      packProperties(type.layout, light, v, data, base);
-      counts[t]!++;
-    }
-    this.lightTypes.forEach((type, t) => {
-      lu[lightCountUniform(type)]!.value = counts[t];
-    });
-    this.stats.lightsDrawn = counts.reduce((a, b) => a + b, 0);
-    this.stats.lightsCulled = culled;
-    u['u_inverted']!.value = s.isWorldInverted ? -1 : 1;
-    u['u_fieldUnscale']!.value = this.distance.decodeScale;
-    (lu['u_viewSize']!.value as Vector2).copy(v.size);
-    (u['u_ambient']!.value as { set(r: number, g: number, b: number): void }).set(
-      s.ambientLight.r,
-      s.ambientLight.g,
-      s.ambientLight.b,
-    );
-    (u['u_background']!.value as { set(r: number, g: number, b: number): void }).set(
-      s.backgroundColor.r,
-      s.backgroundColor.g,
-      s.backgroundColor.b,
-    );
-    u['u_backgroundOpacity']!.value = s.backgroundOpacity;
-    u['u_penetration']!.value = s.lightPenetrationRatio;
   }
 }

@@ -56,6 +56,16 @@ export interface SdfSettings {
   maxTileSplits: number;
   /** Tiles with more objects than this are split (adaptive tiles, up to `maxTileSplits`). @defaultValue 16 */
   tileSplitThreshold: number;
+  /**
+   * Per-tile light lists: each tile of the light pass (the `tileMultiplier` grid, split where
+   * crowded) evaluates only the lights whose reach meets it. `false` evaluates every drawn light
+   * at every pixel (same image; a reference for tests and comparisons). @defaultValue true
+   */
+  lightBinning: boolean;
+  /** Light tiles reached by more lights than this are split in four (up to `maxLightTileSplits`). @defaultValue 16 */
+  lightTileSplitThreshold: number;
+  /** Maximum quad-tree splits of a crowded light tile; no light is ever dropped. @defaultValue 3 */
+  maxLightTileSplits: number;
 }
 
 /** Storage of the memoised field and light sums: half float, or companded 8-bit. */
@@ -87,7 +97,7 @@ export interface SdfRendererOptions {
 export interface SdfFrameStats {
   /** Visible shapes submitted. */
   shapes: number;
-  /** Lights after culling / total visible lights. */
+  /** Visible lights drawn, and those culled (beyond `lightCutoffDistance`, or whose reach misses the view). */
   lightsDrawn: number;
   lightsCulled: number;
   /** Tiles of the grid, and leaf tiles after splitting. */
@@ -99,6 +109,10 @@ export interface SdfFrameStats {
   /** Mean and max objects uploaded per leaf tile. */
   averageObjectsPerTile: number;
   maxObjectsPerTile: number;
+  /** Leaf tiles of the light pass, and the longest / mean light list among them. */
+  lightTiles: number;
+  maxLightsPerTile: number;
+  averageLightsPerTile: number;
   /** Draw calls of this frame (distance tiles + lighting + blits). */
   drawCalls: number;
   /** Compiled / still compiling distance variants. */
@@ -135,6 +149,9 @@ export function defaultSettings(): SdfSettings {
     fieldClampDistance: 0,
     maxTileSplits: 2,
     tileSplitThreshold: 16,
+    lightBinning: true,
+    lightTileSplitThreshold: 16,
+    maxLightTileSplits: 3,
   };
 }
 
@@ -149,6 +166,9 @@ export function emptyStats(): SdfFrameStats {
     chunkedTiles: 0,
     averageObjectsPerTile: 0,
     maxObjectsPerTile: 0,
+    lightTiles: 0,
+    maxLightsPerTile: 0,
+    averageLightsPerTile: 0,
     drawCalls: 0,
     variantsReady: 0,
     variantsPending: 0,

@@ -5,9 +5,10 @@ import {
   type PropertyLayout,
   type PropertySpec,
 } from '../drawables/descriptor.js';
+import { type LightReach, unboundedReach } from './reach.js';
 
 /** Everything the renderer needs to shade with a user or built-in light type. */
-export interface LightDescriptorInput {
+export interface LightDescriptorInput<L extends Light = Light> {
   /** Unique GLSL-safe identifier, e.g. `'circleLight'`. */
   readonly name: string;
   /**
@@ -20,8 +21,17 @@ export interface LightDescriptorInput {
    * point `p` (world units). Helper identifiers starting with `light` are renamed per type.
    */
   readonly glsl: string;
-  /** Maximum light count per frame (uniform array size). @defaultValue 32 */
-  readonly maxCount?: number;
+  /**
+   * Optional GLSL defining `vec2 lightShadowTarget(vec2 p, ...properties)`: the view-space point
+   * the shadow of `p` is traced toward (the nearest point of an area light). Default `center`.
+   */
+  readonly shadowTarget?: string;
+  /**
+   * Where the light can reach, in world units, for culling and per-tile light lists: fills `out`
+   * (see {@link LightReach}). Must contain every point the light brightens. Default: everywhere
+   * (the light is evaluated on every tile of the view).
+   */
+  readonly reach?: (light: L, out: LightReach) => void;
 }
 
 /** A light type made by {@link defineLight}. */
@@ -30,10 +40,12 @@ export interface LightDescriptor {
   readonly name: string;
   readonly properties: Readonly<Record<string, PropertySpec>>;
   readonly glsl: string;
-  readonly maxCount: number;
-  /** vec4 slots per light; slot 0 holds the renderer's fade factor. */
+  readonly shadowTarget: string | null;
+  /** vec4 texels per light; texel 0 is the renderer's header (type, fade, reach, flags). */
   readonly slots: number;
   readonly layout: ReadonlyArray<PropertyLayout>;
+  /** CPU reach (method syntax: a descriptor of a subclass is a descriptor of Light). */
+  reach(light: Light, out: LightReach): void;
 }
 
 /**
@@ -41,14 +53,16 @@ export interface LightDescriptor {
  *
  * @example
  * ```ts
- * const spot = defineLight({
- *   name: 'spot',
+ * const disc = defineLight<DiscLight>({
+ *   name: 'disc',
  *   properties: { center: 'position', color: 'color', radius: 'float' },
  *   glsl: 'vec3 light(vec2 p, vec2 c, vec3 color, float r) { return color * step(length(p - c), r); }',
+ *   reach: (l, out) => out.circle(l.center, l.radius),
  * });
  * ```
+ * @see the Lights guide of the docs
  */
-export function defineLight(input: LightDescriptorInput): LightDescriptor {
+export function defineLight<L extends Light = Light>(input: LightDescriptorInput<L>): LightDescriptor {
   if (!glslIdentifier.test(input.name))
     throw new Error(`three-sdf2d: light name "${input.name}" must be alphanumeric`);
   if (input.properties['center'] !== 'position') {
@@ -56,15 +70,19 @@ export function defineLight(input: LightDescriptorInput): LightDescriptor {
   }
   if (!/\blight\s*\(/.test(input.glsl))
     throw new Error(`three-sdf2d: light "${input.name}" GLSL must define light(...)`);
+  if (input.shadowTarget !== undefined && !/\blightShadowTarget\s*\(/.test(input.shadowTarget))
+    throw new Error(`three-sdf2d: light "${input.name}" shadowTarget must define lightShadowTarget(...)`);
   const { layout, floats } = layoutProperties(input.properties);
+  const reach = input.reach as ((light: Light, out: LightReach) => void) | undefined;
   return {
     kind: 'light',
     name: input.name,
     properties: input.properties,
     glsl: input.glsl,
-    maxCount: input.maxCount ?? 32,
+    shadowTarget: input.shadowTarget ?? null,
     slots: 1 + Math.ceil(floats / 4),
     layout,
+    reach: reach ?? unboundedReach,
   };
 }
 
@@ -73,6 +91,14 @@ export abstract class Light {
   abstract readonly descriptor: LightDescriptor;
   /** Hidden lights are skipped. */
   visible = true;
+  /** Trace soft shadows for this light; `false` costs no trace (light passes through objects). */
+  castShadows = true;
+  /**
+   * Distance (world units) at which the light has faded to nothing, with a smooth window like
+   * three.js's `PointLight.distance`. `0`: automatic, where the falloff drops below half an 8-bit
+   * step. Smaller ranges mean shorter per-tile light lists. @defaultValue 0
+   */
+  range = 0;
   constructor(
     /** World position; shadows are traced toward it. */
     public center: Vector2,

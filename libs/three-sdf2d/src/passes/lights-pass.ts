@@ -1,96 +1,81 @@
 import {
-  GLSL3,
   HalfFloatType,
-  type IUniform,
   LinearFilter,
   Mesh,
-  NormalBlending,
-  RawShaderMaterial,
   Scene,
-  type Texture,
   UnsignedByteType,
   Vector2,
-  Vector3,
   type WebGLRenderer,
   WebGLRenderTarget,
 } from 'three';
-import type { LightDescriptor } from '../lights/descriptor.js';
-import {
-  blitFragmentShader,
-  fullScreenVertexShader,
-  type LightPart,
-  lightCountUniform,
-  lightDataUniform,
-  lightsFragmentShader,
-  shadowFragmentShader,
-} from '../shaders/lights-glsl.js';
+import type { ViewTransform } from '../coordinates.js';
+import type { Light, LightDescriptor } from '../lights/descriptor.js';
+import { LightBuffer, type LightBufferSettings } from '../lights/light-buffer.js';
+import { BlitMaterial } from '../materials/blit-material.js';
+import { type FieldTextures, LightMaterial } from '../materials/light-material.js';
+import { type ShadingLook, ShadingMaterial } from '../materials/shading-material.js';
 import { growTo } from './grow.js';
 import { QuadDrawer } from './quad.js';
 
+/** Settings the lighting pass reads each frame. */
+export interface LightsPassSettings extends LightBufferSettings, ShadingLook {
+  readonly shadowTraceCount: number;
+  readonly secondShadows: boolean;
+  readonly shadowScale: number;
+  readonly dithering: boolean;
+}
+
+/** One frame's input of {@link LightsPass.render}. */
+export interface LightsFrame {
+  readonly field: FieldTextures;
+  readonly lights: Iterable<Light>;
+  readonly view: ViewTransform;
+  readonly settings: LightsPassSettings;
+  /** Output size in pixels, and the lighting resolution relative to it (≤ 1). */
+  readonly outputWidth: number;
+  readonly outputHeight: number;
+  readonly scale: number;
+  /** Encode linear → sRGB at the end (canvas output). */
+  readonly encodeSrgb: boolean;
+}
+
 /**
  * Pass 2: lighting on the memoised field, in two steps.
- * - Light: every light's radiance with sdf-2d's soft-shadow trace, and without it (for light
- *   penetration), summed over all lights into two half-float attachments at `shadowScale` of the
- *   lighting resolution. The traces are most of a frame's cost and soft light survives half
- *   resolution well.
+ * - Light: each texel loops over its tile's list of lights (CPU-binned by reach), summing radiance
+ *   with sdf-2d's soft-shadow trace and without it (for light penetration) into two attachments at
+ *   `shadowScale` of the lighting resolution.
  * - Shading: full screen at lighting resolution; reads the field and the two sums (bilinear), so
  *   its cost does not depend on the number of lights.
  *
- * Below output resolution shading renders into a growing half-float target and is upscaled by a
- * blit (which also encodes and dithers).
+ * Below output resolution shading renders into a growing target and is upscaled by a blit (which
+ * also encodes and dithers).
  */
 export class LightsPass {
-  /** Uniforms of the light (shadow-trace) shader. */
-  readonly lightUniforms: Record<string, IUniform> = {
-    u_colorField: { value: null as Texture | null },
-    u_distanceField: { value: null as Texture | null },
-    u_fieldUvScale: { value: new Vector2(1, 1) },
-    u_fieldUvClamp: { value: new Vector2(1, 1) },
-    u_fieldUnscale: { value: 1 },
-    u_inverted: { value: 1 },
-    u_viewSize: { value: new Vector2(1, 1) },
-    u_texelWorld: { value: 1 },
-    u_fieldUsed: { value: new Vector2(1, 1) },
-    u_worldToFieldTexel: { value: new Vector2(1, 1) },
-    u_nearestSlack: { value: 1 },
-    u_crossStep: { value: 4 },
-  };
-  /** Uniforms of the shading shader (field ones shared by reference with {@link lightUniforms}). */
-  readonly uniforms: Record<string, IUniform>;
+  readonly lights: LightBuffer;
   /** Σ radiance × shadow transparency (0) and Σ radiance (1), half float (or companded bytes). */
   readonly lightTarget: WebGLRenderTarget;
   readonly lowResolution: WebGLRenderTarget;
+  /** Texels in use of the low-resolution target and the light target. */
   readonly used = new Vector2(1, 1);
   readonly lightUsed = new Vector2(1, 1);
-  readonly maxCounts: number[];
-  private lightMaterial: RawShaderMaterial;
-  private readonly uvScale = new Vector2(1, 1);
-  private material: RawShaderMaterial;
-  private readonly blit: RawShaderMaterial;
+  /** Resolution the shading ran at in the last frame. */
+  readonly shadingSize = new Vector2(1, 1);
+  private readonly lightMaterial: LightMaterial;
+  private readonly shading: ShadingMaterial;
+  private readonly blit = new BlitMaterial();
   private readonly quad: QuadDrawer;
-  private steps = 0;
-  private occluderNearestLight = false;
+  private readonly lightSize = new Vector2();
+  private readonly lowSize = new Vector2();
 
   constructor(
     readonly types: readonly LightDescriptor[],
-    maxUniformVectors: number,
-    steps: number,
     /** 8-bit targets with companded values (no float render targets). */
-    private readonly byteField = false,
+    byteField = false,
   ) {
     const storage = byteField ? UnsignedByteType : HalfFloatType;
-    // Share the uniform budget between light types.
-    const budget = Math.max(16, maxUniformVectors - 32);
-    const slots = types.reduce((s, t) => s + t.slots, 0);
-    this.maxCounts = types.map((t) =>
-      Math.max(1, Math.min(t.maxCount, Math.floor(budget / Math.max(1, slots)))),
-    );
-    types.forEach((t, i) => {
-      this.lightUniforms[lightDataUniform(t)] = {
-        value: new Float32Array(this.maxCounts[i]! * t.slots * 4),
-      };
-      this.lightUniforms[lightCountUniform(t)] = { value: 0 };
-    });
+    this.lights = new LightBuffer(types);
+    this.lightMaterial = new LightMaterial({ types, byteField });
+    this.shading = new ShadingMaterial({ byteField });
     this.lightTarget = new WebGLRenderTarget(1, 1, {
       count: 2,
       depthBuffer: false,
@@ -100,54 +85,6 @@ export class LightsPass {
     });
     this.lightTarget.textures[0]!.name = 'three-sdf2d.shadowed';
     this.lightTarget.textures[1]!.name = 'three-sdf2d.unshadowed';
-    const l = this.lightUniforms;
-    this.uniforms = {
-      u_colorField: l['u_colorField']!,
-      u_distanceField: l['u_distanceField']!,
-      u_fieldUvScale: l['u_fieldUvScale']!,
-      u_fieldUvClamp: l['u_fieldUvClamp']!,
-      u_fieldUnscale: l['u_fieldUnscale']!,
-      u_inverted: l['u_inverted']!,
-      u_shadowed: { value: this.lightTarget.textures[0] },
-      u_unshadowed: { value: this.lightTarget.textures[1] },
-      u_lightUvScale: { value: new Vector2(1, 1) },
-      u_lightUvClamp: { value: new Vector2(1, 1) },
-      u_pixelSize: { value: 1 },
-      u_ambient: { value: new Vector3() },
-      u_background: { value: new Vector3(1, 1, 1) },
-      u_backgroundOpacity: { value: 1 },
-      u_penetration: { value: 0.75 },
-      u_encodeSrgb: { value: false },
-      u_dither: { value: false },
-    };
-    this.material = new RawShaderMaterial({
-      name: 'three-sdf2d.shading',
-      glslVersion: GLSL3,
-      vertexShader: fullScreenVertexShader,
-      fragmentShader: lightsFragmentShader(byteField),
-      uniforms: this.uniforms,
-      depthTest: false,
-      depthWrite: false,
-      transparent: true,
-      blending: NormalBlending,
-    });
-    this.lightMaterial = this.createLightMaterial(steps);
-    this.blit = new RawShaderMaterial({
-      name: 'three-sdf2d.blit',
-      glslVersion: GLSL3,
-      vertexShader: fullScreenVertexShader,
-      fragmentShader: blitFragmentShader,
-      uniforms: {
-        u_source: { value: null },
-        u_uvScale: { value: this.uvScale },
-        u_encodeSrgb: this.uniforms['u_encodeSrgb']!,
-        u_dither: this.uniforms['u_dither']!,
-      },
-      depthTest: false,
-      depthWrite: false,
-      transparent: true,
-      blending: NormalBlending,
-    });
     this.lowResolution = new WebGLRenderTarget(1, 1, {
       depthBuffer: false,
       type: storage,
@@ -155,7 +92,7 @@ export class LightsPass {
       magFilter: LinearFilter,
     });
     this.lowResolution.texture.name = 'three-sdf2d.lights';
-    this.quad = new QuadDrawer(this.material);
+    this.quad = new QuadDrawer(this.shading);
   }
 
   get camera() {
@@ -165,7 +102,7 @@ export class LightsPass {
   /** A scene holding the light, shading and blit materials, for `renderer.compileAsync`. */
   compileScene(): Scene {
     const scene = new Scene();
-    for (const m of [this.material, this.blit, this.lightMaterial]) {
+    for (const m of [this.shading, this.blit, this.lightMaterial]) {
       const mesh = new Mesh(this.quad.geometry, m);
       mesh.frustumCulled = false;
       scene.add(mesh);
@@ -173,94 +110,78 @@ export class LightsPass {
     return scene;
   }
 
-  /** Rebuilds the light shader when the step count or the occluder rule changes (defines). */
-  setShadowTrace(steps: number, occluderNearestLight: boolean): void {
-    const clamped = Math.round(Math.min(32, Math.max(1, steps)));
-    if (clamped === this.steps && occluderNearestLight === this.occluderNearestLight) return;
-    this.lightMaterial.dispose();
-    this.occluderNearestLight = occluderNearestLight;
-    this.lightMaterial = this.createLightMaterial(clamped);
+  /** Sets the shadow trace's defines ahead of {@link compileScene} (they recompile). */
+  setShadowTrace(steps: number, secondShadows: boolean): void {
+    this.lightMaterial.shadowSteps = steps;
+    this.lightMaterial.occluderNearestLight = !secondShadows;
   }
 
-  /**
-   * Points both shaders at the memoised field: `used` texels of `size`, covering `viewSize`
-   * world units.
-   */
-  setField(color: Texture, distance: Texture, used: Vector2, size: Vector2, viewSize: Vector2): void {
-    const l = this.lightUniforms;
-    l['u_colorField']!.value = color;
-    l['u_distanceField']!.value = distance;
-    (l['u_fieldUvScale']!.value as Vector2).set(used.x / size.x, used.y / size.y);
-    (l['u_fieldUvClamp']!.value as Vector2).set((used.x - 0.5) / size.x, (used.y - 0.5) / size.y);
-    (l['u_fieldUsed']!.value as Vector2).copy(used);
-    (l['u_worldToFieldTexel']!.value as Vector2).set(used.x / viewSize.x, used.y / viewSize.y);
-    l['u_nearestSlack']!.value = 0.5 * Math.hypot(viewSize.x / used.x, viewSize.y / used.y);
-    // Three texels: exits overshoot by little, and crossing an object takes a few steps.
-    l['u_crossStep']!.value = 6 * (l['u_nearestSlack']!.value as number);
-  }
+  /** Uploads and bins the lights, sums them, shades the field into `target` (null: canvas). */
+  render(renderer: WebGLRenderer, frame: LightsFrame, target: WebGLRenderTarget | null): void {
+    const s = frame.settings;
+    this.quad.draws = 0;
+    this.lights.update(frame.lights, frame.view, s);
+    const light = this.lightMaterial;
+    this.setShadowTrace(s.shadowTraceCount, s.secondShadows);
+    light.setField(frame.field);
+    light.setLights(this.lights);
+    this.shading.setField(frame.field);
+    this.shading.setLook(s);
 
-  /** Sums the light of every uploaded light into the light target at `width × height` texels. */
-  drawLight(renderer: WebGLRenderer, width: number, height: number, viewWidth: number): void {
-    const target = this.lightTarget;
-    growTo(target, this.lightUsed, width, height);
-    const used = this.lightUsed;
-    this.lightUniforms['u_texelWorld']!.value = viewWidth / used.x;
-    (this.uniforms['u_lightUvScale']!.value as Vector2).set(used.x / target.width, used.y / target.height);
-    (this.uniforms['u_lightUvClamp']!.value as Vector2).set(
-      (used.x - 0.5) / target.width,
-      (used.y - 0.5) / target.height,
-    );
+    const direct = frame.scale >= 0.999;
+    const w = direct ? frame.outputWidth : Math.max(1, Math.round(frame.outputWidth * frame.scale));
+    const h = direct ? frame.outputHeight : Math.max(1, Math.round(frame.outputHeight * frame.scale));
+    const shadowScale = Math.min(1, Math.max(0.1, s.shadowScale));
+    growTo(this.lightTarget, this.lightUsed, w * shadowScale, h * shadowScale);
+    light.texelWorld = frame.view.size.x / this.lightUsed.x;
+    this.lightSize.set(this.lightTarget.width, this.lightTarget.height);
+    this.shading.setLightSums({
+      shadowed: this.lightTarget.textures[0]!,
+      unshadowed: this.lightTarget.textures[1]!,
+      used: this.lightUsed,
+      size: this.lightSize,
+    });
+    renderer.setRenderTarget(this.lightTarget);
+    this.quad.draw(renderer, light);
+
+    const eightBit = target ? target.texture.type === UnsignedByteType : true;
+    const dither = s.dithering && eightBit;
+    if (direct) {
+      this.shading.pixelSize = frame.view.size.x / frame.outputWidth;
+      this.shading.encodeSrgb = frame.encodeSrgb;
+      this.shading.dither = dither;
+      renderer.setRenderTarget(target);
+      this.quad.draw(renderer, this.shading);
+      this.shadingSize.set(frame.outputWidth, frame.outputHeight);
+      return;
+    }
+    growTo(this.lowResolution, this.used, w, h);
+    this.shading.pixelSize = frame.view.size.x / this.used.x;
+    this.shading.encodeSrgb = false;
+    this.shading.dither = false;
+    renderer.setRenderTarget(this.lowResolution);
+    this.quad.draw(renderer, this.shading);
+    this.lowSize.set(this.lowResolution.width, this.lowResolution.height);
+    this.blit.setSource(this.lowResolution.texture, this.used, this.lowSize);
+    this.blit.encodeSrgb = frame.encodeSrgb;
+    this.blit.dither = dither;
     renderer.setRenderTarget(target);
-    this.quad.draw(renderer, this.lightMaterial);
-  }
-
-  /** Grows the low-resolution target and sets its viewport. */
-  resizeLowResolution(width: number, height: number): void {
-    growTo(this.lowResolution, this.used, width, height);
-  }
-
-  /** Draws the shading into the currently bound target/viewport. */
-  drawLights(renderer: WebGLRenderer): void {
-    this.quad.draw(renderer, this.material);
-  }
-
-  /** Upscales the low-resolution result into the currently bound target. */
-  drawBlit(renderer: WebGLRenderer): void {
-    this.blit.uniforms['u_source']!.value = this.lowResolution.texture;
-    this.uvScale.set(this.used.x / this.lowResolution.width, this.used.y / this.lowResolution.height);
     this.quad.draw(renderer, this.blit);
+    this.shadingSize.copy(this.used);
   }
 
+  /** Draw calls of the last frame. */
   get draws(): number {
     return this.quad.draws;
   }
-  resetDraws(): void {
-    this.quad.draws = 0;
-  }
-
-  private get parts(): LightPart[] {
-    return this.types.map((type, i) => ({ type, max: this.maxCounts[i]! }));
-  }
-
-  private createLightMaterial(steps: number): RawShaderMaterial {
-    this.steps = steps;
-    return new RawShaderMaterial({
-      name: 'three-sdf2d.light',
-      glslVersion: GLSL3,
-      vertexShader: fullScreenVertexShader,
-      fragmentShader: shadowFragmentShader(this.parts, steps, this.byteField, this.occluderNearestLight),
-      uniforms: this.lightUniforms,
-      depthTest: false,
-      depthWrite: false,
-    });
-  }
 
   dispose(): void {
-    this.material.dispose();
+    this.shading.dispose();
     this.lightMaterial.dispose();
-    this.lightTarget.dispose();
     this.blit.dispose();
+    this.lightTarget.dispose();
     this.lowResolution.dispose();
+    this.lights.dispose();
     this.quad.dispose();
   }
 }

@@ -1,0 +1,57 @@
+// Light scenes of the 320×200 test world (see scenes.ts): many lights, reach and culling.
+import * as THREE from 'three';
+import { Circle, CircleLight, type Drawable, Flashlight, type Light, type SdfSettings } from 'three-sdf2d';
+
+const V = (x: number, y: number) => new THREE.Vector2(x, y);
+
+interface Scene {
+  drawables: Drawable[];
+  settings?: Partial<SdfSettings>;
+}
+
+function ranged<L extends Light>(light: L, range: number): L {
+  light.range = range;
+  return light;
+}
+
+/**
+ * 4,096 ranged lights on a 64×64 lattice (circle lights and flashlights turning round), a few
+ * occluders, and 20 lights the view never sees: 10 beyond the cut-off distance and 10 within it
+ * whose range ends before the view.
+ */
+function manyLights(): Scene {
+  const drawables: Drawable[] = [];
+  for (let j = 0; j < 64; j++) {
+    for (let i = 0; i < 64; i++) {
+      const k = j * 64 + i;
+      const p = V(2.5 + i * 5, 1.5 + j * 3.1);
+      const color = new THREE.Color().setHSL((k * 0.137) % 1, 0.8, 0.5).multiplyScalar(0.25);
+      if (k % 2 === 0) drawables.push(ranged(new CircleLight(p, color, 3), 14));
+      else {
+        const a = k * 0.7;
+        drawables.push(ranged(new Flashlight(p, color, 6, V(Math.cos(a), Math.sin(a))), 24));
+      }
+    }
+  }
+  for (let i = 0; i < 10; i++) {
+    drawables.push(ranged(new CircleLight(V(-600, 20 * i), 0xffffff, 50), 30));
+    drawables.push(ranged(new CircleLight(V(-40, 20 * i), 0xffffff, 50), 30));
+  }
+  for (const [x, y, r] of [
+    [60, 60, 14],
+    [160, 120, 20],
+    [260, 70, 12],
+    [220, 160, 9],
+  ] as const)
+    drawables.push(new Circle(V(x, y), r, { color: 0xdddddd }));
+  return { drawables, settings: { ambientLight: new THREE.Color(0.02, 0.02, 0.02) } };
+}
+
+export const lightScenes: Record<string, () => Scene> = {
+  manyLights,
+};
+
+lightScenes['rangedLight'] = () => ({
+  drawables: [ranged(new CircleLight(V(100, 100), 0xffffff, 200), 80)],
+  settings: { ambientLight: new THREE.Color(0, 0, 0), backgroundColor: new THREE.Color(1, 1, 1) },
+});

@@ -1,0 +1,165 @@
+import {
+  DataTexture,
+  FloatType,
+  NearestFilter,
+  type PixelFormat,
+  RedFormat,
+  RGBAFormat,
+  RGFormat,
+} from 'three';
+import type { ViewTransform } from '../coordinates.js';
+import { distanceToRect, lightFade, packProperties } from '../pack.js';
+import type { Light, LightDescriptor } from './descriptor.js';
+import { LightTiles } from './light-tiles.js';
+import { LightReach } from './reach.js';
+import { type Rect, reachMeetsRect } from './reach-tests.js';
+import { LIGHT_TEXTURE_WIDTH, lightStride } from './texture-layout.js';
+
+/** What a frame's light upload needs from the settings. */
+export interface LightBufferSettings {
+  readonly lightCutoffDistance: number;
+  readonly tileMultiplier: number;
+  readonly lightBinning: boolean;
+  readonly lightTileSplitThreshold: number;
+  readonly maxLightTileSplits: number;
+}
+
+function floatTexture(width: number, height: number, format: PixelFormat, channels: number, name: string) {
+  const texture = new DataTexture(
+    new Float32Array(width * height * channels),
+    width,
+    height,
+    format,
+    FloatType,
+  );
+  texture.minFilter = NearestFilter;
+  texture.magFilter = NearestFilter;
+  texture.generateMipmaps = false;
+  texture.name = name;
+  texture.needsUpdate = true;
+  return texture;
+}
+
+/**
+ * The frame's lights on the GPU: culled, faded and packed into a float data texture (any count,
+ * any mix of types), plus the per-tile light lists of {@link LightTiles}. Textures grow by
+ * doubling and are reused; nothing is allocated per frame once they are large enough.
+ */
+export class LightBuffer {
+  /** RGBA32F, `stride` texels per light: header (type, fade, reach, flags), then properties. */
+  data: DataTexture;
+  /** R32F light indices, one run per leaf tile. */
+  list: DataTexture;
+  /** RG32F (offset, count) per finest tile. */
+  tiles: DataTexture;
+  readonly tiling = new LightTiles();
+  readonly stride: number;
+  /** Lights uploaded / culled (hidden lights are neither). */
+  drawn = 0;
+  culled = 0;
+  private readonly reaches: LightReach[] = [];
+  private readonly view: Rect = { x0: 0, y0: 0, x1: 0, y1: 0 };
+
+  constructor(readonly types: readonly LightDescriptor[]) {
+    this.stride = lightStride(types);
+    this.data = floatTexture(LIGHT_TEXTURE_WIDTH, 1, RGBAFormat, 4, 'three-sdf2d.lightData');
+    this.list = floatTexture(LIGHT_TEXTURE_WIDTH, 1, RedFormat, 1, 'three-sdf2d.lightList');
+    this.tiles = floatTexture(1, 1, RGFormat, 2, 'three-sdf2d.lightTiles');
+  }
+
+  /** Culls, fades, packs and bins the lights for the view. */
+  update(lights: Iterable<Light>, view: ViewTransform, s: LightBufferSettings): void {
+    const v = this.view;
+    v.x0 = view.bottomLeft.x;
+    v.y0 = view.bottomLeft.y;
+    v.x1 = v.x0 + view.size.x;
+    v.y1 = v.y0 + view.size.y;
+    let drawn = 0;
+    let culled = 0;
+    for (const light of lights) {
+      if (!light.visible) continue;
+      const t = this.types.indexOf(light.descriptor);
+      if (t < 0)
+        throw new Error(
+          `three-sdf2d: light type "${light.descriptor.name}" not given to the renderer (options.lights)`,
+        );
+      const fade = lightFade(
+        distanceToRect(light.center.x, light.center.y, v.x0, v.y0, v.x1, v.y1),
+        s.lightCutoffDistance,
+      );
+      if (this.reaches.length <= drawn) this.reaches.push(new LightReach());
+      const reach = this.reaches[drawn]!;
+      light.descriptor.reach(light, reach);
+      if (fade <= 0 || !reachMeetsRect(reach, v)) {
+        culled++;
+        continue;
+      }
+      const base = drawn * this.stride * 4;
+      this.ensureData(base + this.stride * 4);
+      const out = this.data.image.data as Float32Array;
+      out[base] = t;
+      out[base + 1] = fade;
+      out[base + 2] = Number.isFinite(reach.radius) ? reach.radius : 0;
+      out[base + 3] = (light.castShadows ? 1 : 0) | (reach.window << 1);
+      packProperties(this.types[t]!.layout, light, view, out, base);
+      drawn++;
+    }
+    this.drawn = drawn;
+    this.culled = culled;
+    this.data.needsUpdate = true;
+
+    const binned = s.lightBinning;
+    this.tiling.build(this.reaches, drawn, {
+      area: v,
+      n: binned ? Math.max(1, Math.round(s.tileMultiplier)) : 1,
+      splitAbove: s.lightTileSplitThreshold,
+      maxSplits: binned ? s.maxLightTileSplits : 0,
+    });
+    this.upload();
+  }
+
+  private upload(): void {
+    const t = this.tiling;
+    const rows = Math.max(1, Math.ceil(t.length / LIGHT_TEXTURE_WIDTH));
+    if (this.list.image.height < rows) {
+      this.list.dispose();
+      this.list = floatTexture(
+        LIGHT_TEXTURE_WIDTH,
+        2 ** Math.ceil(Math.log2(rows)),
+        RedFormat,
+        1,
+        'three-sdf2d.lightList',
+      );
+    }
+    (this.list.image.data as Float32Array).set(t.list.subarray(0, t.length));
+    this.list.needsUpdate = true;
+    if (this.tiles.image.width !== t.grid) {
+      this.tiles.dispose();
+      this.tiles = floatTexture(t.grid, t.grid, RGFormat, 2, 'three-sdf2d.lightTiles');
+    }
+    (this.tiles.image.data as Float32Array).set(t.header.subarray(0, t.grid * t.grid * 2));
+    this.tiles.needsUpdate = true;
+  }
+
+  /** Grows the data texture (by doubling its rows) to hold `floats` floats. */
+  private ensureData(floats: number): void {
+    const rows = Math.ceil(floats / 4 / LIGHT_TEXTURE_WIDTH);
+    if (this.data.image.height >= rows) return;
+    const grown = floatTexture(
+      LIGHT_TEXTURE_WIDTH,
+      2 ** Math.ceil(Math.log2(rows)),
+      RGBAFormat,
+      4,
+      'three-sdf2d.lightData',
+    );
+    (grown.image.data as Float32Array).set(this.data.image.data as Float32Array);
+    this.data.dispose();
+    this.data = grown;
+  }
+
+  dispose(): void {
+    this.data.dispose();
+    this.list.dispose();
+    this.tiles.dispose();
+  }
+}

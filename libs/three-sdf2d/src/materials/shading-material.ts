@@ -1,0 +1,100 @@
+import { type Color, GLSL3, NormalBlending, RawShaderMaterial, type Texture, Vector2, Vector3 } from 'three';
+import { fullScreenVertexShader, shadingFragmentShader } from '../shaders/lights-glsl.js';
+import type { FieldTextures } from './light-material.js';
+
+/** The light pass's two sums and the part of their target in use. */
+export interface LightSums {
+  readonly shadowed: Texture;
+  readonly unshadowed: Texture;
+  readonly used: Vector2;
+  readonly size: Vector2;
+}
+
+/** Frame-constant look of the shading (from the renderer's settings). */
+export interface ShadingLook {
+  readonly ambientLight: Color;
+  readonly backgroundColor: Color;
+  readonly backgroundOpacity: number;
+  readonly lightPenetrationRatio: number;
+}
+
+/**
+ * Shades the field with the light sums: background and objects lit by ambient light plus the sums,
+ * light penetration, antialiased edges, output encoding and dithering. Owns its uniforms.
+ */
+export class ShadingMaterial extends RawShaderMaterial {
+  private readonly u = {
+    u_colorField: { value: null as Texture | null },
+    u_distanceField: { value: null as Texture | null },
+    u_fieldUvScale: { value: new Vector2(1, 1) },
+    u_fieldUvClamp: { value: new Vector2(1, 1) },
+    u_fieldUnscale: { value: 1 },
+    u_inverted: { value: 1 },
+    u_shadowed: { value: null as Texture | null },
+    u_unshadowed: { value: null as Texture | null },
+    u_lightUvScale: { value: new Vector2(1, 1) },
+    u_lightUvClamp: { value: new Vector2(1, 1) },
+    u_pixelSize: { value: 1 },
+    u_ambient: { value: new Vector3() },
+    u_background: { value: new Vector3(1, 1, 1) },
+    u_backgroundOpacity: { value: 1 },
+    u_penetration: { value: 0.75 },
+    u_encodeSrgb: { value: false },
+    u_dither: { value: false },
+  };
+
+  constructor({ byteField = false }: { readonly byteField?: boolean } = {}) {
+    super({
+      name: 'three-sdf2d.shading',
+      glslVersion: GLSL3,
+      vertexShader: fullScreenVertexShader,
+      fragmentShader: shadingFragmentShader(byteField),
+      depthTest: false,
+      depthWrite: false,
+      transparent: true,
+      blending: NormalBlending,
+    });
+    this.uniforms = this.u;
+  }
+
+  setField(f: FieldTextures): void {
+    const u = this.u;
+    u.u_colorField.value = f.color;
+    u.u_distanceField.value = f.distance;
+    u.u_fieldUvScale.value.set(f.used.x / f.size.x, f.used.y / f.size.y);
+    u.u_fieldUvClamp.value.set((f.used.x - 0.5) / f.size.x, (f.used.y - 0.5) / f.size.y);
+    u.u_fieldUnscale.value = f.decodeScale;
+    u.u_inverted.value = f.inverted ? -1 : 1;
+  }
+
+  setLightSums(l: LightSums): void {
+    const u = this.u;
+    u.u_shadowed.value = l.shadowed;
+    u.u_unshadowed.value = l.unshadowed;
+    u.u_lightUvScale.value.set(l.used.x / l.size.x, l.used.y / l.size.y);
+    u.u_lightUvClamp.value.set((l.used.x - 0.5) / l.size.x, (l.used.y - 0.5) / l.size.y);
+  }
+
+  setLook(look: ShadingLook): void {
+    const u = this.u;
+    const a = look.ambientLight;
+    const b = look.backgroundColor;
+    u.u_ambient.value.set(a.r, a.g, a.b);
+    u.u_background.value.set(b.r, b.g, b.b);
+    u.u_backgroundOpacity.value = look.backgroundOpacity;
+    u.u_penetration.value = look.lightPenetrationRatio;
+  }
+
+  /** World size of one output pixel (the antialiasing ramp's width). */
+  set pixelSize(size: number) {
+    this.u.u_pixelSize.value = size;
+  }
+  /** Encode linear → sRGB (canvas output only). */
+  set encodeSrgb(on: boolean) {
+    this.u.u_encodeSrgb.value = on;
+  }
+  /** ±1 LSB dithering (8-bit output). */
+  set dither(on: boolean) {
+    this.u.u_dither.value = on;
+  }
+}

@@ -1,0 +1,132 @@
+import type { PropertyLayout } from '../drawables/descriptor.js';
+import type { LightDescriptor } from '../lights/descriptor.js';
+import { LIGHT_TEXTURE_WIDTH, lightStride } from '../lights/texture-layout.js';
+import { storageChunk } from './lights-glsl.js';
+import { renameSnippet } from './pack-glsl.js';
+import { shadowChunk } from './shadow-glsl.js';
+
+const components = ['x', 'y', 'z', 'w'];
+
+/** Reads of one light's properties from the texels `L1`, `L2`… fetched after its header. */
+function texelArguments(layout: ReadonlyArray<PropertyLayout>): { declarations: string; args: string[] } {
+  const read = (offset: number, width: number) =>
+    `L${1 + Math.floor(offset / 4)}.${components.slice(offset % 4, (offset % 4) + width).join('')}`;
+  const lines: string[] = [];
+  const args: string[] = [];
+  for (const p of layout) {
+    if (p.isArray) {
+      const local = `a_${p.name}`;
+      lines.push(`vec2 ${local}[${p.count}];`);
+      for (let k = 0; k < p.count; k++) lines.push(`${local}[${k}] = ${read(p.offset + 2 * k, 2)};`);
+      args.push(local);
+    } else args.push(read(p.offset, p.kind === 'float' ? 1 : p.kind === 'color' ? 3 : 2));
+  }
+  return { declarations: lines.join('\n      '), args };
+}
+
+/** One branch of the type dispatch: fetch, radiance, shadow target. */
+function typeBranch(type: LightDescriptor, index: number): string {
+  const { declarations, args } = texelArguments(type.layout);
+  const fetches = Array.from(
+    { length: type.slots - 1 },
+    (_, s) => `vec4 L${s + 1} = lightTexel(base + ${s + 1});`,
+  ).join(' ');
+  const center = args[type.layout.findIndex((p) => p.name === 'center')]!;
+  const target = type.shadowTarget ? `light_${type.name}ShadowTarget(q, ${args.join(', ')})` : center;
+  return `if (type == ${index}) {
+      ${fetches}
+      ${declarations}
+      radiance = light_${type.name}(q, ${args.join(', ')});
+      center = ${center};
+      target = ${target};
+    }`;
+}
+
+/**
+ * Light pass, run at reduced resolution (the traces are most of a frame's cost and soft light is
+ * smooth). Each texel reads its tile's run of the light list (CPU-binned: only lights that reach
+ * the tile) and sums every light's radiance with and without the soft-shadow trace into two
+ * attachments; shading then reads two texels per pixel whatever the number of lights. Light
+ * parameters live in a float texture, so the count is not bounded by uniforms. Texels just inside
+ * an object trace from just outside its nearest edge, so bilinear upsampling has no halo.
+ */
+export function lightFragmentShader(types: readonly LightDescriptor[], byteField: boolean): string {
+  const stride = lightStride(types);
+  const snippets = types
+    .map((t) => renameSnippet(`${t.glsl}\n${t.shadowTarget ?? ''}`, 'light', t.name))
+    .join('\n');
+  return /* glsl */ `
+precision highp float;
+precision highp int;
+precision highp sampler2D;
+in vec2 vUv;
+uniform sampler2D u_distanceField;
+uniform vec2 u_fieldUvScale; // used part of the (growing) field texture
+uniform vec2 u_fieldUvClamp; // last texel centre of that part
+uniform float u_fieldUnscale;
+uniform float u_inverted;
+uniform vec2 u_viewSize;
+uniform float u_texelWorld; // world size of one light texel
+uniform sampler2D u_lightData; // RGBA32F, ${stride} texels per light
+uniform sampler2D u_lightList; // R32F light indices, one run per tile
+uniform sampler2D u_lightTiles; // RG32F (offset, count) per finest tile
+uniform float u_lightGrid; // finest tiles per side
+layout(location = 0) out vec4 outShadowed;
+layout(location = 1) out vec4 outUnshadowed;
+${storageChunk(byteField)}
+float field(vec2 p) {
+  vec2 uv = min((p / u_viewSize + 0.5) * u_fieldUvScale, u_fieldUvClamp);
+  return sdfDecodeField(texture(u_distanceField, uv).r);
+}
+${shadowChunk}
+vec4 lightTexel(int k) { return texelFetch(u_lightData, ivec2(k % ${LIGHT_TEXTURE_WIDTH}, k / ${LIGHT_TEXTURE_WIDTH}), 0); }
+// Window at the reach: 1: 1 − smoothstep(0.8 R, R, d) (falloff tail below an 8-bit step); 2:
+// three.js's range window (1 − (d / R)⁴)²; 0: none.
+float lightWindow(float d, float reach, int kind) {
+  if (kind == 1) return 1.0 - smoothstep(0.8 * reach, reach, d);
+  if (kind == 2) { float x = d / reach; x *= x; float w = clamp(1.0 - x * x, 0.0, 1.0); return w * w; }
+  return 1.0;
+}
+${snippets}
+
+/** Weak lights (per channel) are not worth a shadow trace. */
+#define WEAK 0.002
+
+void main() {
+  vec2 q = (vUv - 0.5) * u_viewSize;
+  float d = field(q);
+  // Deep inside, only the unshadowed sum is ever read (light penetration).
+  bool deep = -d > 2.0 * u_texelWorld;
+  if (d < 0.0 && !deep) {
+    vec2 e = vec2(u_texelWorld, 0.0);
+    vec2 g = vec2(field(q + e.xy) - field(q - e.xy), field(q + e.yx) - field(q - e.yx));
+    q += normalize(g + 1e-6) * (-d + 0.5 * u_texelWorld);
+  }
+  // The tile of the (moved) point: its run lists every light that reaches it.
+  ivec2 cell = clamp(ivec2(floor((q / u_viewSize + 0.5) * u_lightGrid)), ivec2(0), ivec2(int(u_lightGrid) - 1));
+  vec2 run = texelFetch(u_lightTiles, cell, 0).rg;
+  int offset = int(run.x);
+  int count = int(run.y);
+  vec3 shadowed = vec3(0.0);
+  vec3 unshadowed = vec3(0.0);
+  for (int i = 0; i < count; i++) {
+    int k = offset + i;
+    int index = int(texelFetch(u_lightList, ivec2(k % ${LIGHT_TEXTURE_WIDTH}, k / ${LIGHT_TEXTURE_WIDTH}), 0).r);
+    int base = index * ${stride};
+    vec4 header = lightTexel(base); // type, fade, reach, flags
+    int type = int(header.x);
+    int flags = int(header.w);
+    vec3 radiance = vec3(0.0);
+    vec2 center = vec2(0.0);
+    vec2 target = vec2(0.0);
+    ${types.map((t, i) => typeBranch(t, i)).join(' else ')}
+    radiance *= header.y * lightWindow(distance(q, center), header.z, (flags >> 1) & 3);
+    unshadowed += radiance;
+    bool traced = (flags & 1) == 1 && !deep && max(radiance.r, max(radiance.g, radiance.b)) >= WEAK;
+    shadowed += traced ? radiance * shadowTransparency(q, target) : radiance;
+  }
+  outShadowed = sdfEncodeLight(shadowed);
+  outUnshadowed = sdfEncodeLight(unshadowed);
+}
+`;
+}
