@@ -1,5 +1,6 @@
+import type { Page } from '@playwright/test';
 import { expect, test } from '../support/fixtures.js';
-import { gameState, openLobby, quickPlay } from '../support/game-helpers.js';
+import { gameState, openLobby, quickPlay, secondPlayer } from '../support/game-helpers.js';
 
 test.use({
   gameServerArgs: ['--bot-count', '6', '--seed', '7', '--score-limit', '100000'],
@@ -67,4 +68,43 @@ test('the minimap shows planets in owner colours and you', async ({ page, gameSe
   await expect.poll(async () => (await counts()).green, { timeout: 15_000 }).toBeGreaterThan(20);
   await expect.poll(async () => (await counts()).white, { timeout: 15_000 }).toBeGreaterThan(3);
   await minimap.screenshot({ path: test.info().outputPath('minimap.png') });
+});
+
+/** Waits until the page joined a room (or came back to the lobby with a message) and says which. */
+async function joinedRoom(page: Page): Promise<string | null> {
+  const handle = await page.waitForFunction(
+    () => {
+      const hook = (
+        window as unknown as { __game: { roomId(): string | null; state(): { lobbyMessage: string | null } } }
+      ).__game;
+      return hook.roomId() ?? (hook.state().lobbyMessage ? `lobby: ${hook.state().lobbyMessage}` : null);
+    },
+    null,
+    { timeout: 60_000 },
+  );
+  return (await handle.jsonValue()) as string | null;
+}
+
+test('an invite link brings a friend into the same room; an unknown code is refused clearly', async ({
+  page,
+  browser,
+  gameServer,
+}) => {
+  test.setTimeout(240_000);
+  await openLobby(page, gameServer, 'Host');
+  await quickPlay(page);
+  await page.getByRole('button', { name: 'Settings' }).click();
+  const code = (await page.getByTestId('room-code').textContent()) ?? '';
+  expect(code).toMatch(/^[A-Za-z0-9_-]{4,32}$/);
+
+  const friend = await secondPlayer(browser, gameServer, 'Friend');
+  // `?still` freezes the landing background: two pages render on one software GPU here.
+  await friend.page.goto(gameServer.url(`/?still&room=${code}`));
+  // A typed code that names no room says so in the lobby instead of failing silently.
+  await friend.page.getByLabel('Room code').fill(' noSuchRoom1 ');
+  await friend.page.getByRole('button', { name: 'Join', exact: true }).click();
+  expect(await joinedRoom(friend.page)).toMatch(/^lobby: Could not join/);
+  await friend.page.getByRole('button', { name: "Join your friend's room" }).click();
+  expect(await joinedRoom(friend.page)).toBe(code);
+  await friend.context.close();
 });

@@ -16,7 +16,8 @@ let serial = 0;
 /** A client that wanders and shoots like a restless player: a new input every 100 ms. */
 async function botClient(sdk: ColyseusSDK, roomId: string): Promise<void> {
   const room = await sdk.joinById(roomId, { playerName: `load ${serial++}` });
-  for (const type of ['welcome', 'events', 'directions', 'rejected']) room.onMessage(type, () => {});
+  for (const type of ['welcome', 'events', 'directions', 'minimap', 'rejected'])
+    room.onMessage(type, () => {});
   room.onStateChange(() => {});
   room.send('view', { width: 3840, height: 2160 });
   let heading = Math.random() * Math.PI * 2;

@@ -17,6 +17,9 @@ export interface LoadLevel {
   worstStepRatio: number;
   droppedSteps: number;
   bytesPerClientPerSec: number;
+  /** Per-client bytes per second over the window: the 95th percentile client, and the worst. */
+  bytesPerClientP95: number;
+  bytesPerClientMax: number;
   /** Fraction of the bytes that were state patches (the rest: events, directions, welcome). */
   patchShare: number;
   /** Wall time of one room's patch (sync, views, encoding, sending), median and p99. */
@@ -123,6 +126,7 @@ export async function runLevel(
   const ticksBefore = live.map((room) => room.sim.tick);
   const droppedBefore = live.reduce((sum, room) => sum + room.stepClock.droppedSteps, 0);
   const bytesBefore = live.map((room) => room.sentBytesPerClient().reduce((a, b) => a + b, 0));
+  const bySessionBefore = live.map((room) => room.sentBytesBySession());
   const kindBefore = live.map((room) => room.sentBytesByKind());
   patchTimes.length = 0;
   const cpuBefore = process.cpuUsage();
@@ -146,6 +150,14 @@ export async function runLevel(
     clients += perClient.length;
     bytes += perClient.reduce((a, b) => a + b, 0) - (bytesBefore[i] ?? 0);
   });
+  // Each client's own rate, so a crowded spot shows up instead of vanishing in the average.
+  const perClientRates: number[] = [];
+  live.forEach((room, i) => {
+    for (const [id, sent] of room.sentBytesBySession()) {
+      const before = bySessionBefore[i]?.get(id);
+      if (before !== undefined) perClientRates.push((sent - before) / elapsedS);
+    }
+  });
   let patchBytes = 0;
   live.forEach((room, i) => {
     patchBytes += room.sentBytesByKind().patch - (kindBefore[i]?.patch ?? 0);
@@ -164,6 +176,8 @@ export async function runLevel(
     worstStepRatio: worstRatio,
     droppedSteps,
     bytesPerClientPerSec: clients > 0 ? bytes / clients / elapsedS : 0,
+    bytesPerClientP95: percentile(perClientRates, 95),
+    bytesPerClientMax: percentile(perClientRates, 100),
     patchShare: bytes > 0 ? patchBytes / bytes : 0,
     patchMedianMs: percentile(patches, 50),
     patchP99Ms: percentile(patches, 99),

@@ -11,7 +11,7 @@ import { ClientFleet, type LoadLevel, runLevel } from './load.js';
 import { physicsMatrix } from './physics.js';
 import { table } from './stats.js';
 
-const BUDGET_MS = 4 * 60_000;
+const BUDGET_MS = 5 * 60_000;
 const started = Date.now();
 const left = () => BUDGET_MS - (Date.now() - started);
 const quick = process.argv.includes('--quick');
@@ -30,7 +30,7 @@ if (process.argv.includes('--priority')) {
 
 const [load1] = (await import('node:os')).loadavg();
 console.log(
-  `decla.red server benchmark (bounded to 4 minutes; --quick for a short run); load average ${load1?.toFixed(1)}\n`,
+  `decla.red server benchmark (bounded to 5 minutes; --quick for a short run); load average ${load1?.toFixed(1)}\n`,
 );
 console.log('physics step time, game-core bench scenario (humans wander and shoot; bots by rule table)');
 const physics = physicsMatrix(quick ? 400 : 1500);
@@ -53,7 +53,23 @@ if (!headline) throw new Error('no physics result');
 
 const game = createGameServer({ room: { seed: 1 } });
 // 32 humans + 32 bots: botCount 64 keeps max(0, 64 − humans) bots.
-game.server.define('bench-64', GameRoom, { seed: 1, playerLimit: 32, botCount: 64, name: 'bench-64' });
+// The historical row keeps decla.red's 8000 world (rooms of 64 now get a bigger one by default).
+game.server.define('bench-64', GameRoom, {
+  seed: 1,
+  playerLimit: 32,
+  botCount: 64,
+  worldSize: 8000,
+  name: 'bench-64',
+});
+// Rooms at decla.red's scale with the default (scaled) world: 32 measured clients, bots for the rest.
+for (const size of [64, 256]) {
+  game.server.define(`bench-scale-${size}`, GameRoom, {
+    seed: 1,
+    playerLimit: size,
+    botCount: size,
+    name: `bench-scale-${size}`,
+  });
+}
 const { url } = await game.listen(0, '127.0.0.1');
 const fleet = new ClientFleet();
 await fleet.ready;
@@ -92,6 +108,29 @@ console.log(
     ],
   ),
 );
+
+console.log('\nroom scale: 32 connected bot clients + server bots up to the size, default (scaled) world');
+const scaleRows: { size: number; level: LoadLevel }[] = [];
+for (const size of [64, 256]) {
+  const open = async () => (await matchMaker.handleCreateRoom(`bench-scale-${size}`, {})).roomId;
+  scaleRows.push({ size, level: await runLevel(open, fleet, url, 1, 32, quick ? 3000 : 8000, 4000) });
+}
+console.log(
+  table(
+    ['characters', 'clients', 'B/client/s mean', 'p95', 'max', 'step med ms', 'step p99 ms', 'dropped'],
+    scaleRows.map(({ size, level }) => [
+      size,
+      level.clients,
+      level.bytesPerClientPerSec,
+      level.bytesPerClientP95,
+      level.bytesPerClientMax,
+      level.stepMedianMs,
+      level.stepP99Ms,
+      level.droppedSteps,
+    ]),
+  ),
+);
+const scale = (size: number) => scaleRows.find((r) => r.size === size)?.level;
 
 console.log(`\nload test: rooms of 16 bot clients (${ROOM_NAME} defaults: 200 Hz physics, 20 Hz patches)`);
 const levels: LoadLevel[] = [];
@@ -158,6 +197,9 @@ const summary = {
   stepMedianMs: Number(headline.medianMs.toFixed(4)),
   stepP99Ms: Number(headline.p99Ms.toFixed(4)),
   bytesPerClientPerSec: Math.round(bytesLevel.bytesPerClientPerSec),
+  bytesPerClientP95At64: Math.round(scale(64)?.bytesPerClientP95 ?? Number.NaN),
+  bytesPerClientP95At256: Math.round(scale(256)?.bytesPerClientP95 ?? Number.NaN),
+  stepMedianMsAt256: Number((scale(256)?.stepMedianMs ?? Number.NaN).toFixed(4)),
   sustainedRooms,
   testedRooms: levels.at(-1)?.rooms ?? 0,
   // CPU-normalised estimate from the largest sustained level: rooms per fully busy core.
@@ -167,7 +209,14 @@ const summary = {
   })(),
   loadAverage: Number(load1?.toFixed(1)),
   priority,
-  targets: { stepMedianMs: '< 2', bytesPerClientPerSec: '< 12000', sustainedRooms: '>= 16' },
+  targets: {
+    stepMedianMs: '< 2',
+    bytesPerClientPerSec: '< 12000',
+    bytesPerClientP95At64: '< 12000',
+    bytesPerClientP95At256: '< 20000',
+    stepMedianMsAt256: '< 4',
+    sustainedRooms: '>= 16',
+  },
   durationS: Math.round((Date.now() - started) / 1000),
 };
 console.log(`\n${JSON.stringify(summary)}`);

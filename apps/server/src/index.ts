@@ -12,6 +12,7 @@ export {
   type ResolvedRoomOptions,
   ROOM_OPTION_RULES,
   resolveRoomOptions,
+  worldSizeFor,
 } from './config/room-options.js';
 export { FLAGS, parseServerConfig, type ServerConfig, usage } from './config/server-config.js';
 export { GameMetrics, gameMetrics } from './http/metrics.js';

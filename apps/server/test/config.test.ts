@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { ConfigError, resolveRoomOptions } from '../src/config/room-options.js';
+import { ConfigError, resolveRoomOptions, worldSizeFor } from '../src/config/room-options.js';
 import { parseServerConfig, usage } from '../src/config/server-config.js';
 
 function problemsOf(fn: () => unknown): readonly string[] {
@@ -41,6 +41,22 @@ describe('parseServerConfig', () => {
     expect(Number.isInteger(config.room.seed)).toBe(true);
   });
 
+  it('takes rooms up to 256 players and grows the default world with them (same density)', () => {
+    const big = parseServerConfig(['--player-limit', '256', '--bot-count', '256'], {});
+    expect(big.room.playerLimit).toBe(256);
+    expect(big.room.worldSize).toBe(worldSizeFor(256));
+    expect(worldSizeFor(256)).toBe(22627);
+    expect(worldSizeFor(64)).toBe(11314);
+    expect(worldSizeFor(8)).toBe(8000);
+    // The area per character stays the default room's.
+    expect(worldSizeFor(256) ** 2 / 256).toBeCloseTo(8000 ** 2 / 32, -3);
+    // An explicit size always wins.
+    expect(parseServerConfig(['--player-limit', '256', '--world-size', '9000'], {}).room.worldSize).toBe(
+      9000,
+    );
+    expect(problemsOf(() => parseServerConfig(['--bot-count', '257'], {}))[0]).toMatch(/between 0 and 256/);
+  });
+
   it('reads flags in both spellings and lets flags win over the environment', () => {
     const config = parseServerConfig(['--', '--port', '0', '--bot-count=3', '--name', 'Arena'], {
       PORT: '4000',
@@ -62,7 +78,7 @@ describe('parseServerConfig', () => {
       parseServerConfig(['--player-limit', '0', '--patch-rate', 'fast'], { WORLD_SIZE: '-5', PORT: '70000' }),
     );
     expect(problems).toHaveLength(4);
-    expect(problems.join('\n')).toContain('--player-limit (PLAYER_LIMIT) must be between 1 and 64 (got 0)');
+    expect(problems.join('\n')).toContain('--player-limit (PLAYER_LIMIT) must be between 1 and 256 (got 0)');
     expect(problems.join('\n')).toContain('--patch-rate (PATCH_RATE) must be a number (got "fast")');
     expect(problems.join('\n')).toContain('--world-size (WORLD_SIZE) must be between 1000 and 50000');
     expect(problems.join('\n')).toContain('port must be between 0 and 65535');

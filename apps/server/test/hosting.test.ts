@@ -33,7 +33,7 @@ describe('hosting the room in your own Colyseus server (README example)', () => 
   it('refuses invalid options with every problem listed', async () => {
     const room = new GameRoom();
     expect(() => room.onCreate({ botCount: -1, patchRate: 1000 })).toThrow(
-      /botCount must be between 0 and 64[\s\S]*patchRate must be between 1 and 60/,
+      /botCount must be between 0 and 256[\s\S]*patchRate must be between 1 and 60/,
     );
   });
 });

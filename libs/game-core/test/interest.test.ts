@@ -1,5 +1,12 @@
 import { describe, expect, test } from 'vitest';
-import { FAIR_VIEW_AREA, TEAM_DECLA, TEAM_RED } from '../src/rules/constants.js';
+import {
+  FAIR_VIEW_AREA,
+  TEAM_DECLA,
+  TEAM_RED,
+  VIEW_MAX_CHARACTERS,
+  VIEW_MAX_DIRECTIONS_PER_TEAM,
+  VIEW_MAX_PROJECTILES,
+} from '../src/rules/constants.js';
 import { clampViewArea, fairViewSize } from '../src/sim/interest.js';
 import { Projectile } from '../src/sim/projectile.js';
 import { createSimulation } from '../src/sim/simulation.js';
@@ -66,6 +73,37 @@ describe('interest management', () => {
     expect(arrow?.dy).toBeCloseTo(-1, 2);
     const wide = sim.viewFor({ x: 0, y: 0, width: 3000, height: 2000 });
     expect(wide.planets.map((p) => p.id)).toEqual([0, 3]);
+  });
+
+  test('a crowd is capped to the nearest characters, projectiles and arrows (bounded bandwidth)', () => {
+    const sim = createSimulation({ seed: 4 });
+    sim.setWorld(customWorld([regularPlanet(0, 50000, 0, 500, 16)]));
+    // 100 characters in view on a line out from the centre, 100 far off-screen per team.
+    for (let i = 0; i < 100; i++) {
+      sim.addPlayer(`in${i}`, `in${i}`, i % 2 === 0 ? TEAM_DECLA : TEAM_RED);
+      body(sim, `in${i}`).placeAt(10 * i, 0, 0);
+      sim.projectiles.push(new Projectile(i, `in${i}`, TEAM_DECLA, -5 * i, 0, 0, 0, 20, 10));
+      sim.projectiles.push(new Projectile(1000 + i, `in${i}`, TEAM_DECLA, 0, -5 * i, 0, 0, 20, 10));
+    }
+    for (let i = 0; i < 100; i++) {
+      sim.addPlayer(`out${i}`, `out${i}`, i % 2 === 0 ? TEAM_DECLA : TEAM_RED);
+      body(sim, `out${i}`).placeAt(20000 + 100 * i, 0, 0);
+    }
+    const view = sim.viewFor({ x: 0, y: 0, width: 3840, height: 2160 });
+    expect(view.characters).toHaveLength(VIEW_MAX_CHARACTERS);
+    expect(view.characters.map((c) => c.id)).toEqual(
+      Array.from({ length: VIEW_MAX_CHARACTERS }, (_, i) => `in${i}`),
+    );
+    expect(view.projectiles).toHaveLength(VIEW_MAX_PROJECTILES);
+    expect(Math.max(...view.projectiles.map((p) => Math.hypot(p.x, p.y)))).toBeLessThanOrEqual(5 * VIEW_MAX_PROJECTILES / 2);
+    const perTeam = (team: number) => view.offscreen.filter((o) => o.team === team);
+    expect(perTeam(TEAM_DECLA)).toHaveLength(VIEW_MAX_DIRECTIONS_PER_TEAM);
+    expect(perTeam(TEAM_RED)).toHaveLength(VIEW_MAX_DIRECTIONS_PER_TEAM);
+    // The nearest ones are kept.
+    expect(perTeam(TEAM_DECLA)[0]?.id).toBe('out0');
+    expect(Math.max(...view.offscreen.map((o) => o.distance))).toBeLessThan(
+      20000 + 100 * 2 * VIEW_MAX_DIRECTIONS_PER_TEAM,
+    );
   });
 
   test('generated lamps and planets are found through the indexes', () => {

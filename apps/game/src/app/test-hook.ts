@@ -21,6 +21,8 @@ export interface GameTestHook {
   state(): ReturnType<Services['store']['getState']>;
   frame(): FrameState | null;
   selfId(): string | null;
+  /** Id (the shareable room code) of the joined room, or null in the lobby. */
+  roomId(): string | null;
   rtt(): number;
   stats: typeof renderStats;
   /** Closes the socket like a network drop; `spoil` also breaks the reconnection token so it fails. */
@@ -33,6 +35,7 @@ export function installTestHook(services: Services): void {
     state: () => services.store.getState(),
     frame: () => services.session?.frame ?? null,
     selfId: () => services.session?.selfId ?? null,
+    roomId: () => services.session?.room.roomId ?? null,
     rtt: () => services.session?.rtt ?? 0,
     stats: renderStats,
     dropConnection: (spoil = false) => {

@@ -1,6 +1,7 @@
 import { useId, useState } from 'react';
 import { useServices } from '../app/services-context.js';
 import { useGameStore } from '../store/context.js';
+import { InviteControls } from './InviteControls.js';
 
 /** Touch devices may vibrate; the option is hidden elsewhere. */
 const hasTouch = () => typeof navigator !== 'undefined' && navigator.maxTouchPoints > 0;
@@ -61,6 +62,7 @@ export function SettingsPanel() {
               onChange={(v) => setSetting('vibration', v)}
             />
           )}
+          <InviteControls />
           <button type="button" onClick={fullscreen}>
             Fullscreen
           </button>

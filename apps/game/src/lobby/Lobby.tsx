@@ -1,6 +1,7 @@
-import { useCallback, useEffect, useState } from 'react';
+import { useCallback, useEffect, useMemo, useState } from 'react';
 import { useServices } from '../app/services-context.js';
 import { useGameStore } from '../store/context.js';
+import { inviteFromUrl, parseRoomCode } from './invite.js';
 import { LandingBackground } from './LandingBackground.js';
 import { NameField, useNameValid } from './NameField.js';
 import { RoomList } from './RoomList.js';
@@ -16,6 +17,10 @@ export function Lobby() {
   const connecting = useGameStore((s) => s.connection === 'connecting');
   const nameValid = useNameValid();
   const canJoin = nameValid && !connecting;
+  // An invite link (?room=<code>) puts the friend's room first.
+  const invite = useMemo(() => inviteFromUrl(window.location.href), []);
+  const [code, setCode] = useState('');
+  const typed = parseRoomCode(code);
 
   useEffect(() => watchRooms(services.serverUrl, setRooms, setFeedError), [services.serverUrl]);
 
@@ -38,9 +43,39 @@ export function Lobby() {
         </h1>
         <p className="tagline">Two teams. Many planets. Hold them.</p>
         <NameField />
-        <button type="button" className="quick-play" disabled={!canJoin} onClick={quickPlay}>
-          {connecting ? 'Joining…' : 'Quick play'}
+        {invite && (
+          <button type="button" className="quick-play" disabled={!canJoin} onClick={() => join(invite)}>
+            {connecting ? 'Joining…' : "Join your friend's room"}
+          </button>
+        )}
+        <button
+          type="button"
+          className={invite ? 'quick-play secondary' : 'quick-play'}
+          disabled={!canJoin}
+          onClick={quickPlay}
+        >
+          {connecting && !invite ? 'Joining…' : 'Quick play'}
         </button>
+        <form
+          className="code-join"
+          onSubmit={(e) => {
+            e.preventDefault();
+            if (typed && canJoin) join(typed);
+          }}
+        >
+          <label>
+            Room code
+            <input
+              value={code}
+              onChange={(e) => setCode(e.target.value)}
+              autoComplete="off"
+              spellCheck={false}
+            />
+          </label>
+          <button type="submit" disabled={!canJoin || !typed}>
+            Join
+          </button>
+        </form>
         {message && (
           <p className="lobby-message" role="status">
             {message}

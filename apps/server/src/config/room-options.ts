@@ -8,15 +8,18 @@
 export interface GameRoomOptions {
   /** Name shown in the lobby. 1–40 characters. @defaultValue `'decla.red'` */
   name?: string;
-  /** Human players per room (bots do not count). 1–64. @defaultValue `16` */
+  /** Human players per room (bots do not count). 1–256 (decla.red's production limit). @defaultValue `16` */
   playerLimit?: number;
-  /** Bots fill the room up to this many characters; humans replace them. 0–64. @defaultValue `16` */
+  /** Bots fill the room up to this many characters; humans replace them. 0–256. @defaultValue `16` */
   botCount?: number;
   /** World seed of the first round (later rounds derive theirs). Unsigned 32-bit; random when absent. */
   seed?: number;
   /** Points a team needs to win the round. 1–1 000 000. @defaultValue `1000` */
   scoreLimit?: number;
-  /** Radius of the generated world, in world units. 1000–50 000. @defaultValue `8000` */
+  /**
+   * Radius of the generated world, in world units. 1000–50 000. When absent it grows with the room:
+   * {@link worldSizeFor}(max(playerLimit, botCount)), 8000 up to 32 characters.
+   */
   worldSize?: number;
   /** Fixed physics steps per second. 20–500. @defaultValue `200` (decla.red's rate) */
   physicsRate?: number;
@@ -41,6 +44,19 @@ export const DEFAULT_ROOM_OPTIONS: Readonly<Omit<ResolvedRoomOptions, 'seed'>> =
   reconnectSeconds: 20,
 };
 
+/** Characters a default-size world (8000) is made for; bigger rooms get a bigger world. */
+export const CHARACTERS_PER_DEFAULT_WORLD = 32;
+
+/**
+ * Default world radius for a room of `characters`: 8000 up to 32, then growing with the square
+ * root so the area per character (and so the density a client's view sees) stays decla.red's.
+ * 256 characters get 22 627.
+ */
+export function worldSizeFor(characters: number): number {
+  const n = Math.max(CHARACTERS_PER_DEFAULT_WORLD, Number.isFinite(characters) ? characters : 0);
+  return Math.round(DEFAULT_ROOM_OPTIONS.worldSize * Math.sqrt(n / CHARACTERS_PER_DEFAULT_WORLD));
+}
+
 /** Thrown for invalid configuration; `problems` lists every bad field, one sentence each. */
 export class ConfigError extends Error {
   readonly problems: readonly string[];
@@ -60,8 +76,8 @@ interface IntRule {
 /** Ranges of the numeric options; exported so the CLI help and README can quote them. */
 export const ROOM_OPTION_RULES: Readonly<Record<Exclude<keyof GameRoomOptions, 'name'>, Readonly<IntRule>>> =
   {
-    playerLimit: { min: 1, max: 64, integer: true },
-    botCount: { min: 0, max: 64, integer: true },
+    playerLimit: { min: 1, max: 256, integer: true },
+    botCount: { min: 0, max: 256, integer: true },
     seed: { min: 0, max: 0xffffffff, integer: true },
     scoreLimit: { min: 1, max: 1_000_000, integer: true },
     worldSize: { min: 1000, max: 50_000, integer: false },
@@ -113,5 +129,6 @@ export function resolveRoomOptions(input: GameRoomOptions = {}, random = Math.ra
     else out[key] = value;
   }
   if (problems.length > 0) throw new ConfigError(problems);
+  if (input.worldSize === undefined) out.worldSize = worldSizeFor(Math.max(out.playerLimit, out.botCount));
   return out;
 }

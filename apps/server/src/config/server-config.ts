@@ -41,15 +41,19 @@ export const FLAGS: Readonly<Record<string, FlagSpec>> = {
     description: 'interface to bind (default 127.0.0.1; 0.0.0.0 for all)',
   },
   name: { env: 'SERVER_NAME', kind: 'string', description: 'room name in the lobby (default decla.red)' },
-  'player-limit': { env: 'PLAYER_LIMIT', kind: 'number', description: 'humans per room, 1–64 (default 16)' },
+  'player-limit': { env: 'PLAYER_LIMIT', kind: 'number', description: 'humans per room, 1–256 (default 16)' },
   'bot-count': {
     env: 'BOT_COUNT',
     kind: 'number',
-    description: 'bots fill rooms to this, 0–64 (default 16)',
+    description: 'bots fill rooms to this, 0–256 (default 16)',
   },
   seed: { env: 'SEED', kind: 'number', description: 'world seed, unsigned 32-bit (default random)' },
   'score-limit': { env: 'SCORE_LIMIT', kind: 'number', description: 'points to win a round (default 1000)' },
-  'world-size': { env: 'WORLD_SIZE', kind: 'number', description: 'world radius in units (default 8000)' },
+  'world-size': {
+    env: 'WORLD_SIZE',
+    kind: 'number',
+    description: 'world radius in units (default 8000, growing with √ of the room size past 32 characters)',
+  },
   'physics-rate': {
     env: 'PHYSICS_RATE',
     kind: 'number',

@@ -1,4 +1,5 @@
 import { type Client, CloseCode, ErrorCode, Room, type RoomException, ServerError } from '@colyseus/core';
+import { Encoder } from '@colyseus/schema';
 import {
   ClientMessage,
   clampViewArea,
@@ -45,6 +46,10 @@ const NO_RECONNECT_CODES = new Set<number>([CloseCode.WITH_ERROR]);
 
 /** Colyseus' hard per-client message cap; far above honest traffic (inputs ≤ 60/s). */
 const MAX_MESSAGES_PER_SECOND = 240;
+
+// A 256-player room's first full state (every PlayerInfo) outgrows schema's 8 KB default encode
+// buffer; raise it once (only ever upwards, so a host's own larger setting stays).
+Encoder.BUFFER_SIZE = Math.max(Encoder.BUFFER_SIZE, 64 * 1024);
 
 /**
  * The decla.red room: thin glue between Colyseus and the game-core {@link Simulation}. The
@@ -215,6 +220,13 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
   /** Bytes sent so far to each connected client (patches + messages), for tools and the benchmark. */
   sentBytesPerClient(): number[] {
     return [...this.sessions.values()].filter((s) => s.connected).map((s) => s.sent.patch + s.sent.message);
+  }
+
+  /** Bytes sent so far to each connected client by session id (per-client percentiles in tools). */
+  sentBytesBySession(): Map<string, number> {
+    const out = new Map<string, number>();
+    for (const [id, s] of this.sessions) if (s.connected) out.set(id, s.sent.patch + s.sent.message);
+    return out;
   }
 
   /** Bytes sent so far to connected clients, summed by kind (state patches vs messages). */

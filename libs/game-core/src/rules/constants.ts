@@ -157,5 +157,14 @@ export const FAIR_VIEW_AREA = 1920 * 1080 * 4;
 export const FAIR_VIEW_MAX_ASPECT = 3;
 /** Objects intersecting the view grown by this factor are sent to the client. */
 export const VIEW_MARGIN = 1.2;
+/**
+ * Ours, for 256-player rooms: a client's interest holds at most this many characters and
+ * projectiles (the nearest to its view centre) and arrows to the nearest this-many off-screen
+ * characters per team, so a crowded battle cannot blow up one client's bandwidth. Rooms of
+ * decla.red's 32 characters never reach the character cap.
+ */
+export const VIEW_MAX_CHARACTERS = 48;
+export const VIEW_MAX_PROJECTILES = 96;
+export const VIEW_MAX_DIRECTIONS_PER_TEAM = 24;
 /** decla.red client: snap instead of blending when the prediction error exceeds this. */
 export const SNAP_DISTANCE = 200;

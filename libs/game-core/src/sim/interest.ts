@@ -1,4 +1,12 @@
-import { FAIR_VIEW_AREA, FAIR_VIEW_MAX_ASPECT, type Team, VIEW_MARGIN } from '../rules/constants.js';
+import {
+  FAIR_VIEW_AREA,
+  FAIR_VIEW_MAX_ASPECT,
+  type Team,
+  VIEW_MARGIN,
+  VIEW_MAX_CHARACTERS,
+  VIEW_MAX_DIRECTIONS_PER_TEAM,
+  VIEW_MAX_PROJECTILES,
+} from '../rules/constants.js';
 import type { CharacterView } from './character.js';
 import type { ProjectileView } from './projectile.js';
 import type { Simulation } from './simulation.js';
@@ -107,5 +115,26 @@ export function viewFor(sim: Simulation, rect: ViewRect): InterestView {
   const projectiles = sim.projectiles.filter(
     (p) => p.x + p.r >= minX && p.x - p.r <= maxX && p.y + p.r >= minY && p.y - p.r <= maxY,
   );
-  return { planets, lamps, characters, projectiles, offscreen };
+  return {
+    planets,
+    lamps,
+    characters: nearest(characters, rect, VIEW_MAX_CHARACTERS),
+    projectiles: nearest(projectiles, rect, VIEW_MAX_PROJECTILES),
+    offscreen: nearestPerTeam(offscreen, VIEW_MAX_DIRECTIONS_PER_TEAM),
+  };
+}
+
+/** The `max` items nearest to the rectangle's centre (all of them, unsorted, when few enough). */
+function nearest<T extends { x: number; y: number }>(items: T[], rect: ViewRect, max: number): T[] {
+  if (items.length <= max) return items;
+  const d = (p: T) => (p.x - rect.x) ** 2 + (p.y - rect.y) ** 2;
+  return items.sort((a, b) => d(a) - d(b)).slice(0, max);
+}
+
+/** The `max` nearest off-screen characters of each team. */
+function nearestPerTeam(items: OffscreenCharacter[], max: number): OffscreenCharacter[] {
+  if (items.length <= max) return items;
+  items.sort((a, b) => a.distance - b.distance);
+  const kept = [0, 0];
+  return items.filter((o) => (kept[o.team] = (kept[o.team] ?? 0) + 1) <= max);
 }
