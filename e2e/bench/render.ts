@@ -7,6 +7,7 @@ import { parseArgs } from 'node:util';
 import { chromium, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { sweepChart } from './chart.ts';
+import { lightBenchmarks } from './lights.ts';
 import { serveStatic } from './serve.ts';
 
 const { values: flags } = parseArgs({
@@ -30,6 +31,14 @@ const { values: flags } = parseArgs({
     seed: { type: 'string', default: '1' },
     // JSON merged into the tiled variant's settings, e.g. '{"shadowScale":0.35}' (experiments).
     'tiled-settings': { type: 'string', default: '{}' },
+    // Many-lights benchmarks (bench/lights.ts): their own page size, frames and sweep.
+    'lights-width': { type: 'string', default: '1920' },
+    'lights-height': { type: 'string', default: '1080' },
+    'lights-frames': { type: 'string', default: '5' },
+    'lights-sweep': { type: 'string', default: '1,4,16,64,256,1024,4096' },
+    'lights-sweep-frames': { type: 'string', default: '3' },
+    'no-lights': { type: 'boolean', default: false },
+    'only-lights': { type: 'boolean', default: false },
   },
 });
 const num = (k: keyof typeof flags) => Number(flags[k]);
@@ -185,6 +194,25 @@ const browser = await chromium.launch({
   ],
 });
 try {
+  const lightResults = flags['no-lights']
+    ? null
+    : await lightBenchmarks(browser, server.url, {
+        width: num('lights-width'),
+        height: num('lights-height'),
+        frames: num('lights-frames'),
+        sweepFrames: num('lights-sweep-frames'),
+        sweep: list('lights-sweep'),
+        sdf2dSweep: list('lights-sweep').filter((n) => n <= 16),
+        seed: num('seed'),
+        sdf2dSteps: list('sdf2d-steps'),
+      });
+  if (flags['only-lights']) {
+    writeFileSync(resolve(results, 'lights.json'), JSON.stringify(lightResults, null, 2));
+    console.log(JSON.stringify({ lights: lightResults }));
+    await browser.close();
+    await server.close();
+    process.exit(0);
+  }
   const page = await browser.newPage({ viewport: { width, height }, deviceScaleFactor: 1 });
   page.on('pageerror', (e) => console.error('page error:', e.message));
   page.on('console', (m) => m.type() === 'error' && console.error('console:', m.text()));
@@ -280,6 +308,7 @@ try {
     tiledStats: rows.find((r) => r.variant === 'tiled')?.stats ?? null,
     tiledSplit: split,
     sweep,
+    manyLights: lightResults,
   };
   writeFileSync(resolve(results, 'render.json'), JSON.stringify(summary, null, 2));
   console.log(JSON.stringify(summary));

@@ -22,7 +22,7 @@ interface Active {
   stats(): Record<string, number>;
 }
 
-const actives = new Map<Variant, Active>();
+const actives = new Map<string, Active>();
 let active: Active | null = null;
 const pixel = new Uint8Array(4);
 
@@ -83,7 +83,13 @@ async function setupThree(variant: Variant, scene: BenchScene): Promise<Active> 
   const color = new THREE.Color(...objectColor(scene.coverage));
   for (const [x, y, r] of scene.circles) sdf.add(new Circle(new THREE.Vector2(x, y), r, { color }));
   for (const [x, y, r, g, b, k] of scene.lights) {
-    sdf.add(new CircleLight(new THREE.Vector2(x, y), new THREE.Color(r, g, b), k * SDF2D_INTENSITY_TO_WORLD));
+    const light = new CircleLight(
+      new THREE.Vector2(x, y),
+      new THREE.Color(r, g, b),
+      k * SDF2D_INTENSITY_TO_WORLD,
+    );
+    light.range = scene.lightRange ?? 0;
+    sdf.add(light);
   }
   // Per-pass split: a 1-pixel read-back after the distance pass (only when profiling).
   const split = { distanceMs: 0, lightsMs: 0 };
@@ -158,10 +164,14 @@ async function setupSdf2d(scene: BenchScene, circleSteps: number[]): Promise<Act
   };
 }
 
-/** Sets a variant up (replacing an earlier one of the same kind) and makes it the active one. */
-async function setup(variant: Variant, scene: BenchScene, circleSteps: number[]) {
+/**
+ * Sets a variant up (replacing an earlier one of the same name) and makes it the active one.
+ * `tiled:few` is a second instance of `tiled` (two scenes of one variant side by side).
+ */
+async function setup(variant: string, scene: BenchScene, circleSteps: number[]) {
   teardown(variant);
-  active = variant === 'sdf2d' ? await setupSdf2d(scene, circleSteps) : await setupThree(variant, scene);
+  const kind = variant.split(':')[0] as Variant;
+  active = kind === 'sdf2d' ? await setupSdf2d(scene, circleSteps) : await setupThree(kind, scene);
   actives.set(variant, active);
   // sdf-2d sizes itself from a ResizeObserver; give it a frame.
   await new Promise((r) => requestAnimationFrame(() => r(null)));
@@ -236,13 +246,13 @@ function capture(): string {
 }
 
 /** Makes an already set-up variant the active one. */
-function use(variant: Variant) {
+function use(variant: string) {
   active = actives.get(variant) ?? null;
   if (!active) throw new Error(`${variant} not set up`);
   for (const a of actives.values()) a.canvas.style.visibility = a === active ? 'visible' : 'hidden';
 }
 
-function teardown(variant?: Variant) {
+function teardown(variant?: string) {
   for (const [v, a] of [...actives]) {
     if (variant && v !== variant) continue;
     a.dispose();

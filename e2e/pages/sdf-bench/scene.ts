@@ -8,6 +8,8 @@ export interface BenchScene {
   lights: [number, number, number, number, number, number][];
   shadowTraceCount: number;
   distanceScale: number;
+  /** Range of every three-sdf2d light in world units (0 or absent: automatic; sdf-2d has none). */
+  lightRange?: number;
   /** Coverage mode: pure red objects on a pure blue background. */
   coverage: boolean;
 }
