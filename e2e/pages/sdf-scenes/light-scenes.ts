@@ -1,6 +1,16 @@
 // Light scenes of the 320×200 test world (see scenes.ts): many lights, reach and culling.
 import * as THREE from 'three';
-import { Circle, CircleLight, type Drawable, Flashlight, type Light, type SdfSettings } from 'three-sdf2d';
+import {
+  Circle,
+  CircleLight,
+  DirectionalLight,
+  type Drawable,
+  Flashlight,
+  type Light,
+  LineLight,
+  type SdfSettings,
+  SpotLight,
+} from 'three-sdf2d';
 
 const V = (x: number, y: number) => new THREE.Vector2(x, y);
 
@@ -55,3 +65,33 @@ lightScenes['rangedLight'] = () => ({
   drawables: [ranged(new CircleLight(V(100, 100), 0xffffff, 200), 80)],
   settings: { ambientLight: new THREE.Color(0, 0, 0), backgroundColor: new THREE.Color(1, 1, 1) },
 });
+
+const dark = { ambientLight: new THREE.Color(0, 0, 0) };
+const occluder = (x: number, y: number, r: number) => new Circle(V(x, y), r, { color: 0xff0000 });
+
+/** A spot light at (40, 100) pointing +x (22.5° half angle) and a circle (r 15) at (160, 100). */
+function spot(castShadows: boolean, withOccluder = true): Scene {
+  const light = new SpotLight(V(40, 100), 0xffffff, 200, V(1, 0), Math.PI / 8, 0.3);
+  light.castShadows = castShadows;
+  return { drawables: [light, ...(withOccluder ? [occluder(160, 100, 15)] : [])], settings: dark };
+}
+
+Object.assign(lightScenes, {
+  spotLight: () => spot(true),
+  spotLightUnshadowed: () => spot(false),
+  spotLightAlone: () => spot(true, false),
+  // Light travelling +x, shadows traced 60 units back: the circle (r 20 at x 100) shadows 120–160 only.
+  directionalLight: () => ({
+    drawables: [new DirectionalLight(V(1, 0), 0xffffff, 0.8, 60), occluder(100, 100, 20)],
+    settings: dark,
+  }),
+  // A neon tube along y = 40 from x 60 to 260, a circle above its middle.
+  lineLight: () => ({
+    drawables: [new LineLight(V(60, 40), V(260, 40), 0x66ccff, 30, 2), occluder(160, 80, 12)],
+    settings: dark,
+  }),
+  lineLightAlone: () => ({
+    drawables: [new LineLight(V(60, 40), V(260, 40), 0x66ccff, 30, 2)],
+    settings: dark,
+  }),
+} satisfies Record<string, () => Scene>);

@@ -3,15 +3,7 @@ import * as THREE from 'three';
 import { EffectComposer } from 'three/examples/jsm/postprocessing/EffectComposer.js';
 import { OutputPass } from 'three/examples/jsm/postprocessing/OutputPass.js';
 import { RenderPass } from 'three/examples/jsm/postprocessing/RenderPass.js';
-import {
-  Circle,
-  CircleLight,
-  circleLightDescriptor,
-  flashlightDescriptor,
-  SdfPass,
-  SdfRenderer,
-  type SdfSettings,
-} from 'three-sdf2d';
+import { builtinLightTypes, Circle, CircleLight, SdfPass, SdfRenderer, type SdfSettings } from 'three-sdf2d';
 import { discLightDescriptor, scenes } from './scenes.js';
 
 const width = 320;
@@ -71,7 +63,7 @@ async function render(name: string, options: RenderOptions = {}) {
   const on = options.withoutFloatTargets ? noFloatRenderer() : { renderer, target };
   const sdf = new SdfRenderer(on.renderer, {
     settings: { ...scene.settings, ...options.settings },
-    lights: [circleLightDescriptor, flashlightDescriptor, discLightDescriptor],
+    lights: [...builtinLightTypes, discLightDescriptor],
     ...(options.encoding ? { fieldEncoding: options.encoding } : {}),
   });
   const offset = options.offset ?? 0;

@@ -8,10 +8,12 @@ export {
   Circle,
   CircleLight,
   ColorfulCircle,
+  DirectionalLight,
   Droplet,
   Flashlight,
   Hexagon,
   InvertedTunnel,
+  LineLight,
   MetaCircle,
   NoisyPolygon,
   type NoisyPolygonProps,
@@ -19,6 +21,7 @@ export {
   type PolygonProps,
   RotatedRectangle,
   RoundedBox,
+  SpotLight,
 } from './components/builtins.js';
 export {
   createSdfComponent,

@@ -46,8 +46,16 @@ export {
 export { Shape, type ShapeColorOptions } from './drawables/shape.js';
 export { defineLight, Light, type LightDescriptor, type LightDescriptorInput } from './lights/descriptor.js';
 export { CircleLight, circleLightDescriptor, Flashlight, flashlightDescriptor } from './lights/lights.js';
+export {
+  DirectionalLight,
+  directionalLightDescriptor,
+  LineLight,
+  lineLightDescriptor,
+  SpotLight,
+  spotLightDescriptor,
+} from './lights/more-lights.js';
 export { falloffOrRange, falloffReach, INVISIBLE_LEVEL, LightReach, ReachWindow } from './lights/reach.js';
-export { type Drawable, SdfRenderer, type SdfRendererEventMap } from './renderer.js';
+export { builtinLightTypes, type Drawable, SdfRenderer, type SdfRendererEventMap } from './renderer.js';
 export * from './runtime/index.js';
 export { SdfPass } from './sdf-pass.js';
 export {

@@ -13,6 +13,11 @@ import type { Shape } from './drawables/shape.js';
 import type { LightDescriptor } from './lights/descriptor.js';
 import { Light } from './lights/descriptor.js';
 import { circleLightDescriptor, flashlightDescriptor } from './lights/lights.js';
+import {
+  directionalLightDescriptor,
+  lineLightDescriptor,
+  spotLightDescriptor,
+} from './lights/more-lights.js';
 import { packProperties, packShapeColor } from './pack.js';
 import { DistancePass, type Variant } from './passes/distance-pass.js';
 import { LightsPass } from './passes/lights-pass.js';
@@ -45,6 +50,18 @@ export interface SdfRendererEventMap {
   /** A frame was submitted; `stats` is the renderer's live stats object. */
   render: { stats: SdfFrameStats };
 }
+
+/**
+ * Every built-in light type, the default of `options.lights` (one light shader handles any mix).
+ * Add user types after them: `lights: [...builtinLightTypes, myLightDescriptor]`.
+ */
+export const builtinLightTypes: readonly LightDescriptor[] = [
+  circleLightDescriptor,
+  flashlightDescriptor,
+  spotLightDescriptor,
+  directionalLightDescriptor,
+  lineLightDescriptor,
+];
 
 const ndc = new Vector4();
 const solidColor = new Float32Array([1, 1, 1, 1]);
@@ -93,7 +110,7 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
   ) {
     super();
     this.settings = { ...defaultSettings(), ...options.settings };
-    this.lightTypes = options.lights ?? [circleLightDescriptor, flashlightDescriptor];
+    this.lightTypes = options.lights ?? builtinLightTypes;
     this.paletteSize = options.paletteSize ?? 256;
     this.extraTypes = options.shapes ?? [];
     const encoding = options.fieldEncoding ?? 'auto';
@@ -269,6 +286,7 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
           size: this.fieldSize,
           decodeScale: this.distance.decodeScale,
           viewSize: this.view.size,
+          clampDistance: this.distance.shared.u_clamp.value,
           inverted: s.isWorldInverted,
         },
         lights: this.lights,

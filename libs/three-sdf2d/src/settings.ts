@@ -75,8 +75,8 @@ export type FieldEncoding = 'float' | 'byte';
 export interface SdfRendererOptions {
   /** Shape types to compile up front (built-ins are registered on first use too). */
   shapes?: ShapeDescriptor[];
-  /** Light types to support; default CircleLight and Flashlight. Fixed after construction. */
-  lights?: LightDescriptor[];
+  /** Light types to support; default every built-in one. Fixed after construction. */
+  lights?: readonly LightDescriptor[];
   /** Palette texture width. @defaultValue 256 */
   paletteSize?: number;
   /** Initial settings. */

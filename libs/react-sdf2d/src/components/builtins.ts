@@ -3,15 +3,18 @@ import {
   CircleLight as CircleLightSource,
   Circle as CircleShape,
   ColorfulCircle as ColorfulCircleShape,
+  DirectionalLight as DirectionalLightSource,
   Droplet as DropletShape,
   Flashlight as FlashlightSource,
   Hexagon as HexagonShape,
   InvertedTunnel as InvertedTunnelShape,
+  LineLight as LineLightSource,
   MetaCircle as MetaCircleShape,
   NoisyPolygon as NoisyPolygonShape,
   Polygon as PolygonShape,
   RotatedRectangle as RotatedRectangleShape,
   RoundedBox as RoundedBoxShape,
+  SpotLight as SpotLightSource,
 } from 'three-sdf2d';
 import { toVector2, type Vector2Input } from '../props/apply-props.js';
 import { createSdfComponent, type SdfComponentProps } from './create-sdf-component.js';
@@ -65,3 +68,11 @@ export const NoisyPolygon = createSdfComponent<NoisyPolygonShape, NoisyPolygonPr
 export const CircleLight = createSdfComponent(CircleLightSource, { displayName: 'CircleLight' });
 /** A cone light pointing along `direction`, faded in over `startCutoff`. */
 export const Flashlight = createSdfComponent(FlashlightSource, { displayName: 'Flashlight' });
+/** A cone light: `angle` (half angle, radians) around `direction`, soft over `penumbra`; set `range` for short light lists. */
+export const SpotLight = createSdfComponent(SpotLightSource, { displayName: 'SpotLight' });
+/** Parallel light over the whole view travelling along `direction`; shadows traced `shadowDistance` back. */
+export const DirectionalLight = createSdfComponent(DirectionalLightSource, {
+  displayName: 'DirectionalLight',
+});
+/** A glowing segment `center`–`to` (tube `radius`) with soft shadows from its whole length. */
+export const LineLight = createSdfComponent(LineLightSource, { displayName: 'LineLight' });

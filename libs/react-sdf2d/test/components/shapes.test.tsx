@@ -3,16 +3,29 @@ import { Color, Vector2 } from 'three';
 import {
   CircleLight as CircleLightSource,
   Circle as CircleShape,
+  DirectionalLight as DirectionalLightSource,
   defineLight,
   defineShape,
   Flashlight as FlashlightSource,
   Light,
+  LineLight as LineLightSource,
   type Polygon as PolygonShape,
   Shape,
+  SpotLight as SpotLightSource,
 } from 'three-sdf2d';
 import { afterEach, beforeEach, describe, expect, test } from 'vitest';
 import * as api from '../../src/index.js';
-import { Circle, CircleLight, createSdfComponent, Flashlight, Polygon, SdfLayer } from '../../src/index.js';
+import {
+  Circle,
+  CircleLight,
+  createSdfComponent,
+  DirectionalLight,
+  Flashlight,
+  LineLight,
+  Polygon,
+  SdfLayer,
+  SpotLight,
+} from '../../src/index.js';
 import { Capture, create, newProbe, recordRenders } from './harness.js';
 
 interface Refs {
@@ -107,6 +120,26 @@ describe('built-in components', () => {
       [0, -1],
       7,
     ]);
+    await r.unmount();
+  });
+
+  test('spot, directional and line lights take their fields, range and castShadows as props', async () => {
+    const probe = newProbe();
+    const r = await create(
+      <SdfLayer>
+        <SpotLight center={[1, 2]} direction={[0, 1]} angle={0.4} penumbra={0.5} range={90} />
+        <DirectionalLight direction={[1, -1]} shadowDistance={120} castShadows={false} />
+        <LineLight center={[0, 0]} to={[50, 0]} radius={3} color="hotpink" />
+        <Capture probe={probe} />
+      </SdfLayer>,
+    );
+    const lights = [...probe.layer!.sdf.lights];
+    const spot = lights.find((l) => l instanceof SpotLightSource) as SpotLightSource;
+    const sun = lights.find((l) => l instanceof DirectionalLightSource) as DirectionalLightSource;
+    const line = lights.find((l) => l instanceof LineLightSource) as LineLightSource;
+    expect([spot.direction.toArray(), spot.angle, spot.penumbra, spot.range]).toEqual([[0, 1], 0.4, 0.5, 90]);
+    expect([sun.direction.toArray(), sun.shadowDistance, sun.castShadows]).toEqual([[1, -1], 120, false]);
+    expect([line.to.toArray(), line.radius, line.color.getHexString()]).toEqual([[50, 0], 3, 'ff69b4']);
     await r.unmount();
   });
 

@@ -22,10 +22,18 @@ export interface LightDescriptorInput<L extends Light = Light> {
    */
   readonly glsl: string;
   /**
-   * Optional GLSL defining `vec2 lightShadowTarget(vec2 p, ...properties)`: the view-space point
-   * the shadow of `p` is traced toward (the nearest point of an area light). Default `center`.
+   * Optional GLSL defining `vec2 lightShadowTarget(vec2 p, ...properties)`: the view-space point the
+   * shadow ray from `p` is traced toward (the nearest point of an area light, or a point far away
+   * against a direction for a parallel light). Default: `center`.
    */
   readonly shadowTarget?: string;
+  /**
+   * Optional GLSL defining `float lightShadowSpread(vec2 p, ...properties)`: for area lights, the
+   * tangent of the light's angular half size seen from `p`. The shadow then has a penumbra of that
+   * width around the ray (an occluder must hide the light's whole width to shadow fully) instead of
+   * sdf-2d's point-light heuristic.
+   */
+  readonly shadowSpread?: string;
   /**
    * Where the light can reach, in world units, for culling and per-tile light lists: fills `out`
    * (see {@link LightReach}). Must contain every point the light brightens. Default: everywhere
@@ -41,6 +49,7 @@ export interface LightDescriptor {
   readonly properties: Readonly<Record<string, PropertySpec>>;
   readonly glsl: string;
   readonly shadowTarget: string | null;
+  readonly shadowSpread: string | null;
   /** vec4 texels per light; texel 0 is the renderer's header (type, fade, reach, flags). */
   readonly slots: number;
   readonly layout: ReadonlyArray<PropertyLayout>;
@@ -72,6 +81,8 @@ export function defineLight<L extends Light = Light>(input: LightDescriptorInput
     throw new Error(`three-sdf2d: light "${input.name}" GLSL must define light(...)`);
   if (input.shadowTarget !== undefined && !/\blightShadowTarget\s*\(/.test(input.shadowTarget))
     throw new Error(`three-sdf2d: light "${input.name}" shadowTarget must define lightShadowTarget(...)`);
+  if (input.shadowSpread !== undefined && !/\blightShadowSpread\s*\(/.test(input.shadowSpread))
+    throw new Error(`three-sdf2d: light "${input.name}" shadowSpread must define lightShadowSpread(...)`);
   const { layout, floats } = layoutProperties(input.properties);
   const reach = input.reach as ((light: Light, out: LightReach) => void) | undefined;
   return {
@@ -80,6 +91,7 @@ export function defineLight<L extends Light = Light>(input: LightDescriptorInput
     properties: input.properties,
     glsl: input.glsl,
     shadowTarget: input.shadowTarget ?? null,
+    shadowSpread: input.shadowSpread ?? null,
     slots: 1 + Math.ceil(floats / 4),
     layout,
     reach: reach ?? unboundedReach,

@@ -12,7 +12,7 @@ import { distanceToRect, lightFade, packProperties } from '../pack.js';
 import type { Light, LightDescriptor } from './descriptor.js';
 import { LightTiles } from './light-tiles.js';
 import { LightReach } from './reach.js';
-import { type Rect, reachMeetsRect } from './reach-tests.js';
+import { type Rect, reachMeetsRect, segmentRectDistance } from './reach-tests.js';
 import { LIGHT_TEXTURE_WIDTH, lightStride } from './texture-layout.js';
 
 /** What a frame's light upload needs from the settings. */
@@ -83,13 +83,14 @@ export class LightBuffer {
         throw new Error(
           `three-sdf2d: light type "${light.descriptor.name}" not given to the renderer (options.lights)`,
         );
-      const fade = lightFade(
-        distanceToRect(light.center.x, light.center.y, v.x0, v.y0, v.x1, v.y1),
-        s.lightCutoffDistance,
-      );
       if (this.reaches.length <= drawn) this.reaches.push(new LightReach());
       const reach = this.reaches[drawn]!;
       light.descriptor.reach(light, reach);
+      const away =
+        reach.kind === 'capsule'
+          ? segmentRectDistance(reach.x, reach.y, reach.x2, reach.y2, v)
+          : distanceToRect(light.center.x, light.center.y, v.x0, v.y0, v.x1, v.y1);
+      const fade = reach.anchored ? lightFade(away, s.lightCutoffDistance) : 1;
       if (fade <= 0 || !reachMeetsRect(reach, v)) {
         culled++;
         continue;

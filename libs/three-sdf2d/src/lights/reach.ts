@@ -33,10 +33,16 @@ export class LightReach {
   dy = 0;
   halfAngle = Math.PI;
   window: ReachWindow = ReachWindow.None;
+  /**
+   * The light is somewhere: `lightCutoffDistance` culls it when its centre is far from the view.
+   * `false` for lights that come from everywhere (directional, ambient).
+   */
+  anchored = true;
 
   /** Everywhere within `radius` of `center`, windowed by distance from it. */
   circle(center: Vector2, radius: number, window: ReachWindow = ReachWindow.None): this {
     this.kind = radius > 0 ? 'circle' : 'none';
+    this.anchored = true;
     this.x = center.x;
     this.y = center.y;
     this.radius = radius;
@@ -70,6 +76,7 @@ export class LightReach {
   /** Points within `radius` of segment `from`–`to` (no centre window). */
   capsule(from: Vector2, to: Vector2, radius: number): this {
     this.kind = radius > 0 ? 'capsule' : 'none';
+    this.anchored = true;
     this.x = from.x;
     this.y = from.y;
     this.x2 = to.x;
@@ -79,8 +86,10 @@ export class LightReach {
     return this;
   }
 
-  everywhere(): this {
+  /** Every point; `anchored: false` also exempts it from `lightCutoffDistance`. */
+  everywhere(anchored = true): this {
     this.kind = 'everywhere';
+    this.anchored = anchored;
     this.radius = Number.POSITIVE_INFINITY;
     this.window = ReachWindow.None;
     return this;

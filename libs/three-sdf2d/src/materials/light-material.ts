@@ -15,6 +15,8 @@ export interface FieldTextures {
   readonly decodeScale: number;
   /** World size of the view. */
   readonly viewSize: Vector2;
+  /** The stored field is clamped to ±this (world units). */
+  readonly clampDistance: number;
   readonly inverted: boolean;
 }
 
@@ -43,6 +45,7 @@ export class LightMaterial extends RawShaderMaterial {
     u_worldToFieldTexel: { value: new Vector2(1, 1) },
     u_nearestSlack: { value: 1 },
     u_crossStep: { value: 4 },
+    u_fieldClamp: { value: 1 },
     u_lightData: { value: null as Texture | null },
     u_lightList: { value: null as Texture | null },
     u_lightTiles: { value: null as Texture | null },
@@ -94,6 +97,7 @@ export class LightMaterial extends RawShaderMaterial {
     u.u_inverted.value = f.inverted ? -1 : 1;
     u.u_viewSize.value.copy(f.viewSize);
     u.u_fieldUsed.value.copy(f.used);
+    u.u_fieldClamp.value = f.clampDistance;
     u.u_worldToFieldTexel.value.set(f.used.x / f.viewSize.x, f.used.y / f.viewSize.y);
     u.u_nearestSlack.value = 0.5 * Math.hypot(f.viewSize.x / f.used.x, f.viewSize.y / f.used.y);
     // Three texels: exits overshoot by little, and crossing an object takes a few steps.

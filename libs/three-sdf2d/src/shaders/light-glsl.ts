@@ -24,21 +24,31 @@ function texelArguments(layout: ReadonlyArray<PropertyLayout>): { declarations: 
   return { declarations: lines.join('\n      '), args };
 }
 
-/** One branch of the type dispatch: fetch, radiance, shadow target. */
-function typeBranch(type: LightDescriptor, index: number): string {
+const centerOf = (type: LightDescriptor, args: string[]) =>
+  args[type.layout.findIndex((p) => p.name === 'center')]!;
+
+/** One branch of the radiance dispatch (the light's texels L1… are fetched already). */
+function radianceBranch(type: LightDescriptor, index: number): string {
   const { declarations, args } = texelArguments(type.layout);
-  const fetches = Array.from(
-    { length: type.slots - 1 },
-    (_, s) => `vec4 L${s + 1} = lightTexel(base + ${s + 1});`,
-  ).join(' ');
-  const center = args[type.layout.findIndex((p) => p.name === 'center')]!;
-  const target = type.shadowTarget ? `light_${type.name}ShadowTarget(q, ${args.join(', ')})` : center;
   return `if (type == ${index}) {
-      ${fetches}
       ${declarations}
       radiance = light_${type.name}(q, ${args.join(', ')});
-      center = ${center};
-      target = ${target};
+      center = ${centerOf(type, args)};
+    }`;
+}
+
+/** One branch of the shadow dispatch: toward the centre or the type's target, point or area light. */
+function shadowBranch(type: LightDescriptor, index: number): string {
+  const { declarations, args } = texelArguments(type.layout);
+  const list = args.join(', ');
+  const target = type.shadowTarget ? `light_${type.name}ShadowTarget(q, ${list})` : 'center';
+  const trace = type.shadowSpread
+    ? `areaShadowTransparency(q, ${target}, light_${type.name}ShadowSpread(q, ${list}))`
+    : `shadowTransparency(q, ${target})`;
+  if (!type.shadowTarget && !type.shadowSpread) return `if (type == ${index}) transparency = ${trace};`;
+  return `if (type == ${index}) {
+      ${declarations}
+      transparency = ${trace};
     }`;
 }
 
@@ -53,7 +63,7 @@ function typeBranch(type: LightDescriptor, index: number): string {
 export function lightFragmentShader(types: readonly LightDescriptor[], byteField: boolean): string {
   const stride = lightStride(types);
   const snippets = types
-    .map((t) => renameSnippet(`${t.glsl}\n${t.shadowTarget ?? ''}`, 'light', t.name))
+    .map((t) => renameSnippet(`${t.glsl}\n${t.shadowTarget ?? ''}\n${t.shadowSpread ?? ''}`, 'light', t.name))
     .join('\n');
   return /* glsl */ `
 precision highp float;
@@ -116,14 +126,18 @@ void main() {
     vec4 header = lightTexel(base); // type, fade, reach, flags
     int type = int(header.x);
     int flags = int(header.w);
+    ${Array.from({ length: stride - 1 }, (_, k) => `vec4 L${k + 1} = lightTexel(base + ${k + 1});`).join(' ')}
     vec3 radiance = vec3(0.0);
     vec2 center = vec2(0.0);
-    vec2 target = vec2(0.0);
-    ${types.map((t, i) => typeBranch(t, i)).join(' else ')}
+    ${types.map((t, i) => radianceBranch(t, i)).join(' else ')}
     radiance *= header.y * lightWindow(distance(q, center), header.z, (flags >> 1) & 3);
     unshadowed += radiance;
     bool traced = (flags & 1) == 1 && !deep && max(radiance.r, max(radiance.g, radiance.b)) >= WEAK;
-    shadowed += traced ? radiance * shadowTransparency(q, target) : radiance;
+    float transparency = 1.0;
+    if (traced) {
+      ${types.map((t, i) => shadowBranch(t, i)).join(' else ')}
+    }
+    shadowed += radiance * transparency;
   }
   outShadowed = sdfEncodeLight(shadowed);
   outUnshadowed = sdfEncodeLight(unshadowed);

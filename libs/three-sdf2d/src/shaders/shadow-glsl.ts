@@ -7,6 +7,7 @@ uniform vec2 u_fieldUsed; // field texels in use
 uniform vec2 u_worldToFieldTexel;
 uniform float u_nearestSlack; // half a field texel diagonal, world units
 uniform float u_crossStep; // smallest step through an occluder, world units
+uniform float u_fieldClamp; // the stored field is clamped to ±this, world units
 
 // The march reads the nearest field texel: one read instead of four filtered ones. A point is up
 // to half a texel diagonal (u_nearestSlack) from that texel's centre, so the first read, taken
@@ -56,5 +57,28 @@ float shadowTransparency(vec2 p, vec2 lightCenter) {
   float r = lastHit >= 0.0 ? lastHit : min(rayLength, lightDistance);
   return min(1.0, pow(r / lightDistance, 0.3));
 #endif
+}
+
+// Area lights: one ray toward the light's nearest point; the ray's clearance d at distance t,
+// against the light's half width seen from p (spread · t), gives a penumbra centred on the ray:
+// 0.5 + 0.5 · d / (spread · t). The ray stops where it enters an occluder. The stored field is
+// clamped, so the penumbra is at most 0.9 of the clamp wide (else open rays would look occluded).
+float areaShadowTransparency(vec2 p, vec2 target, float spread) {
+  vec2 toLight = target - p;
+  float lightDistance = length(toLight);
+  if (lightDistance < 1e-4) return 1.0;
+  vec2 direction = toLight / lightDistance;
+  vec2 start = p * u_worldToFieldTexel + 0.5 * u_fieldUsed;
+  vec2 step = direction * u_worldToFieldTexel;
+  float rayLength = 0.0;
+  float clearance = 1.0;
+  for (int j = 0; j < SHADOW_TRACE_COUNT; j++) {
+    float d = marchField(start + step * rayLength);
+    if (j > 0) clearance = min(clearance, 0.5 + 0.5 * d / clamp(spread * rayLength, u_nearestSlack, 0.9 * u_fieldClamp));
+    if (d <= 0.0 && j > 0) break;
+    rayLength += max(d, u_nearestSlack);
+    if (rayLength >= lightDistance) break;
+  }
+  return smoothstep(0.0, 1.0, clamp(clearance, 0.0, 1.0));
 }
 `;
