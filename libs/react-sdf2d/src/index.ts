@@ -3,6 +3,9 @@
  * soft shadows, written as JSX.
  * @see ../README.md
  */
+
+/** A shape or light (three-sdf2d's own type, re-exported). */
+export type { Drawable } from 'three-sdf2d';
 export {
   Capsule,
   Circle,
@@ -31,7 +34,6 @@ export { SdfQualityMonitor, type SdfQualityMonitorProps } from './components/Sdf
 export { SdfScene, type SdfSceneProps } from './components/SdfScene.js';
 export type { SdfColorSettingKeys, SdfSettingsProp } from './components/settings-props.js';
 export { SdfLayerContext } from './context.js';
-export type { Drawable } from './drawable.js';
 export { useSdfInsights } from './hooks/insights.js';
 export {
   type SdfQualityCallbacks,

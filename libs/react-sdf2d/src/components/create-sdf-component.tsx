@@ -1,6 +1,6 @@
 import { type ReactNode, type Ref, useImperativeHandle, useLayoutEffect, useMemo, useRef } from 'react';
+import type { Drawable } from 'three-sdf2d';
 import { useSdfLayer } from '../context.js';
-import type { Drawable } from '../drawable.js';
 import { applyChangedProps, type DrawableFieldProps } from '../props/apply-props.js';
 
 /** Props of a component made by {@link createSdfComponent}: the drawable's fields, plus `ref`. */

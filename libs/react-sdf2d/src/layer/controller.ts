@@ -9,16 +9,15 @@ import {
 } from 'three';
 import {
   ContextLossHandler,
+  type Drawable,
   MotionBlur,
   QualityAutoscaler,
   type QualityAutoscalerOptions,
   RendererInsights,
-  type Drawable as SdfDrawable,
   SdfRenderer,
   type SdfRendererOptions,
   type SdfSettings,
 } from 'three-sdf2d';
-import type { Drawable } from '../drawable.js';
 import { frameOrthographic } from './camera.js';
 import { FrameClock } from './frame-clock.js';
 import { resolveViewArea, type SdfViewArea, sameView } from './view-area.js';
@@ -105,12 +104,12 @@ export class SdfLayerController {
   }
 
   add(drawable: Drawable): void {
-    this.sdf.add(drawable as SdfDrawable); // see Drawable: a type-only adapter
+    this.sdf.add(drawable);
     this.invalidate();
   }
 
   remove(drawable: Drawable): void {
-    this.sdf.remove(drawable as SdfDrawable);
+    this.sdf.remove(drawable);
     this.invalidate();
   }
 
