@@ -4,7 +4,6 @@ import {
   SRGBColorSpace,
   UnsignedByteType,
   Vector2,
-  Vector4,
   type WebGLRenderer,
   type WebGLRenderTarget,
 } from 'three';
@@ -14,8 +13,10 @@ import type { Shape } from './drawables/shape.js';
 import type { LightDescriptor } from './lights/descriptor.js';
 import { Light } from './lights/descriptor.js';
 import { circleLightDescriptor, flashlightDescriptor } from './lights/lights.js';
-import { distanceToRect, lightFade, packProperties, packShapeColor } from './pack.js';
-import { DistancePass, type Variant } from './passes/distance-pass.js';
+import { distanceToRect, lightFade, packProperties } from './pack.js';
+import { DistancePass } from './passes/distance-pass.js';
+import { DistancePlanner } from './passes/distance-plan.js';
+import { FieldTarget } from './passes/field-target.js';
 import { LightsPass } from './passes/lights-pass.js';
 import {
   defaultSettings,
@@ -27,11 +28,6 @@ import {
 } from './settings.js';
 import { lightCountUniform, lightDataUniform } from './shaders/lights-glsl.js';
 import { createPaletteTexture, createValueNoiseTexture, updatePalette } from './textures.js';
-import { gridTiles } from './tiles/binning.js';
-import { type PlannedTile, planTile } from './tiles/plan.js';
-import { chooseVariant, chunkLists, idealVariant, singleTypeVariants } from './tiles/variants.js';
-
-const powerOfTwoAbove = (n: number) => (n <= 0 ? 0 : 2 ** Math.ceil(Math.log2(n)));
 
 /** Anything `add()` accepts. */
 export type Drawable = Shape | Light;
@@ -48,8 +44,6 @@ export interface SdfRendererEventMap {
   render: { stats: SdfFrameStats };
 }
 
-const ndc = new Vector4();
-const solidColor = new Float32Array([1, 1, 1, 1]);
 const size = new Vector2();
 
 /**
@@ -75,12 +69,12 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
   readonly shapes = new Set<Shape>();
   readonly lights = new Set<Light>();
   private pixelRatio: number;
+  private field!: FieldTarget;
   private distance!: DistancePass;
+  private planner!: DistancePlanner;
   private lighting!: LightsPass;
   private palette!: DataTexture;
   private noise: DataTexture | null = null;
-  private packed: Float32Array[] = [];
-  private byType: Shape[][] = [];
   private readonly lightTypes: readonly LightDescriptor[];
   private readonly paletteSize: number;
   private readonly extraTypes: ShapeDescriptor[];
@@ -119,28 +113,14 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
   private build(): void {
     const maxUniforms = this.renderer.capabilities.maxFragmentUniforms;
     const byte = this.fieldEncoding === 'byte';
+    this.field = new FieldTarget(byte);
     this.distance = new DistancePass(maxUniforms, byte);
+    this.planner = new DistancePlanner(this.distance.programs);
     this.lighting = new LightsPass(this.lightTypes, maxUniforms, this.settings.shadowTraceCount, byte);
     this.palette = createPaletteTexture(this.paletteSize);
-    this.distance.shared.u_palette.value = this.palette;
-    this.distance.shared.u_paletteSize.value = this.paletteSize;
-    this.packed = [];
-    this.byType = [];
-    for (const t of this.extraTypes) this.registerType(t);
-    for (const s of this.shapes) this.registerType(s.descriptor as ShapeDescriptor);
-  }
-
-  private registerType(type: ShapeDescriptor): number {
-    const before = this.distance.types.length;
-    const index = this.distance.register(type);
-    if (this.distance.types.length > before) {
-      this.packed.push(new Float32Array(0));
-      this.byType.push([]);
-      const steps = this.distance.types.map((t) => this.distance.stepsOf(t));
-      for (const v of singleTypeVariants(steps)) if (v[index]! > 0) this.distance.variant(v);
-      this.distance.variant(steps.map(() => 0));
-    }
-    return index;
+    this.distance.programs.frame.setPalette(this.palette, this.paletteSize);
+    for (const t of this.extraTypes) this.distance.programs.register(t);
+    for (const s of this.shapes) this.distance.programs.register(s.descriptor as ShapeDescriptor);
   }
 
   /** Shallow-merges settings (colours and textures are replaced by reference). */
@@ -175,7 +155,7 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
       if (d instanceof Light) this.lights.add(d);
       else {
         this.shapes.add(d);
-        this.registerType(d.descriptor as ShapeDescriptor);
+        this.distance.programs.register(d.descriptor as ShapeDescriptor);
       }
     }
     return this;
@@ -197,12 +177,8 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
 
   /** Compiles every queued shader variant and the lighting shader in parallel; resolves when ready. */
   async compile(): Promise<void> {
-    const previous = this.renderer.getRenderTarget();
-    const scene = this.lighting.compileScene();
-    this.renderer.setRenderTarget(null);
-    const lights = this.renderer.compileAsync(scene, this.lighting.camera);
-    this.renderer.setRenderTarget(previous);
-    await Promise.all([this.distance.compilePending(this.renderer), lights]);
+    const lights = this.lighting.compile(this.renderer);
+    await Promise.all([this.distance.compile(this.renderer, this.field), lights]);
     this.dispatchEvent({ type: 'compiled' });
   }
 
@@ -220,6 +196,7 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
   }
 
   private disposeGpu(): void {
+    this.field.dispose();
     this.distance.dispose();
     this.lighting.dispose();
     this.palette.dispose();
@@ -251,17 +228,15 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     const clampScale = (v: number) => Math.min(1, Math.max(0.05, v));
     const dScale = toOutput * clampScale(s.distanceScale);
     const lScale = toOutput * clampScale(s.lightsScale);
-    this.distance.resize(outW * dScale, outH * dScale);
-
+    this.field.resize(outW * dScale, outH * dScale);
     this.drawDistance();
     this.dispatchEvent({ type: 'afterdistance' });
 
     const l = this.lighting;
     const u = l.uniforms;
-    const dt = this.distance.target;
-    const used = this.distance.used;
-    size.set(dt.width, dt.height);
-    l.setField(dt.textures[0]!, dt.textures[1]!, used, size, this.view.size);
+    const used = this.field.used;
+    size.set(this.field.target.width, this.field.target.height);
+    l.setField(this.field.color, this.field.distance, used, size, this.view.size);
     l.setShadowTrace(s.shadowTraceCount, !s.secondShadows);
     this.uploadLights();
     const eightBit = target ? target.texture.type === UnsignedByteType : true;
@@ -302,10 +277,11 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     stats.drawCalls = this.distance.draws + l.draws;
     stats.distanceWidth = used.x;
     stats.distanceHeight = used.y;
-    stats.variantsPending = this.distance.pendingCount;
-    stats.variantsReady = this.distance.variants.size - stats.variantsPending;
-    if (this.distance.hasQueued) {
-      this.distance.compilePending(r).then(
+    const programs = this.distance.programs;
+    stats.variantsPending = programs.pendingCount;
+    stats.variantsReady = programs.variants.size - stats.variantsPending;
+    if (programs.hasQueued) {
+      this.distance.compile(r, this.field).then(
         () => this.dispatchEvent({ type: 'compiled' }),
         // A lost context rejects pending compiles; rebuild() recompiles everything.
         () => undefined,
@@ -322,134 +298,15 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     return this.noise;
   }
 
-  /** Packs shapes per type in view space, plans tiles and draws them. */
+  /** Plans the visible shapes into tiles and draws the field. */
   private drawDistance(): void {
-    const s = this.settings;
-    const v = this.view;
-    const pass = this.distance;
-    const types = pass.types;
-    for (const list of this.byType) list.length = 0;
-    for (const shape of this.shapes) {
-      if (!shape.visible) continue;
-      this.byType[this.registerType(shape.descriptor as ShapeDescriptor)]!.push(shape);
-    }
-    let hasInverted = false;
-    // Wall colour of solid tiles: the first inverted shape's, else the first shape's.
-    let wall: Shape | undefined;
-    types.forEach((type, t) => {
-      const list = this.byType[t]!;
-      const stride = type.slots * 4;
-      if (this.packed[t]!.length < list.length * stride) {
-        this.packed[t] = new Float32Array(Math.max(list.length, 16) * stride * 2);
-      }
-      const out = this.packed[t]!;
-      for (let i = 0; i < list.length; i++) {
-        packShapeColor(list[i]!, out, i * stride);
-        packProperties(type.layout, list[i]!, v, out, i * stride);
-      }
-      if (list.length === 0) return;
-      if (type.combine === 'inverted' && !hasInverted) {
-        hasInverted = true;
-        wall = list[0];
-      }
-      wall ??= list[0];
-    });
-    if (wall) packShapeColor(wall, solidColor, 0);
-    pass.setSolidColor(solidColor);
-
-    const diagonal = Math.hypot(v.size.x, v.size.y);
-    const clamp = s.fieldClampDistance > 0 ? s.fieldClampDistance : diagonal / 16;
-    pass.shared.u_clamp.value = clamp;
-    pass.shared.u_fieldScale.value = 1024 / v.size.x;
-    v.center(pass.shared.u_viewCenter.value);
-    pass.shared.u_viewSize.value.copy(v.size);
-    updatePalette(this.palette, s.palette);
-    for (const [name, uniform] of pass.textureUniforms) uniform.value = this.textureFor(name);
-
-    const steps = types.map((t) => pass.stepsOf(t));
-    const area = {
-      x0: v.bottomLeft.x,
-      y0: v.bottomLeft.y,
-      x1: v.bottomLeft.x + v.size.x,
-      y1: v.bottomLeft.y + v.size.y,
-    };
-    const n = Math.max(1, Math.round(s.tileMultiplier));
-    const leaves: PlannedTile[] = [];
-    const inverted = types.map((t) => t.combine === 'inverted');
-    const input = {
-      objects: this.byType,
-      clamp,
-      inverted,
-      steps,
-      maxSplits: Math.max(0, Math.round(s.maxTileSplits)),
-      minTileSize: (v.size.x / Math.max(1, pass.used.x)) * 8,
-      splitAbove: s.tileSplitThreshold,
-    };
-    for (const tile of gridTiles(area, n, n)) planTile(tile, input, leaves);
-
-    const stats = this.stats;
-    stats.shapes = this.byType.reduce((a, l) => a + l.length, 0);
-    stats.tiles = n * n;
-    stats.tilesDrawn = leaves.length;
-    stats.splitTiles = 0;
-    stats.chunkedTiles = 0;
-    stats.maxObjectsPerTile = 0;
-    let total = 0;
-    const ready = [...pass.variants.values()].filter((x) => x.ready).map((x) => x.counts);
-    const slots = types.map((t) => t.slots);
-    const maxReady = types.map((_, t) => {
-      let m = 0;
-      for (const c of ready) if (c.every((k, i) => i === t || k === 0)) m = Math.max(m, c[t] ?? 0);
-      return m > 0 ? m : Math.max(...steps[t]!);
-    });
-
-    // Chunks are combined by min, which a smooth union is not: a smooth type is never cut while
-    // the uniform budget holds all of a tile's objects (one larger variant, compiled on demand).
-    const budgetCounts = types.map((type) => 2 ** Math.floor(Math.log2(pass.uniformBudget / type.slots)));
-    const chunkSizes = types.map((type, t) =>
-      typeof type.combine === 'object' ? Math.max(maxReady[t]!, budgetCounts[t]!) : maxReady[t]!,
-    );
-    pass.begin(this.renderer);
-    for (const leaf of leaves) {
-      if (leaf.depth > 0) stats.splitTiles++;
-      const count = leaf.counts.reduce((a, b) => a + b, 0);
-      total += count;
-      stats.maxObjectsPerTile = Math.max(stats.maxObjectsPerTile, count);
-      const t = leaf.tile;
-      const hx = 0.5 * v.size.x;
-      const hy = 0.5 * v.size.y;
-      const cx = v.bottomLeft.x + hx;
-      const cy = v.bottomLeft.y + hy;
-      ndc.set((t.x0 - cx) / hx, (t.y0 - cy) / hy, (t.x1 - cx) / hx, (t.y1 - cy) / hy);
-      const solid = hasInverted && leaf.counts.every((c, i) => !inverted[i] || c === 0);
-      let variant: Variant | undefined;
-      if (leaf.ideal) {
-        variant = pass.variant(leaf.ideal);
-        if (!variant.ready) {
-          const alternative = chooseVariant(leaf.counts, ready, slots);
-          variant = alternative
-            ? pass.variant(alternative)
-            : maxReady.every((m) => m > 0)
-              ? undefined
-              : variant;
-        }
-      }
-      if (variant) {
-        pass.drawTile(this.renderer, variant, ndc, leaf.lists, this.packed, solid);
-        continue;
-      }
-      stats.chunkedTiles++;
-      const draws = chunkLists(leaf.lists, chunkSizes, inverted);
-      draws.forEach((lists, i) => {
-        const counts = lists.map((l) => l.length);
-        if (i === 0 && draws.length > 1 && !solid && counts.every((c) => c === 0)) return;
-        // Odd counts round up to a power of two, within the budget, so few extra variants exist.
-        const rounded = counts.map((c, t) => Math.max(c, Math.min(powerOfTwoAbove(c), budgetCounts[t]!)));
-        const chunkVariant = pass.variant(idealVariant(counts, steps) ?? rounded);
-        pass.drawTile(this.renderer, chunkVariant, ndc, lists, this.packed, solid && i === 0);
-      });
-    }
-    stats.averageObjectsPerTile = leaves.length > 0 ? total / leaves.length : 0;
+    const frame = this.distance.programs.frame;
+    updatePalette(this.palette, this.settings.palette);
+    for (const name of frame.textureNames()) frame.setTexture(name, this.textureFor(name));
+    const plan = this.planner.plan(this.shapes, this.view, this.settings, this.field.used.x);
+    this.distance.render(this.renderer, plan, this.field);
+    Object.assign(this.stats, plan.stats);
+    this.stats.chunkedTiles = this.distance.chunkedTiles;
   }
 
   /** Culls, fades and packs the lights into the lighting pass uniforms. */

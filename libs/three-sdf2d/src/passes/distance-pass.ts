@@ -1,250 +1,155 @@
-import {
-  GLSL3,
-  HalfFloatType,
-  type IUniform,
-  LinearFilter,
-  Mesh,
-  RawShaderMaterial,
-  RedFormat,
-  Scene,
-  type Texture,
-  UnsignedByteType,
-  Vector2,
-  Vector4,
-  type WebGLRenderer,
-  WebGLRenderTarget,
-} from 'three';
-import type { ShapeDescriptor } from '../drawables/descriptor.js';
-import {
-  BYTE_FIELD_KNEE,
-  countUniform,
-  dataUniform,
-  distanceFragmentShader,
-  tileVertexShader,
-} from '../shaders/distance-glsl.js';
-import type { Counts } from '../tiles/variants.js';
-import { growTo } from './grow.js';
-import { QuadDrawer } from './quad.js';
+import { RawShaderMaterial, type WebGLRenderer } from 'three';
+import { FullScreenQuad } from 'three/examples/jsm/postprocessing/Pass.js';
+import { BYTE_FIELD_KNEE } from '../shaders/distance-glsl.js';
+import type { Rect } from '../tiles/binning.js';
+import type { PlannedTile } from '../tiles/plan.js';
+import { chooseVariant, chunkLists, idealVariant } from '../tiles/variants.js';
+import type { DistancePlan } from './distance-plan.js';
+import { DistancePrograms, type Variant } from './distance-programs.js';
+import type { FieldTarget } from './field-target.js';
 
-/** A compiled (or compiling) distance shader for fixed maximum counts per type. */
-export interface Variant {
-  readonly key: string;
-  readonly counts: number[];
-  readonly material: RawShaderMaterial;
-  ready: boolean;
-}
+const powerOfTwoAbove = (n: number) => (n <= 0 ? 0 : 2 ** Math.ceil(Math.log2(n)));
 
 /**
- * Pass 1: draws the memoised field tile by tile into a two-attachment target
- * (colour RGBA8, distance R16F), both linearly filtered.
- * The target only grows; a resolution scale just changes the viewport used, so scales are cheap
- * to change every frame.
+ * Pass 1: draws the memoised field of a {@link DistancePlan} tile by tile. Each leaf tile is one
+ * full-screen-triangle draw cut to the tile by the scissor, with the cheapest compiled variant
+ * that holds its objects; a tile no compiled variant holds is drawn in chunks combined by the depth
+ * test (the distance is written as depth), so no object is ever dropped.
  */
 export class DistancePass {
-  readonly target: WebGLRenderTarget;
-  readonly types: ShapeDescriptor[] = [];
-  readonly variants = new Map<string, Variant>();
-  /** Uniforms shared by reference by every variant (set once per frame). */
-  readonly shared = {
-    u_clamp: { value: 1 },
-    u_fieldScale: { value: 1 },
-    u_viewCenter: { value: new Vector2() },
-    u_viewSize: { value: new Vector2(1, 1) },
-    u_palette: { value: null as Texture | null },
-    u_paletteSize: { value: 256 },
-  };
-  readonly textureUniforms = new Map<string, IUniform<Texture | null>>();
-  readonly used = new Vector2(1, 1);
-  private readonly quad: QuadDrawer;
-  private readonly rect = { value: new Vector4() };
-  private readonly solid = { value: 0 };
-  private readonly solidColor = { value: new Vector4(1, 1, 1, 1) };
-  private pending: Variant[] = [];
-  private compiling: Promise<void> | null = null;
+  readonly programs: DistancePrograms;
+  /** Draw calls of the last {@link render}. */
+  draws = 0;
+  /** Tiles of the last {@link render} drawn in several chunks. */
+  chunkedTiles = 0;
+  private readonly quad = new FullScreenQuad(new RawShaderMaterial());
 
   constructor(
-    private readonly maxUniformVectors: number,
+    maxUniformVectors: number,
     /** Store the distance as companded 8-bit (no float render targets). */
     private readonly byteField = false,
   ) {
-    this.target = new WebGLRenderTarget(1, 1, {
-      count: 2,
-      depthBuffer: true,
-      minFilter: LinearFilter,
-      magFilter: LinearFilter,
-      type: UnsignedByteType,
-    });
-    const distance = this.target.textures[1]!;
-    distance.type = byteField ? UnsignedByteType : HalfFloatType;
-    distance.format = RedFormat;
-    distance.name = 'three-sdf2d.distance';
-    this.target.textures[0]!.name = 'three-sdf2d.color';
-    this.quad = new QuadDrawer(new RawShaderMaterial());
+    this.programs = new DistancePrograms(maxUniformVectors, byteField);
   }
 
   /** Factor that turns a stored field value back into world units (see the encodings). */
   get decodeScale(): number {
-    return this.byteField ? BYTE_FIELD_KNEE * this.shared.u_clamp.value : 1 / this.shared.u_fieldScale.value;
+    const frame = this.programs.frame;
+    return this.byteField ? BYTE_FIELD_KNEE * frame.clamp : 1 / frame.fieldScale;
   }
 
-  /** Uniform vectors a variant may use (the rest is kept for the fixed uniforms). */
-  get uniformBudget(): number {
-    return Math.max(16, this.maxUniformVectors - 24);
-  }
+  /** Draws `plan` into the used part of `field` (renderer state: the field stays bound). */
+  render(renderer: WebGLRenderer, plan: DistancePlan, field: FieldTarget): void {
+    const programs = this.programs;
+    const frame = programs.frame;
+    const area = plan.area;
+    frame.clamp = plan.clamp;
+    // Half floats keep ~11 bits: scale the stored field so a view 1024 units wide stores world units.
+    frame.fieldScale = 1024 / (area.x1 - area.x0);
+    frame.setViewArea(area.x0, area.y0, area.x1, area.y1);
+    frame.setSolidColor(plan.solidColor);
 
-  /** Steps of a type that fit the uniform budget alone. */
-  stepsOf(type: ShapeDescriptor): number[] {
-    return type.steps.filter((s) => s * type.slots <= this.uniformBudget);
-  }
-
-  /** Adds a shape type; returns its index. */
-  register(type: ShapeDescriptor): number {
-    const known = this.types.indexOf(type);
-    if (known >= 0) return known;
-    if (this.types.some((t) => t.name === type.name))
-      throw new Error(`three-sdf2d: two shape types named "${type.name}"`);
-    for (const t of type.textures)
-      if (!this.textureUniforms.has(t)) this.textureUniforms.set(t, { value: null });
-    this.types.push(type);
-    return this.types.length - 1;
-  }
-
-  /** Grows the target if needed and sets the used viewport. */
-  resize(width: number, height: number): void {
-    growTo(this.target, this.used, width, height);
-  }
-
-  /** The variant for `counts` (aligned with `types`), created and queued for compilation if new. */
-  variant(counts: Counts): Variant {
-    const key = counts
-      .map((c, i) => (c > 0 ? `${this.types[i]!.name}:${c}` : ''))
-      .filter(Boolean)
-      .join(',');
-    let v = this.variants.get(key);
-    if (!v) {
-      v = { key, counts: [...counts], material: this.createMaterial(counts), ready: false };
-      this.variants.set(key, v);
-      this.pending.push(v);
-    }
-    return v;
-  }
-
-  /** True when variants wait for {@link compilePending}. */
-  get hasQueued(): boolean {
-    return this.pending.length > 0;
-  }
-
-  /** Number of variants still compiling. */
-  get pendingCount(): number {
-    let n = 0;
-    for (const v of this.variants.values()) if (!v.ready) n++;
-    return n;
-  }
-
-  /** Compiles every queued variant in parallel (KHR_parallel_shader_compile via compileAsync). */
-  compilePending(renderer: WebGLRenderer): Promise<void> {
-    if (this.pending.length === 0) return this.compiling ?? Promise.resolve();
-    const batch = this.pending;
-    this.pending = [];
-    const scene = new Scene();
-    for (const v of batch) {
-      const mesh = new Mesh(this.quad.geometry, v.material);
-      mesh.frustumCulled = false;
-      scene.add(mesh);
-    }
-    const previous = renderer.getRenderTarget();
-    renderer.setRenderTarget(this.target);
-    const promise = renderer.compileAsync(scene, this.quad.camera);
-    renderer.setRenderTarget(previous);
-    const done = promise.then(() => {
-      for (const v of batch) v.ready = true;
+    const types = programs.types;
+    const steps = types.map((t) => programs.stepsOf(t));
+    const ready: (readonly number[])[] = [];
+    for (const v of programs.variants.values()) if (v.ready) ready.push(v.counts);
+    const slots = types.map((t) => t.slots);
+    const maxReady = types.map((_, t) => {
+      let m = 0;
+      for (const c of ready) if (c.every((k, i) => i === t || k === 0)) m = Math.max(m, c[t] ?? 0);
+      return m > 0 ? m : Math.max(...steps[t]!);
     });
-    const all = Promise.all([this.compiling, done]).then(() => undefined);
-    this.compiling = all;
-    return all;
-  }
+    // Chunks are combined by min, which a smooth union is not: a smooth type is never cut while
+    // the uniform budget holds all of a tile's objects (one larger variant, compiled on demand).
+    const budgetCounts = types.map((type) => 2 ** Math.floor(Math.log2(programs.uniformBudget / type.slots)));
+    const chunkSizes = types.map((type, t) =>
+      typeof type.combine === 'object' ? Math.max(maxReady[t]!, budgetCounts[t]!) : maxReady[t]!,
+    );
 
-  /** Clears depth so the chunk draws of this frame start fresh. Call with the target bound. */
-  begin(renderer: WebGLRenderer): void {
-    renderer.setRenderTarget(this.target);
+    const target = field.target;
+    renderer.setRenderTarget(target);
     renderer.clear(false, true, false);
-    this.quad.draws = 0;
+    target.scissorTest = true;
+    this.draws = 0;
+    this.chunkedTiles = 0;
+    for (const leaf of plan.leaves) {
+      this.scissorTo(leaf.tile, area, field);
+      renderer.setRenderTarget(target);
+      const solid = plan.hasInverted && leaf.counts.every((c, i) => !plan.inverted[i] || c === 0);
+      const variant = this.pick(leaf, ready, slots, maxReady);
+      if (variant) {
+        this.drawTile(renderer, variant, leaf.lists, plan, solid);
+        continue;
+      }
+      this.chunkedTiles++;
+      const draws = chunkLists(leaf.lists, chunkSizes, plan.inverted);
+      draws.forEach((lists, i) => {
+        const counts = lists.map((l) => l.length);
+        if (i === 0 && draws.length > 1 && !solid && counts.every((c) => c === 0)) return;
+        // Odd counts round up to a power of two, within the budget, so few extra variants exist.
+        const rounded = counts.map((c, t) => Math.max(c, Math.min(powerOfTwoAbove(c), budgetCounts[t]!)));
+        const chunk = programs.variant(idealVariant(counts, steps) ?? rounded);
+        this.drawTile(renderer, chunk, lists, plan, solid && i === 0);
+      });
+    }
+    target.scissorTest = false;
+    target.scissor.set(0, 0, field.used.x, field.used.y);
+    renderer.setRenderTarget(target);
   }
 
-  get draws(): number {
-    return this.quad.draws;
+  /** Compiles every queued variant (see {@link DistancePrograms.compilePending}). */
+  compile(renderer: WebGLRenderer, field: FieldTarget): Promise<void> {
+    return this.programs.compilePending(renderer, field.target);
   }
 
-  /**
-   * Draws one tile (NDC rectangle) with `variant`, uploading `lists[t]` objects of each type from
-   * the packed per-type data.
-   */
-  drawTile(
+  /** The leaf's ideal variant if compiled, else the cheapest compiled one that holds it. */
+  private pick(
+    leaf: PlannedTile,
+    ready: readonly (readonly number[])[],
+    slots: readonly number[],
+    maxReady: readonly number[],
+  ): Variant | undefined {
+    if (!leaf.ideal) return undefined;
+    const ideal = this.programs.variant(leaf.ideal);
+    if (ideal.ready) return ideal;
+    const alternative = chooseVariant(leaf.counts, ready, slots);
+    if (alternative) return this.programs.variant(alternative);
+    // Nothing compiled holds it: chunks of compiled sizes, unless some type has none compiled yet.
+    return maxReady.every((m) => m > 0) ? undefined : ideal;
+  }
+
+  /** Pixel rectangle of world tile `tile`: pixels whose centres lie inside it (shared edges never overlap). */
+  private scissorTo(tile: Rect, area: Rect, field: FieldTarget): void {
+    const sx = field.used.x / (area.x1 - area.x0);
+    const sy = field.used.y / (area.y1 - area.y0);
+    const x0 = Math.round((tile.x0 - area.x0) * sx);
+    const x1 = Math.round((tile.x1 - area.x0) * sx);
+    const y0 = Math.round((tile.y0 - area.y0) * sy);
+    const y1 = Math.round((tile.y1 - area.y0) * sy);
+    field.target.scissor.set(x0, y0, x1 - x0, y1 - y0);
+  }
+
+  private drawTile(
     renderer: WebGLRenderer,
     variant: Variant,
-    ndc: Vector4,
     lists: ReadonlyArray<readonly number[]>,
-    packed: ReadonlyArray<Float32Array>,
+    plan: DistancePlan,
     solid: boolean,
   ): void {
-    const uniforms = variant.material.uniforms;
-    this.rect.value.copy(ndc);
-    this.solid.value = solid ? 1 : 0;
-    for (let t = 0; t < this.types.length; t++) {
-      const max = variant.counts[t] ?? 0;
-      if (max === 0) continue;
-      const type = this.types[t]!;
-      const list = lists[t] ?? [];
-      const target = uniforms[dataUniform(type)]!.value as Float32Array;
-      const source = packed[t]!;
-      const stride = type.slots * 4;
-      for (let k = 0; k < list.length; k++) {
-        const from = list[k]! * stride;
-        const to = k * stride;
-        for (let f = 0; f < stride; f++) target[to + f] = source[from + f]!;
-      }
-      uniforms[countUniform(type)]!.value = list.length;
+    const material = variant.material;
+    this.programs.frame.solid = solid;
+    for (let t = 0; t < variant.counts.length; t++) {
+      if ((variant.counts[t] ?? 0) > 0) material.setObjects(t, lists[t] ?? [], plan.packed[t]!);
     }
-    this.quad.draw(renderer, variant.material);
+    material.uniformsNeedUpdate = true;
+    this.quad.material = material;
+    this.quad.render(renderer);
+    this.draws++;
   }
 
-  /** Colour every tile starts from (solid walls, far field). */
-  setSolidColor(packedColor: ArrayLike<number>): void {
-    this.solidColor.value.set(packedColor[0]!, packedColor[1]!, packedColor[2]!, packedColor[3]!);
-  }
-
-  private createMaterial(counts: Counts): RawShaderMaterial {
-    const parts = counts.map((count, i) => ({ type: this.types[i]!, count })).filter((p) => p.count > 0);
-    const uniforms: Record<string, IUniform> = {
-      ...this.shared,
-      u_rect: this.rect,
-      u_solid: this.solid,
-      u_solidColor: this.solidColor,
-    };
-    for (const p of parts) {
-      uniforms[dataUniform(p.type)] = { value: new Float32Array(p.count * p.type.slots * 4) };
-      uniforms[countUniform(p.type)] = { value: 0 };
-      for (const t of p.type.textures) uniforms[t] = this.textureUniforms.get(t)!;
-    }
-    const material = new RawShaderMaterial({
-      name: `three-sdf2d.distance[${parts.map((p) => `${p.type.name}:${p.count}`).join(',')}]`,
-      glslVersion: GLSL3,
-      vertexShader: tileVertexShader,
-      fragmentShader: distanceFragmentShader(parts, this.byteField),
-      uniforms,
-      depthTest: true,
-      depthWrite: true,
-    });
-    return material;
-  }
-
-  /** Frees the target, every variant program and the quad. */
+  /** Frees every variant program (the placeholder material never drew; the field is the renderer's). */
   dispose(): void {
-    this.target.dispose();
-    for (const v of this.variants.values()) v.material.dispose();
-    this.variants.clear();
-    this.pending = [];
-    (this.quad.mesh.material as RawShaderMaterial).dispose();
+    this.programs.dispose();
     this.quad.dispose();
   }
 }

@@ -3,10 +3,8 @@ import {
   HalfFloatType,
   type IUniform,
   LinearFilter,
-  Mesh,
   NormalBlending,
   RawShaderMaterial,
-  Scene,
   type Texture,
   UnsignedByteType,
   Vector2,
@@ -14,6 +12,7 @@ import {
   type WebGLRenderer,
   WebGLRenderTarget,
 } from 'three';
+import { FullScreenQuad } from 'three/examples/jsm/postprocessing/Pass.js';
 import type { LightDescriptor } from '../lights/descriptor.js';
 import {
   blitFragmentShader,
@@ -24,8 +23,8 @@ import {
   lightsFragmentShader,
   shadowFragmentShader,
 } from '../shaders/lights-glsl.js';
+import { compileMaterials } from './compile.js';
 import { growTo } from './grow.js';
-import { QuadDrawer } from './quad.js';
 
 /**
  * Pass 2: lighting on the memoised field, in two steps.
@@ -67,7 +66,8 @@ export class LightsPass {
   private readonly uvScale = new Vector2(1, 1);
   private material: RawShaderMaterial;
   private readonly blit: RawShaderMaterial;
-  private readonly quad: QuadDrawer;
+  private readonly quad = new FullScreenQuad();
+  private drawCount = 0;
   private steps = 0;
   private occluderNearestLight = false;
 
@@ -155,22 +155,11 @@ export class LightsPass {
       magFilter: LinearFilter,
     });
     this.lowResolution.texture.name = 'three-sdf2d.lights';
-    this.quad = new QuadDrawer(this.material);
   }
 
-  get camera() {
-    return this.quad.camera;
-  }
-
-  /** A scene holding the light, shading and blit materials, for `renderer.compileAsync`. */
-  compileScene(): Scene {
-    const scene = new Scene();
-    for (const m of [this.material, this.blit, this.lightMaterial]) {
-      const mesh = new Mesh(this.quad.geometry, m);
-      mesh.frustumCulled = false;
-      scene.add(mesh);
-    }
-    return scene;
+  /** Compiles the light, shading and blit programs (in parallel where the browser can). */
+  compile(renderer: WebGLRenderer): Promise<unknown> {
+    return compileMaterials(renderer, [this.material, this.blit, this.lightMaterial], null);
   }
 
   /** Rebuilds the light shader when the step count or the occluder rule changes (defines). */
@@ -211,7 +200,7 @@ export class LightsPass {
       (used.y - 0.5) / target.height,
     );
     renderer.setRenderTarget(target);
-    this.quad.draw(renderer, this.lightMaterial);
+    this.draw(renderer, this.lightMaterial);
   }
 
   /** Grows the low-resolution target and sets its viewport. */
@@ -221,21 +210,28 @@ export class LightsPass {
 
   /** Draws the shading into the currently bound target/viewport. */
   drawLights(renderer: WebGLRenderer): void {
-    this.quad.draw(renderer, this.material);
+    this.draw(renderer, this.material);
   }
 
   /** Upscales the low-resolution result into the currently bound target. */
   drawBlit(renderer: WebGLRenderer): void {
     this.blit.uniforms['u_source']!.value = this.lowResolution.texture;
     this.uvScale.set(this.used.x / this.lowResolution.width, this.used.y / this.lowResolution.height);
-    this.quad.draw(renderer, this.blit);
+    this.draw(renderer, this.blit);
   }
 
   get draws(): number {
-    return this.quad.draws;
+    return this.drawCount;
   }
   resetDraws(): void {
-    this.quad.draws = 0;
+    this.drawCount = 0;
+  }
+
+  private draw(renderer: WebGLRenderer, material: RawShaderMaterial): void {
+    this.quad.material = material;
+    material.uniformsNeedUpdate = true;
+    this.quad.render(renderer);
+    this.drawCount++;
   }
 
   private get parts(): LightPart[] {

@@ -7,16 +7,18 @@ export interface VariantPart {
   readonly count: number;
 }
 
+/**
+ * Vertex shader of the tile draws: three's full-screen triangle, cut to the tile by the scissor
+ * rectangle; `vPos` is view-space world units (world minus the view centre).
+ */
 export const tileVertexShader = /* glsl */ `
 precision highp float;
 in vec3 position;
-uniform vec4 u_rect; // tile in NDC: x0, y0, x1, y1
 uniform vec2 u_viewSize;
 out vec2 vPos;
 void main() {
-  vec2 ndc = mix(u_rect.xy, u_rect.zw, position.xy * 0.5 + 0.5);
-  vPos = ndc * 0.5 * u_viewSize;
-  gl_Position = vec4(ndc, 0.0, 1.0);
+  vPos = position.xy * 0.5 * u_viewSize;
+  gl_Position = vec4(position.xy, 0.0, 1.0);
 }
 `;
 

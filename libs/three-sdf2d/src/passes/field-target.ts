@@ -1,0 +1,48 @@
+import { HalfFloatType, LinearFilter, RedFormat, UnsignedByteType, Vector2, WebGLRenderTarget } from 'three';
+import { growTo } from './grow.js';
+
+/**
+ * The memoised field the distance pass writes and the light pass reads: colour (RGBA8) and
+ * distance (R16F, or companded R8 without float targets), linearly filtered. It only grows; a
+ * resolution scale changes the part in use, so scales are cheap to change every frame.
+ */
+export class FieldTarget {
+  readonly target: WebGLRenderTarget;
+  /** Texels in use (the viewport); the rest of the target is stale. */
+  readonly used = new Vector2(1, 1);
+
+  constructor(
+    /** Distance stored as companded 8-bit (no float render targets). */
+    readonly byteField: boolean,
+  ) {
+    this.target = new WebGLRenderTarget(1, 1, {
+      count: 2,
+      depthBuffer: true,
+      minFilter: LinearFilter,
+      magFilter: LinearFilter,
+      type: UnsignedByteType,
+    });
+    const distance = this.target.textures[1]!;
+    distance.type = byteField ? UnsignedByteType : HalfFloatType;
+    distance.format = RedFormat;
+    distance.name = 'three-sdf2d.distance';
+    this.target.textures[0]!.name = 'three-sdf2d.color';
+  }
+
+  get color() {
+    return this.target.textures[0]!;
+  }
+
+  get distance() {
+    return this.target.textures[1]!;
+  }
+
+  /** Grows the target if needed and uses `width × height` of it. */
+  resize(width: number, height: number): void {
+    growTo(this.target, this.used, width, height);
+  }
+
+  dispose(): void {
+    this.target.dispose();
+  }
+}
