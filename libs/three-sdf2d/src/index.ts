@@ -44,6 +44,7 @@ export {
   invertedTunnelDescriptor,
 } from './drawables/segments.js';
 export { Shape, type ShapeColorOptions } from './drawables/shape.js';
+export * from './effects/index.js';
 export { defineLight, Light, type LightDescriptor, type LightDescriptorInput } from './lights/descriptor.js';
 export { CircleLight, circleLightDescriptor, Flashlight, flashlightDescriptor } from './lights/lights.js';
 export { type Drawable, SdfRenderer, type SdfRendererEventMap } from './renderer.js';
@@ -56,4 +57,4 @@ export {
   type SdfRendererOptions,
   type SdfSettings,
 } from './settings.js';
-export { createValueNoiseTexture } from './textures.js';
+export * from './textures/index.js';

@@ -27,7 +27,7 @@ import {
   type SdfSettings,
 } from './settings.js';
 import { lightCountUniform, lightDataUniform } from './shaders/lights-glsl.js';
-import { createPaletteTexture, createValueNoiseTexture, updatePalette } from './textures.js';
+import { createPaletteTexture, createValueNoiseTexture, updatePalette } from './textures/cpu-textures.js';
 
 /** Anything `add()` accepts. */
 export type Drawable = Shape | Light;

@@ -1,5 +1,5 @@
 import { RawShaderMaterial, type WebGLRenderer } from 'three';
-import { FullScreenQuad } from 'three/examples/jsm/postprocessing/Pass.js';
+import { FullScreenQuad } from 'three/addons/postprocessing/Pass.js';
 import { BYTE_FIELD_KNEE } from '../shaders/distance-glsl.js';
 import type { Rect } from '../tiles/binning.js';
 import type { PlannedTile } from '../tiles/plan.js';

@@ -1,4 +1,4 @@
-// Public API of the runtime helpers; re-exported from the package root.
+// Runtime helpers (frame loop, quality, context loss, insights); re-exported from the package root.
 export {
   type AnimationCallback,
   type AnimationFrame,
@@ -22,9 +22,6 @@ export {
 } from './context-loss-simulator.js';
 export { GpuTimer } from './gpu-timer.js';
 export { type PassInsights, RendererInsights, type SdfInsights } from './insights.js';
-export { MotionBlur, type MotionBlurOptions } from './motion-blur.js';
-export { MotionBlurPass } from './motion-blur-pass.js';
-export { createNoiseTexture, type NoiseTexture, type NoiseTextureOptions } from './noise-texture.js';
 export {
   createQualityLadder,
   type QualityLadder,

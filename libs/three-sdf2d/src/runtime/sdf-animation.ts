@@ -1,3 +1,4 @@
+import { MotionBlur } from '../effects/motion-blur.js';
 import type { SdfRenderer } from '../renderer.js';
 import {
   type AnimationFrame,
@@ -8,7 +9,6 @@ import {
 import { QualityAutoscaler, type QualityAutoscalerOptions } from './autoscaler.js';
 import { ContextLossHandler } from './context-loss.js';
 import { RendererInsights } from './insights.js';
-import { MotionBlur } from './motion-blur.js';
 
 /** Options of {@link runSdfAnimation}. */
 export interface SdfAnimationOptions extends Omit<AnimationOptions, 'frameListener'> {

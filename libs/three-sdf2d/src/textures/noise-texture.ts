@@ -11,7 +11,7 @@ import {
   WebGLRenderTarget,
 } from 'three';
 import { FullScreenQuad } from 'three/addons/postprocessing/Pass.js';
-import { noiseFragmentShader, noiseVertexShader } from './noise-glsl.js';
+import { noiseFragmentShader, noiseVertexShader } from '../shaders/noise-glsl.js';
 
 /** Options of {@link createNoiseTexture}; defaults are sdf-2d's `renderNoise` suggestion. */
 export interface NoiseTextureOptions {
