@@ -4,10 +4,12 @@ import {
   type DirectionsMessage,
   GameState,
   type JoinOptions,
+  type MinimapMessage,
   ROOM_NAME,
   ServerMessage,
   type SimEvent,
   type WelcomeMessage,
+  type World,
 } from '@decla-red/game-core';
 import type { GameStore } from '../store/game-store.js';
 import { emptyFrame, type FrameState } from '../world/frame.js';
@@ -63,6 +65,10 @@ export class GameSession {
   private leaving = false;
   private lastAim = { x: 1, y: 0 };
   private pinged = false;
+  /** Latest minimap payload (planet owners, allies), or null before the first. */
+  minimap: MinimapMessage | null = null;
+  /** Who killed the own character, until it respawns (kill cam). */
+  killerId: string | null = null;
 
   private constructor(
     readonly room: Room<unknown, GameState>,
@@ -82,7 +88,15 @@ export class GameSession {
     });
     room.onMessage(ServerMessage.events, (events: SimEvent[]) => {
       if (!Array.isArray(events)) return;
+      for (const e of events) {
+        if (e.type === 'kill' && e.victimId === this.selfId && e.killerId !== this.selfId)
+          this.killerId = e.killerId;
+        if (e.type === 'respawn' && e.id === this.selfId) this.killerId = null;
+      }
       for (const listener of this.eventListeners) listener(events, this.selfId);
+    });
+    room.onMessage(ServerMessage.minimap, (m: MinimapMessage) => {
+      if (m && Array.isArray(m.owners) && Array.isArray(m.allies)) this.minimap = m;
     });
     room.onMessage(ServerMessage.rejected, () => {
       // Rejections are counted by the server; nothing for the player to do.
@@ -211,8 +225,15 @@ export class GameSession {
       alive: self?.alive ?? false,
       health: self?.health ?? 0,
       respawnIn: self?.respawnIn ?? 0,
+      watching: self?.alive ? null : this.killerId,
     };
     if (!sameSelf(store.self, nextSelf)) store.patch({ self: nextSelf });
+  }
+
+  /** This round's world as the client generates it from the seed, or null before the first patch. */
+  roundWorld(): World | null {
+    const round = this.room.state?.round;
+    return round && round.seed !== 0 ? CoreStepper.worldFor(round.seed, round.worldSize) : null;
   }
 
   /** Own character's last authoritative state (for the camera while dead). */

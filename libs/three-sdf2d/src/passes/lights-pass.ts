@@ -1,21 +1,21 @@
 import {
   HalfFloatType,
   LinearFilter,
-  Mesh,
-  Scene,
+  type ShaderMaterial,
   UnsignedByteType,
   Vector2,
   type WebGLRenderer,
   WebGLRenderTarget,
 } from 'three';
+import { FullScreenQuad } from 'three/addons/postprocessing/Pass.js';
 import type { ViewTransform } from '../coordinates.js';
 import type { Light, LightDescriptor } from '../lights/descriptor.js';
 import { LightBuffer, type LightBufferSettings } from '../lights/light-buffer.js';
 import { BlitMaterial } from '../materials/blit-material.js';
 import { type FieldTextures, LightMaterial } from '../materials/light-material.js';
 import { type ShadingLook, ShadingMaterial } from '../materials/shading-material.js';
+import { compileMaterials } from './compile.js';
 import { growTo } from './grow.js';
-import { QuadDrawer } from './quad.js';
 
 /** Settings the lighting pass reads each frame. */
 export interface LightsPassSettings extends LightBufferSettings, ShadingLook {
@@ -63,7 +63,8 @@ export class LightsPass {
   private readonly lightMaterial: LightMaterial;
   private readonly shading: ShadingMaterial;
   private readonly blit = new BlitMaterial();
-  private readonly quad: QuadDrawer;
+  private readonly quad = new FullScreenQuad();
+  private drawCount = 0;
   private readonly lightSize = new Vector2();
   private readonly lowSize = new Vector2();
 
@@ -92,25 +93,14 @@ export class LightsPass {
       magFilter: LinearFilter,
     });
     this.lowResolution.texture.name = 'three-sdf2d.lights';
-    this.quad = new QuadDrawer(this.shading);
   }
 
-  get camera() {
-    return this.quad.camera;
+  /** Compiles the light, shading and blit programs (in parallel where the browser can). */
+  compile(renderer: WebGLRenderer): Promise<unknown> {
+    return compileMaterials(renderer, [this.shading, this.blit, this.lightMaterial], null);
   }
 
-  /** A scene holding the light, shading and blit materials, for `renderer.compileAsync`. */
-  compileScene(): Scene {
-    const scene = new Scene();
-    for (const m of [this.shading, this.blit, this.lightMaterial]) {
-      const mesh = new Mesh(this.quad.geometry, m);
-      mesh.frustumCulled = false;
-      scene.add(mesh);
-    }
-    return scene;
-  }
-
-  /** Sets the shadow trace's defines ahead of {@link compileScene} (they recompile). */
+  /** Sets the shadow trace's defines ahead of {@link compile} (they recompile). */
   setShadowTrace(steps: number, secondShadows: boolean): void {
     this.lightMaterial.shadowSteps = steps;
     this.lightMaterial.occluderNearestLight = !secondShadows;
@@ -119,7 +109,7 @@ export class LightsPass {
   /** Uploads and bins the lights, sums them, shades the field into `target` (null: canvas). */
   render(renderer: WebGLRenderer, frame: LightsFrame, target: WebGLRenderTarget | null): void {
     const s = frame.settings;
-    this.quad.draws = 0;
+    this.drawCount = 0;
     this.lights.update(frame.lights, frame.view, s);
     const light = this.lightMaterial;
     this.setShadowTrace(s.shadowTraceCount, s.secondShadows);
@@ -142,7 +132,7 @@ export class LightsPass {
       size: this.lightSize,
     });
     renderer.setRenderTarget(this.lightTarget);
-    this.quad.draw(renderer, light);
+    this.draw(renderer, light);
 
     const eightBit = target ? target.texture.type === UnsignedByteType : true;
     const dither = s.dithering && eightBit;
@@ -151,7 +141,7 @@ export class LightsPass {
       this.shading.encodeSrgb = frame.encodeSrgb;
       this.shading.dither = dither;
       renderer.setRenderTarget(target);
-      this.quad.draw(renderer, this.shading);
+      this.draw(renderer, this.shading);
       this.shadingSize.set(frame.outputWidth, frame.outputHeight);
       return;
     }
@@ -160,19 +150,27 @@ export class LightsPass {
     this.shading.encodeSrgb = false;
     this.shading.dither = false;
     renderer.setRenderTarget(this.lowResolution);
-    this.quad.draw(renderer, this.shading);
+    this.draw(renderer, this.shading);
     this.lowSize.set(this.lowResolution.width, this.lowResolution.height);
     this.blit.setSource(this.lowResolution.texture, this.used, this.lowSize);
     this.blit.encodeSrgb = frame.encodeSrgb;
     this.blit.dither = dither;
     renderer.setRenderTarget(target);
-    this.quad.draw(renderer, this.blit);
+    this.draw(renderer, this.blit);
     this.shadingSize.copy(this.used);
   }
 
   /** Draw calls of the last frame. */
   get draws(): number {
-    return this.quad.draws;
+    return this.drawCount;
+  }
+
+  private draw(renderer: WebGLRenderer, material: ShaderMaterial): void {
+    this.quad.material = material;
+    // The same program may draw again with new values (three re-uploads only when told).
+    material.uniformsNeedUpdate = true;
+    this.quad.render(renderer);
+    this.drawCount++;
   }
 
   dispose(): void {
