@@ -12,6 +12,8 @@ test.beforeEach(async ({ page, preview }) => {
 test('4,096 lights of two types: binned per tile equals every light everywhere (within 1 level)', async ({
   page,
 }, testInfo) => {
+  // The reference evaluates 4,096 lights at every texel: slow on SwiftShader under load.
+  test.setTimeout(240_000);
   const binned = await renderScene(page, 'manyLights');
   const everywhere = await renderScene(page, 'manyLights', { settings: { lightBinning: false } });
   writeFileSync(testInfo.outputPath('many-lights.png'), scenePng(binned, 3));

@@ -54,7 +54,8 @@ function manyLights(): Scene {
     [220, 160, 9],
   ] as const)
     drawables.push(new Circle(V(x, y), r, { color: 0xdddddd }));
-  return { drawables, settings: { ambientLight: new THREE.Color(0.02, 0.02, 0.02) } };
+  // A quarter-resolution light pass keeps the all-lights-everywhere reference affordable on SwiftShader.
+  return { drawables, settings: { ambientLight: new THREE.Color(0.02, 0.02, 0.02), shadowScale: 0.25 } };
 }
 
 export const lightScenes: Record<string, () => Scene> = {
