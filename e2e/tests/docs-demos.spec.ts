@@ -2,7 +2,18 @@ import { expect, test, waitForReady } from '../support/docs-server.js';
 import { distinctColors, fractionNear, readPixels } from '../support/pixels.js';
 
 // Every live demo draws a non-blank canvas. Small canvases: SwiftShader needs ~0.2–2 s a frame.
-const DEMOS = ['tunnel', 'metaballs', 'rain', 'blob', 'thousands', 'many-lights', 'custom-light', 'react'];
+const DEMOS = [
+  'tunnel',
+  'metaballs',
+  'rain',
+  'blob',
+  'thousands',
+  'many-lights',
+  'thousand-lights',
+  'neon',
+  'custom-light',
+  'react',
+];
 const SIZE = '?w=240&h=150';
 
 test('the demo list here matches the site navigation (a new demo cannot go untested)', async ({

@@ -74,6 +74,26 @@ export const demos: readonly DemoEntry[] = [
     source: () => import('./many-lights.ts?raw'),
   },
   {
+    id: 'thousand-lights',
+    title: '1,024 lights',
+    file: 'thousand-lights.ts',
+    summary:
+      'A thousand and twenty-four ranged circle lights over three hundred pebbles: each tile of the light pass loops only over the lights that reach it.',
+    beyond: true,
+    load: () => import('./thousand-lights.js'),
+    source: () => import('./thousand-lights.ts?raw'),
+  },
+  {
+    id: 'neon',
+    title: 'Neon',
+    file: 'neon.ts',
+    summary:
+      'LineLights as neon tubes and a sweeping laser; posts and a ball cast soft shadows from the whole length of every tube.',
+    beyond: true,
+    load: () => import('./neon.js'),
+    source: () => import('./neon.ts?raw'),
+  },
+  {
     id: 'custom-light',
     title: 'Custom light and shape',
     file: 'custom-light.ts',

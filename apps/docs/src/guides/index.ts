@@ -2,6 +2,7 @@ import customShapes from './custom-shapes.md';
 import gettingStartedReact from './getting-started-react.md';
 import gettingStartedThree from './getting-started-three.md';
 import hosting from './hosting.md';
+import lights from './lights.md';
 import performance from './performance.md';
 
 /** A Markdown guide, rendered to HTML at build time. */
@@ -14,6 +15,7 @@ export interface Guide {
 export const guides: readonly Guide[] = [
   { id: 'three', title: 'Getting started: three.js', html: gettingStartedThree },
   { id: 'react', title: 'Getting started: React', html: gettingStartedReact },
+  { id: 'lights', title: 'Lights', html: lights },
   { id: 'custom', title: 'Custom shapes and lights', html: customShapes },
   { id: 'performance', title: 'Performance tuning', html: performance },
   { id: 'hosting', title: 'Hosting the game server', html: hosting },
