@@ -10,8 +10,11 @@ import {
   type Simulation,
   type WelcomeMessage,
 } from '@decla-red/game-core';
+import type { Counter } from 'prom-client';
 import type { GameRoomOptions } from '../src/config/room-options.js';
+import { gameMetrics } from '../src/http/metrics.js';
 import { GameRoom } from '../src/room/GameRoom.js';
+import type { Session } from '../src/room/session.js';
 import { createGameServer, type GameServer } from '../src/server.js';
 
 /** A game server on a free 127.0.0.1 port with the testing SDK pointed at it. */
@@ -110,4 +113,33 @@ export async function join(t: TestGame, room: GameRoom, options: object): Promis
   client.onMessage('rejected', (message: { type: string; reason: string }) => rejected.push(message));
   await client.waitForInitialState();
   return { client, welcome, events, directions, rejected };
+}
+
+/** The room's session of a client (white-box: the room keeps them private). */
+export function sessionOf(room: GameRoom, sessionId: string): Session {
+  const session = (room as unknown as { sessions: Map<string, Session> }).sessions.get(sessionId);
+  if (!session) throw new Error(`no session ${sessionId}`);
+  return session;
+}
+
+/** Sum of a process metric's counter over the series whose labels match `labels`. */
+export async function counted<L extends string>(
+  pick: (m: ReturnType<typeof gameMetrics>) => Counter<L>,
+  labels: Partial<Record<L, string>> = {},
+): Promise<number> {
+  const { values } = await pick(gameMetrics()).get();
+  return values
+    .filter((v) => Object.entries(labels).every(([k, x]) => (v.labels as Record<string, unknown>)[k] === x))
+    .reduce((sum, v) => sum + v.value, 0);
+}
+
+/** Resolves with the close code when the SDK room leaves. */
+export function leaveCode(joined: Joined): Promise<number> {
+  joined.client.reconnection.enabled = false;
+  return new Promise<number>((resolve) => joined.client.onLeave(resolve));
+}
+
+/** A valid input message (the game client's shape). */
+export function input(seq: number, aimAngle = 0, moveX = 0, shoot = false) {
+  return { seq, moveX, moveY: 0, aimX: Math.cos(aimAngle), aimY: Math.sin(aimAngle), shoot };
 }

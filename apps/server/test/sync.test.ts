@@ -13,7 +13,6 @@ import {
 import { describe, expect, it } from 'vitest';
 import { degrees, directionsFor, eventsFor, inView } from '../src/room/fanout.js';
 import { metadataChanged, roomMetadata } from '../src/room/metadata.js';
-import { ClientBudget, TokenBucket } from '../src/room/rate-limit.js';
 import { StateSync, writeCharacter, writeProjectile } from '../src/room/state-sync.js';
 
 describe('StateSync', () => {
@@ -132,17 +131,7 @@ describe('fan-out', () => {
   });
 });
 
-describe('limits and listing', () => {
-  it('refills a token bucket over time', () => {
-    const bucket = new TokenBucket(10, 2, 0);
-    expect([bucket.take(0), bucket.take(0), bucket.take(0)]).toEqual([true, true, false]);
-    expect(bucket.take(100)).toBe(true);
-    const budget = new ClientBudget();
-    let allowed = 0;
-    for (let i = 0; i < 20; i++) if (budget.allow('clientStats', 1000)) allowed++;
-    expect(allowed).toBe(3);
-  });
-
+describe('listing', () => {
   it('reports round progress as whole percent of the leading score', () => {
     const meta = roomMetadata({
       name: 'n',

@@ -40,7 +40,19 @@ export class GameMetrics {
   });
   readonly rejectedMessages = new Counter({
     name: 'decla_rejected_messages_total',
-    help: 'Client messages dropped by validation or flood limits',
+    help: 'Invalid client messages (failed schema or unknown type); each is a strike',
+    labelNames: ['reason'] as const,
+    registers: [this.registry],
+  });
+  readonly throttledMessages = new Counter({
+    name: 'decla_throttled_messages_total',
+    help: 'Valid client messages over their type budget, dropped without a strike (the newest is applied when the budget refills)',
+    labelNames: ['type'] as const,
+    registers: [this.registry],
+  });
+  readonly kickedClients = new Counter({
+    name: 'decla_kicked_clients_total',
+    help: 'Clients closed by the room (4002), by reason (strikes = too many invalid messages)',
     labelNames: ['reason'] as const,
     registers: [this.registry],
   });

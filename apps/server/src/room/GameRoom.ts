@@ -19,9 +19,9 @@ import {
 } from '../config/room-options.js';
 import { gameMetrics } from '../http/metrics.js';
 import { compactEvent, directionsFor, eventsFor } from './fanout.js';
-import { applyMessage, type InboxType } from './inbox.js';
+import { type InboxType, receive, strike } from './inbox.js';
 import { metadataChanged, type RoomMetadata, roomMetadata } from './metadata.js';
-import { ClientBudget } from './rate-limit.js';
+import { MAX_MESSAGES_PER_SECOND } from './rate-limit.js';
 import { Session } from './session.js';
 import { SimClock } from './sim-clock.js';
 import { StateSync } from './state-sync.js';
@@ -40,9 +40,6 @@ function phaseOf(roomId: string, periodMs: number): number {
  * loss, so it keeps its window; it can do nothing with it but come back politely.)
  */
 const NO_RECONNECT_CODES = new Set<number>([CloseCode.WITH_ERROR]);
-
-/** Colyseus' hard per-client message cap; far above honest traffic (inputs ≤ 60/s). */
-const MAX_MESSAGES_PER_SECOND = 240;
 
 /**
  * The decla.red room: thin glue between Colyseus and the game-core {@link Simulation}. The
@@ -177,6 +174,8 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
   private tick(deltaMs: number): void {
     // Nothing accumulates while paused: the world resumes where it stopped.
     if (this.sessions.size === 0) return;
+    const now = Date.now();
+    for (const session of this.sessions.values()) if (session.connected) session.limits.flush(now);
     const events = this.stepClock.run(this.sim, deltaMs, this.metrics);
     for (const event of events) this.pending.push(event);
   }
@@ -252,28 +251,18 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     session.client.send(ServerMessage.welcome, message);
   }
 
-  /** Validates and applies one client message; anything wrong is dropped, never thrown. */
+  /** Validates and applies one client message (inbox.ts); anything wrong is a strike, never thrown. */
   private handle(client: Client, type: InboxType, message: unknown): void {
     const session = this.sessions.get(client.sessionId);
     if (!session) return;
-    const problem = session.budget.allow(type, Date.now())
-      ? applyMessage({ sim: this.sim, metrics: this.metrics }, session, type, message)
-      : 'rate limit';
+    const problem = receive({ sim: this.sim, metrics: this.metrics }, session, type, message, Date.now());
     if (problem !== null) this.reject(client, type, problem);
   }
 
-  /** Counts a dropped message, tells the client (at most once a second), drops persistent abusers. */
+  /** An invalid message: a strike (inbox.ts), which closes the client with 4002 once they overflow. */
   private reject(client: Client, type: string, reason: string): void {
     const session = this.sessions.get(client.sessionId);
-    this.metrics.rejectedMessages.inc({ reason: reason === 'rate limit' ? 'rate_limit' : 'invalid' });
-    if (!session) return;
-    session.budget.strikes++;
-    const now = Date.now();
-    if (now - session.lastRejectedAt >= 1000) {
-      session.lastRejectedAt = now;
-      client.send(ServerMessage.rejected, { type: type.slice(0, 40), reason });
-    }
-    if (session.budget.strikes > ClientBudget.maxStrikes) client.leave(CloseCode.WITH_ERROR);
+    strike({ sim: this.sim, metrics: this.metrics }, session, type, reason, Date.now());
   }
 
   /** Persists the lobby listing when something shown there changed. */

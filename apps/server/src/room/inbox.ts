@@ -1,47 +1,101 @@
+import { CloseCode } from '@colyseus/core';
 import {
+  ClientMessageSchemas,
+  check,
   clampViewArea,
+  ServerMessage,
   type Simulation,
-  validateClientStats,
-  validateInput,
-  validateView,
 } from '@decla-red/game-core';
 import type { GameMetrics } from '../http/metrics.js';
 import type { Session } from './session.js';
 
 /** Client message types the room accepts. */
-export type InboxType = 'input' | 'view' | 'clientStats';
+export type InboxType = keyof typeof ClientMessageSchemas;
+
+/** What the inbox needs from its room. */
+export interface InboxContext {
+  sim: Simulation;
+  metrics: GameMetrics;
+}
 
 /**
- * Validates one client message and applies it: input to the simulation, view size to the session
- * (bounded by the fair view), frame-rate reports to the metrics. Returns why it was refused, or
- * null when it was applied. Never throws.
+ * Takes one client message: validates it by its declared schema, then applies it within its
+ * budget (input to the simulation, view size to the session, bounded by the fair view; frame-rate
+ * reports to the metrics). Over-budget valid messages are counted in
+ * `decla_throttled_messages_total` and never strike; the newest is applied when the budget refills
+ * (`session.limits.flush`, each tick). Returns why an invalid message was refused (a strike), else null. Never
+ * throws.
  */
-export function applyMessage(
-  ctx: { sim: Simulation; metrics: GameMetrics },
+export function receive(
+  ctx: InboxContext,
   session: Session,
   type: InboxType,
   message: unknown,
+  now: number,
 ): string | null {
+  if (session.limits.closed) return null;
+  const apply = validated(ctx, session, type, message);
+  if (typeof apply === 'string') return apply;
+  if (!session.limits.offer(type, now, apply)) ctx.metrics.throttledMessages.inc({ type });
+  return null;
+}
+
+/**
+ * Counts an invalid message as a strike: tells the client why (at most once a second) and closes
+ * it with 4002 (no reconnection window) once the strikes overflow. Returns true when it closed.
+ */
+export function strike(
+  ctx: InboxContext,
+  session: Session | undefined,
+  type: string,
+  reason: string,
+  now: number,
+): boolean {
+  if (session?.limits.closed) return false;
+  ctx.metrics.rejectedMessages.inc({ reason: 'invalid' });
+  if (!session?.connected) return false;
+  const over = session.limits.strikes.add(now);
+  if (now - session.lastRejectedAt >= 1000) {
+    session.lastRejectedAt = now;
+    session.client.send(ServerMessage.rejected, { type: type.slice(0, 40), reason: reason.slice(0, 200) });
+  }
+  if (!over) return false;
+  session.limits.closed = true;
+  ctx.metrics.kickedClients.inc({ reason: 'strikes' });
+  session.client.leave(CloseCode.WITH_ERROR);
+  return true;
+}
+
+/** The message's effect as a closure, or why it is invalid. */
+function validated(
+  ctx: InboxContext,
+  session: Session,
+  type: InboxType,
+  message: unknown,
+): (() => void) | string {
   if (type === 'input') {
-    const input = validateInput(message);
+    const input = check(ClientMessageSchemas.input, message);
     if (!input.ok) return input.error;
     const { moveX, moveY, aimX, aimY, shoot } = input.value;
-    ctx.sim.setInput(session.id, { move: { x: moveX, y: moveY }, aim: { x: aimX, y: aimY }, shoot });
-    return null;
+    return () =>
+      ctx.sim.setInput(session.id, { move: { x: moveX, y: moveY }, aim: { x: aimX, y: aimY }, shoot });
   }
   if (type === 'view') {
-    const view = validateView(message);
+    const view = check(ClientMessageSchemas.view, message);
     if (!view.ok) return view.error;
     // Bounded once here, so asking for a larger view than the fair one never widens the interest.
     const bounded = clampViewArea({ x: 0, y: 0, ...view.value });
-    session.interest.width = bounded.width;
-    session.interest.height = bounded.height;
-    return null;
+    return () => {
+      session.interest.width = bounded.width;
+      session.interest.height = bounded.height;
+    };
   }
-  const stats = validateClientStats(message);
+  const stats = check(ClientMessageSchemas.clientStats, message);
   if (!stats.ok) return stats.error;
-  ctx.metrics.clientFps.observe(stats.value.fps);
-  ctx.metrics.clientDistanceScale.observe(stats.value.distanceScale);
-  ctx.metrics.clientLightsScale.observe(stats.value.lightsScale);
-  return null;
+  const { fps, distanceScale, lightsScale } = stats.value;
+  return () => {
+    ctx.metrics.clientFps.observe(fps);
+    ctx.metrics.clientDistanceScale.observe(distanceScale);
+    ctx.metrics.clientLightsScale.observe(lightsScale);
+  };
 }

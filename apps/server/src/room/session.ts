@@ -1,6 +1,6 @@
 import type { Client } from '@colyseus/core';
 import { ClientInterest } from './interest.js';
-import { ClientBudget } from './rate-limit.js';
+import { ClientLimits } from './rate-limit.js';
 
 /** First byte codes of full-state and patch frames (Colyseus Protocol.ROOM_STATE / ROOM_STATE_PATCH). */
 const STATE_CODES = new Set([14, 15]);
@@ -15,7 +15,8 @@ export interface SentBytes {
 /** What the room keeps per human player, across reconnections. */
 export class Session {
   readonly interest = new ClientInterest();
-  readonly budget = new ClientBudget();
+  /** Message budgets, deferred over-budget messages and strikes (see rate-limit.ts). */
+  readonly limits = new ClientLimits();
   readonly sent: SentBytes = { patch: 0, message: 0 };
   connected = true;
   /** The `welcome` message is due (after joining and after every reconnection). */
@@ -39,6 +40,8 @@ export class Session {
     this.client = client;
     this.connected = true;
     this.needsWelcome = true;
+    // Messages held back before a drop belong to the old connection.
+    this.limits.forgetDeferred();
     client.view = this.interest.reset();
     const raw = client.raw.bind(client);
     client.raw = (data, options, cb) => {

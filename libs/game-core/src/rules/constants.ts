@@ -152,6 +152,13 @@ export const PLAYER_LIMIT = 16;
 export const PHYSICS_HZ = 200;
 /** Network patch rate suggested to the server (decla.red used 25 Hz; the issue asks for 20). */
 export const PATCH_HZ = 20;
+/**
+ * Most inputs per second the game client sends, whatever the display's refresh rate: changes between
+ * two sends are coalesced into the later one. 40 Hz is 25 ms, exactly 5 physics steps at
+ * {@link PHYSICS_HZ} and 2 inputs per patch at {@link PATCH_HZ}, so every send lands on a step and
+ * the server's echo of it comes with the next patch or the one after.
+ */
+export const INPUT_HZ = 40;
 /** Every player sees 1920×1080×4 world units² whatever the aspect ratio. */
 export const FAIR_VIEW_AREA = 1920 * 1080 * 4;
 /** Ours: the fair view's aspect ratio is clamped to [1/3, 3] so no window shape sees much further. */
