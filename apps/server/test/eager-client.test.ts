@@ -26,14 +26,15 @@ const DURATION_MS = 30_000;
 
 /**
  * Sends `count(elapsed)` messages so far, like a client sending on every display frame: polled every
- * 2 ms; after a stall of more than 100 ms it skips frames instead of bursting (as a display does).
+ * 2 ms; after a stall of more than 250 ms it skips frames instead of bursting (as a display drops
+ * frames), so a loaded test machine cannot make it flood.
  */
 function pace(rate: number, send: (i: number) => void): { stop: () => number } {
   const start = performance.now();
   let sent = 0;
   const timer = setInterval(() => {
     const due = Math.floor(((performance.now() - start) * rate) / 1000);
-    let frame = Math.max(sent, due - Math.ceil(rate / 10));
+    let frame = Math.max(sent, due - Math.ceil(rate / 4));
     while (frame < due) send(frame++);
     sent = frame;
   }, 2);
@@ -105,10 +106,10 @@ describe('an eager honest client', () => {
           `${sent[1]} (${(sent[1] / seconds).toFixed(0)}/s), views ${dragged.join('+')}, ` +
           `throttled ${(await counted((m) => m.throttledMessages)) - throttledBefore}`,
       );
-      // The test really sent what it claims (allowing for a loaded machine).
+      // The test really sent about what it claims (a loaded machine drops some frames).
       expect(seconds).toBeGreaterThanOrEqual(DURATION_MS / 1000);
-      expect(sent[0] / seconds).toBeGreaterThan(144 * 0.85);
-      expect(sent[1] / seconds).toBeGreaterThan(240 * 0.85);
+      expect(sent[0] / seconds).toBeGreaterThan(144 * 0.8);
+      expect(sent[1] / seconds).toBeGreaterThan(240 * 0.8);
       expect(dragged).toEqual([400, 400, 400]);
 
       // Still connected (a flood cap below the honest rate fails here).

@@ -78,7 +78,7 @@ export class GameLoop {
     }
     const { width, height } = this;
     const view = fairView(width, height);
-    session.sendView(view.width, view.height);
+    session.sendView(view.width, view.height, now);
     const controls = this.input.read(now, this.selfScreen);
     const frame = session.update(now, controls, view.width, view.height);
     this.index.update(frame);

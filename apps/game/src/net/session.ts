@@ -13,6 +13,7 @@ import type { GameStore } from '../store/game-store.js';
 import { emptyFrame, type FrameState } from '../world/frame.js';
 import { CoreStepper } from './core-stepper.js';
 import { buildFrame } from './frame-builder.js';
+import { InputPacer, ViewDebouncer } from './pacing.js';
 import { Predictor } from './predictor.js';
 import { SnapshotBuffer } from './snapshot-buffer.js';
 import {
@@ -56,10 +57,9 @@ export class GameSession {
   private readonly eventListeners = new Set<EventListener>();
   private directions: DirectionsMessage = { allies: [], enemies: [] };
   private timers: ReturnType<typeof setInterval>[] = [];
-  private lastInputKey = '';
-  private lastInputAt = 0;
+  private readonly inputPacer = new InputPacer();
+  private readonly viewDebouncer = new ViewDebouncer();
   private seq = 0;
-  private viewKey = '';
   private leaving = false;
   private lastAim = { x: 1, y: 0 };
 
@@ -90,7 +90,8 @@ export class GameSession {
     room.onReconnect(() => {
       this.buffer.clear();
       this.predictor?.stop();
-      this.viewKey = '';
+      this.viewDebouncer.reset();
+      this.inputPacer.reset();
       store.getState().patch({ connection: 'connected' });
     });
     room.onLeave((code) => this.onLeave(code));
@@ -139,12 +140,13 @@ export class GameSession {
     this.store.getState().patch({ screen: 'lobby', connection: 'idle' });
   }
 
-  /** Tells the server how much world the window shows (it bounds it to the fair view). */
-  sendView(width: number, height: number): void {
-    const key = `${Math.round(width)}x${Math.round(height)}`;
-    if (key === this.viewKey) return;
-    this.viewKey = key;
-    this.room.send(ClientMessage.view, { width: Math.round(width), height: Math.round(height) });
+  /**
+   * Tells the server how much world the window shows (it bounds it to the fair view). Call every
+   * frame: the first size goes out at once, later ones once a resize has settled (pacing.ts).
+   */
+  sendView(width: number, height: number, now = performance.now()): void {
+    const size = this.viewDebouncer.offer(now, width, height);
+    if (size) this.room.send(ClientMessage.view, size);
   }
 
   /** Frame-rate report for the server's metrics. */
@@ -157,16 +159,17 @@ export class GameSession {
     });
   }
 
-  /** Advances prediction, sends input when it changed (or every 200 ms), rebuilds {@link frame}. */
+  /**
+   * Advances prediction, sends input (at most 40 a second whatever the frame rate, changes in
+   * between coalesced; resent every 200 ms while unchanged), rebuilds {@link frame}.
+   */
   update(now: number, input: ControlInput, viewWidth: number, viewHeight: number): FrameState {
     if (Math.hypot(input.aimX, input.aimY) > 1e-6) this.lastAim = { x: input.aimX, y: input.aimY };
     const move = { moveX: input.moveX, moveY: input.moveY, aimX: this.lastAim.x, aimY: this.lastAim.y };
-    const key = `${move.moveX.toFixed(2)},${move.moveY.toFixed(2)},${move.aimX.toFixed(2)},${move.aimY.toFixed(2)},${input.shoot}`;
-    if (key !== this.lastInputKey || now - this.lastInputAt > 200) {
-      this.lastInputKey = key;
-      this.lastInputAt = now;
+    const due = this.inputPacer.offer(now, { ...move, shoot: input.shoot });
+    if (due) {
       this.seq = (this.seq + 1) >>> 0;
-      this.room.send(ClientMessage.input, { seq: this.seq, ...move, shoot: input.shoot });
+      this.room.send(ClientMessage.input, { seq: this.seq, ...due });
     }
     this.predictor?.advance(now, { ...move, shoot: false });
     return buildFrame(this, now, viewWidth, viewHeight, this.directions, this.lastAim);
