@@ -44,7 +44,8 @@ const NO_RECONNECT_CODES = new Set<number>([CloseCode.WITH_ERROR]);
 /**
  * The decla.red room: thin glue between Colyseus and the game-core {@link Simulation}. The
  * simulation runs on fixed steps (its own accumulator); the schema is synced and each client's
- * StateView updated at the patch rate; input is validated and rate-limited before it reaches the
+ * StateView updated at the patch rate; messages are checked by their schemas and held to per-type
+ * budgets, with decaying strikes for invalid ones (inbox.ts, rate-limit.ts), before they reach the
  * simulation.
  *
  * @example

@@ -8,9 +8,16 @@ export const ROOM_NAME = 'decla.red';
 
 /** Messages a client sends. */
 export const ClientMessage = {
-  /** Movement, aim and trigger; send on change and at least every 250 ms while held. */
+  /**
+   * Movement, aim and trigger. Send on change, at most `INPUT_HZ` (40) a second, coalescing the
+   * changes in between, and every 200 ms while unchanged. The server takes 60 a second (burst 20);
+   * more are dropped without penalty, the newest applied once the budget refills.
+   */
   input: 'input',
-  /** Size of the client's view rectangle in world units; the server bounds it by the fair view. */
+  /**
+   * Size of the client's view rectangle in world units; the server bounds it by the fair view.
+   * Debounce resizes (the server takes 4 a second, burst 8).
+   */
   view: 'view',
   /** Frame-rate report every 15 s, collected into the server's Prometheus histogram. */
   clientStats: 'clientStats',
@@ -29,7 +36,10 @@ export const ServerMessage = {
    * hit, respawn, point) and those of global interest (kill, captured, roundEnd, roundStart).
    */
   events: 'events',
-  /** The server dropped one of your messages; `reason` says why. At most one per second. */
+  /**
+   * The server refused one of your messages as invalid (a strike); `reason` says why. At most one
+   * per second. Valid messages over budget are dropped without it.
+   */
   rejected: 'rejected',
 } as const;
 /** One of {@link ServerMessage}'s values. */
@@ -40,7 +50,10 @@ export type ServerMessageName = (typeof ServerMessage)[keyof typeof ServerMessag
  * options into room options, where `name` is the room's name.
  */
 export interface JoinOptions {
-  /** Player name, 1–20 characters after trimming; control characters are rejected. */
+  /**
+   * Player name, 1–20 characters after trimming; control, invisible and line-breaking characters
+   * and more than 2 stacked combining marks are refused (`PlayerNameSchema`).
+   */
   playerName: string;
 }
 
