@@ -10,5 +10,7 @@ export default defineProject({
     pool: 'threads',
     testTimeout: 30_000,
     hookTimeout: 30_000,
+    // Rooms log joins and leaves at info; tests that spawn the CLI set their own level.
+    env: { LOG_LEVEL: 'warn' },
   },
 });

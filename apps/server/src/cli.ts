@@ -2,12 +2,17 @@
 /**
  * `decla-red-server`: the game client at `/`, the docs at `/docs/` and the Colyseus endpoint on one
  * port, with in-memory matchmaking (or Redis with REDIS_URL) and bots so a lone player has a game.
+ * Logs JSON lines (pretty in a terminal), survives failing rooms and Redis outages, and drains on
+ * SIGTERM/SIGINT.
  */
 import { existsSync } from 'node:fs';
 import { createServer } from 'node:net';
 import { ConfigError } from './config/room-options.js';
 import { parseServerConfig, usage } from './config/server-config.js';
 import { staticRoots } from './http/static.js';
+import { asError, createLogger, serverLogger, setServerLogger } from './lifecycle/logger.js';
+import { installProcessGuard } from './lifecycle/process-guard.js';
+import { exitOnSignals } from './lifecycle/shutdown.js';
 import { createGameServer } from './server.js';
 
 /** Asks the OS for a free port (needed up front when Redis must hand our address to others). */
@@ -29,26 +34,41 @@ async function main(argv: string[]): Promise<void> {
     return;
   }
   const config = parseServerConfig(argv, process.env);
+  const logger = createLogger({
+    level: config.ops.logLevel,
+    ...(config.ops.logFormat ? { format: config.ops.logFormat } : {}),
+  });
+  setServerLogger(logger);
+  installProcessGuard(logger);
   const gameDir = process.env['GAME_DIR'] ?? staticRoots.game;
   const docsDir = process.env['DOCS_DIR'] ?? staticRoots.docs;
   let port = config.port;
   if (config.redisUrl && port === 0) port = await freePort(config.host);
   const game = createGameServer({
     room: config.room,
+    ops: config.ops,
     redisUrl: config.redisUrl,
     ...(config.redisUrl ? { publicAddress: config.publicAddress ?? `${config.host}:${port}` } : {}),
     gameDir,
     docsDir,
-    handleSignals: true,
+    logger,
   });
+  exitOnSignals(() => game.close(), logger);
   const { url } = await game.listen(port, config.host);
   for (let i = 0; i < config.initialRooms; i++) await game.openRoom();
-  if (!existsSync(gameDir)) console.warn(`decla.red: no built game at ${gameDir} (run pnpm -r build)`);
-  console.log(`decla.red server "${config.room.name}" ready${config.redisUrl ? ' (Redis matchmaking)' : ''}`);
-  console.log(`  play:    ${url}/`);
-  console.log(`  docs:    ${url}/docs/`);
-  console.log(`  lobby:   ${url}/rooms   health: ${url}/health   metrics: ${url}/metrics`);
-  console.log(`listening on ${url}`);
+  if (!existsSync(gameDir)) logger.warn({ gameDir }, 'no built game (run pnpm -r build)');
+  logger.info(
+    {
+      name: config.room.name,
+      redis: config.redisUrl !== null,
+      play: `${url}/`,
+      docs: `${url}/docs/`,
+      lobby: `${url}/rooms`,
+      health: `${url}/health`,
+      metrics: `${url}/metrics`,
+    },
+    `decla.red server ready: listening on ${url}`,
+  );
 }
 
 main(process.argv.slice(2)).catch((error: unknown) => {
@@ -56,6 +76,6 @@ main(process.argv.slice(2)).catch((error: unknown) => {
     console.error(`${error.message}\n\n${usage()}`);
     process.exit(2);
   }
-  console.error('decla.red server failed to start:', error);
+  serverLogger().fatal({ err: asError(error) }, 'decla.red server failed to start');
   process.exit(1);
 });

@@ -15,7 +15,9 @@ describe('hosting the room in your own Colyseus server (README example)', () => 
       rooms: {
         [ROOM_NAME]: defineRoom(GameRoom, { name: 'my arena', botCount: 3, scoreLimit: 500 }),
       },
-      express: (app) => installRoutes(app, { gameDir: null, docsDir: null, serverName: 'my arena' }),
+      express: (app) => {
+        installRoutes(app, { gameDir: null, docsDir: null, serverName: "my arena" });
+      },
     });
     await server.listen(0, '127.0.0.1');
     try {

@@ -6,6 +6,7 @@ import {
   type ResolvedRoomOptions,
   resolveRoomOptions,
 } from './room-options.js';
+import { type OpsConfig, OPS_FLAGS, parseOpsConfig } from './ops-config.js';
 
 /** Process-level configuration of the CLI server. */
 export interface ServerConfig {
@@ -24,12 +25,14 @@ export interface ServerConfig {
   initialRooms: number;
   /** Options of every room this process hosts. */
   room: ResolvedRoomOptions;
+  /** Logging, shutdown and abuse limits. */
+  ops: OpsConfig;
 }
 
 interface FlagSpec {
   env: string;
   description: string;
-  kind: 'number' | 'string';
+  kind: 'number' | 'string' | 'boolean';
 }
 
 /** Every flag with its environment variable; `--flag value`, `--flag=value` or `ENV=value`. */
@@ -72,6 +75,7 @@ export const FLAGS: Readonly<Record<string, FlagSpec>> = {
     kind: 'string',
     description: 'address clients reach this process at behind a proxy (with --redis-url)',
   },
+  ...OPS_FLAGS,
 };
 
 const ROOM_KEYS: Readonly<Record<string, keyof GameRoomOptions>> = {
@@ -89,7 +93,7 @@ const ROOM_KEYS: Readonly<Record<string, keyof GameRoomOptions>> = {
 /** Usage text for `--help`. */
 export function usage(): string {
   const lines = Object.entries(FLAGS).map(
-    ([flag, spec]) => `  --${flag.padEnd(18)} ${spec.env.padEnd(18)} ${spec.description}`,
+    ([flag, spec]) => `  --${flag.padEnd(24)} ${spec.env.padEnd(24)} ${spec.description}`,
   );
   return `usage: decla-red-server [flags]   (every flag also reads the environment variable beside it)\n${lines.join('\n')}`;
 }
@@ -120,7 +124,12 @@ export function parseServerConfig(
 ) {
   let values: Record<string, string | boolean | undefined>;
   try {
-    const options = Object.fromEntries(Object.keys(FLAGS).map((flag) => [flag, { type: 'string' as const }]));
+    const options = Object.fromEntries(
+      Object.entries(FLAGS).map(([flag, spec]) => [
+        flag,
+        { type: spec.kind === 'boolean' ? ('boolean' as const) : ('string' as const) },
+      ]),
+    );
     // `pnpm run start -- --port 0` may hand the bare `--` through; it separates nothing here.
     const args = argv.filter((arg) => arg !== '--');
     values = parseArgs({ args, options, strict: true, allowPositionals: false }).values;
@@ -130,10 +139,12 @@ export function parseServerConfig(
   const raw = (flag: string): string | undefined => {
     const fromFlag = values[flag];
     if (typeof fromFlag === 'string') return fromFlag;
+    if (fromFlag === true) return 'true';
     const fromEnv = env[FLAGS[flag]?.env ?? ''];
     return fromEnv === undefined || fromEnv === '' ? undefined : fromEnv;
   };
   const problems: string[] = [];
+  const ops = parseOpsConfig(raw, problems);
   const room: GameRoomOptions = {};
   for (const [flag, key] of Object.entries(ROOM_KEYS)) {
     const value = raw(flag);
@@ -152,6 +163,9 @@ export function parseServerConfig(
   const roomsProblem =
     rooms === undefined ? null : checkNumber('rooms', rooms, { min: 0, max: 32, integer: true });
   if (roomsProblem) problems.push(roomsProblem);
+  if (rooms !== undefined && rooms > ops.maxRooms) {
+    problems.push(`--rooms (ROOMS) cannot exceed --max-rooms (MAX_ROOMS, ${ops.maxRooms}) (got ${rooms})`);
+  }
   const host = raw('host') ?? '127.0.0.1';
   if (!/^[A-Za-z0-9.:-]+$/.test(host)) problems.push(`--host must be a host name or address (got ${host})`);
   const redisUrl = raw('redis-url') ?? null;
@@ -186,5 +200,6 @@ export function parseServerConfig(
     publicAddress,
     initialRooms: rooms ?? 1,
     room: resolved,
+    ops,
   } satisfies ServerConfig;
 }

@@ -1,8 +1,11 @@
+import { createHash, timingSafeEqual } from 'node:crypto';
 import { matchMaker } from '@colyseus/core';
 import { ROOM_NAME, type RoomListing } from '@decla-red/game-core';
 import type express from 'express';
 import type { RoomMetadata } from '../room/metadata.js';
+import { asError, serverLogger } from '../lifecycle/logger.js';
 import { gameMetrics } from './metrics.js';
+import { RoomsFeed } from './rooms-feed.js';
 import { serveStatic, staticRoots } from './static.js';
 
 export type { RoomListing };
@@ -40,14 +43,53 @@ export interface RouteOptions {
   serverName: string;
   /** Interval of the `/rooms/stream` poll, ms. @defaultValue 1000 */
   streamIntervalMs?: number;
+  /** Open `/rooms/stream` connections at most. @defaultValue 64 */
+  maxStreams?: number;
+  /** When set, `/metrics` answers 401 without `Authorization: Bearer <token>`. @defaultValue null */
+  metricsToken?: string | null;
+  /** Why the server is degraded (Redis lost, shutting down), or null; `/health` answers 503 then. */
+  problem?: () => string | null;
+  /** The listing query. @defaultValue {@link listRooms} */
+  queryRooms?: () => Promise<RoomListing[]>;
+}
+
+/** What {@link installRoutes} set up that the server must stop on shutdown. */
+export interface InstalledRoutes {
+  /** The shared `/rooms/stream` poller; `close()` ends every stream. */
+  feed: RoomsFeed;
+}
+
+/** Rejects after `ms` so a hung Redis cannot hold a request forever. */
+function withTimeout<T>(promise: Promise<T>, ms: number): Promise<T> {
+  return new Promise<T>((resolve, reject) => {
+    const timer = setTimeout(() => reject(new Error(`no answer within ${ms} ms`)), ms);
+    promise.then(resolve, reject).finally(() => clearTimeout(timer));
+  });
+}
+
+/** Constant-time comparison of a bearer header with the expected token. */
+function bearerMatches(header: string | undefined, token: string): boolean {
+  const given = /^Bearer (.+)$/.exec(header ?? '')?.[1] ?? '';
+  const digest = (value: string) => createHash('sha256').update(value).digest();
+  return timingSafeEqual(digest(given), digest(token));
 }
 
 /**
  * Adds the HTTP side of the server to an Express app: `/health`, `/state`, `/rooms`,
- * `/rooms/stream` (server-sent events), `/metrics`, and the static game and docs.
+ * `/rooms/stream` (server-sent events), `/metrics`, and the static game and docs. Errors answer
+ * JSON (`{ error }`) without stack traces.
  */
-export function installRoutes(app: express.Application, options: RouteOptions): void {
+export function installRoutes(app: express.Application, options: RouteOptions): InstalledRoutes {
   const metrics = gameMetrics();
+  const log = serverLogger().child({ component: 'http' });
+  const query = options.queryRooms ?? listRooms;
+  const problem = options.problem ?? (() => null);
+  const rooms = () => withTimeout(query(), 3000);
+  const feed = new RoomsFeed(query, {
+    intervalMs: options.streamIntervalMs ?? 1000,
+    maxStreams: options.maxStreams ?? 64,
+    logger: log,
+  });
   app.disable('x-powered-by');
   // The lobby may be served from another origin (e.g. a dev server); listings are public anyway.
   app.use(['/rooms', '/state', '/health'], (_req, res, next) => {
@@ -55,41 +97,34 @@ export function installRoutes(app: express.Application, options: RouteOptions): 
     next();
   });
   app.get('/health', async (_req, res) => {
-    const rooms = await listRooms().catch(() => null);
-    res
-      .status(rooms ? 200 : 503)
-      .json({ ok: rooms !== null, name: options.serverName, rooms: rooms?.length ?? 0 });
+    const known = problem();
+    const listed = known ? null : await rooms().catch((error: unknown) => asError(error));
+    const reason = known ?? (listed instanceof Error ? `room listing failed: ${listed.message}` : null);
+    const body = { ok: reason === null, name: options.serverName, rooms: Array.isArray(listed) ? listed.length : 0 };
+    res.status(reason ? 503 : 200).json(reason ? { ...body, reason } : body);
   });
   app.get('/state', async (_req, res) => {
     // decla.red's /state: name, player count, limit, round progress; here summed over the rooms.
-    const rooms = await listRooms();
-    const players = rooms.reduce((sum, room) => sum + room.players, 0);
-    const playerLimit = rooms.reduce((sum, room) => sum + room.playerLimit, 0);
-    const roundProgress = rooms.reduce((max, room) => Math.max(max, room.roundProgress), 0);
-    res.json({ name: options.serverName, players, playerLimit, roundProgress, rooms });
+    const listed = await rooms();
+    const players = listed.reduce((sum, room) => sum + room.players, 0);
+    const playerLimit = listed.reduce((sum, room) => sum + room.playerLimit, 0);
+    const roundProgress = listed.reduce((max, room) => Math.max(max, room.roundProgress), 0);
+    res.json({ name: options.serverName, players, playerLimit, roundProgress, rooms: listed });
   });
   app.get('/rooms', async (_req, res) => {
-    res.json(await listRooms());
+    res.json(await rooms());
   });
-  app.get('/rooms/stream', (req, res) => {
-    res.writeHead(200, {
-      'Content-Type': 'text/event-stream',
-      'Cache-Control': 'no-cache',
-      Connection: 'keep-alive',
-      'Access-Control-Allow-Origin': '*',
-    });
-    let last = '';
-    const push = async () => {
-      const body = JSON.stringify(await listRooms().catch(() => []));
-      if (body !== last) res.write(`event: rooms\ndata: ${body}\n\n`);
-      else res.write(': keep-alive\n\n');
-      last = body;
-    };
-    void push();
-    const timer = setInterval(() => void push(), options.streamIntervalMs ?? 1000);
-    req.on('close', () => clearInterval(timer));
+  app.get('/rooms/stream', (_req, res) => {
+    if (!feed.add(res)) {
+      log.warn({ open: feed.size }, 'rooms stream refused: too many open streams');
+      res.status(503).json({ error: 'too many open room streams; poll /rooms instead' });
+    }
   });
-  app.get('/metrics', async (_req, res) => {
+  app.get('/metrics', async (req, res) => {
+    if (options.metricsToken && !bearerMatches(req.headers.authorization, options.metricsToken)) {
+      res.status(401).setHeader('WWW-Authenticate', 'Bearer').json({ error: 'metrics need a bearer token' });
+      return;
+    }
     res.setHeader('Content-Type', metrics.registry.contentType);
     res.send(await metrics.registry.metrics());
   });
@@ -100,4 +135,18 @@ export function installRoutes(app: express.Application, options: RouteOptions): 
     if (req.method !== 'GET' && req.method !== 'HEAD') return next();
     serveStatic(req, res, roots);
   });
+  app.use((_req: express.Request, res: express.Response) => {
+    res.status(404).json({ error: 'not found' });
+  });
+  // Express 5 routes rejected promises here; answer JSON, keep the stack in the log.
+  app.use((error: unknown, req: express.Request, res: express.Response, _next: express.NextFunction) => {
+    const status = req.path.startsWith('/rooms') || req.path === '/state' ? 503 : 500;
+    log.error({ err: asError(error), path: req.path }, 'request failed');
+    if (res.headersSent) {
+      res.end();
+      return;
+    }
+    res.status(status).json({ error: status === 503 ? 'room listing unavailable' : 'internal error' });
+  });
+  return { feed };
 }

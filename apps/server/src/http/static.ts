@@ -1,6 +1,6 @@
 import { createReadStream, existsSync, statSync } from 'node:fs';
 import type { IncomingMessage, ServerResponse } from 'node:http';
-import { extname, join, normalize, resolve } from 'node:path';
+import { extname, join, normalize, resolve, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const here = fileURLToPath(new URL('.', import.meta.url));
@@ -21,11 +21,17 @@ const types: Record<string, string> = {
   '.txt': 'text/plain; charset=utf-8',
 };
 
-/** Resolves a request path inside `root`, refusing anything that escapes it. */
+/**
+ * Resolves a request path inside `root`, refusing anything that escapes it or tries to: `..`
+ * segments, backslashes, NUL, and anything still percent-encoded after one decoding (double
+ * encoding). The prefix check ends at a separator, so `/root-x` is not inside `/root`.
+ */
 export function resolveInside(root: string, urlPath: string): string | null {
   const decoded = decodeURIComponent(urlPath.split('?')[0] ?? '/');
-  const candidate = normalize(join(root, decoded));
-  if (!candidate.startsWith(root)) return null;
+  if (/[%\\\0]/.test(decoded) || decoded.split('/').includes('..')) return null;
+  const base = normalize(root);
+  const candidate = normalize(join(base, decoded));
+  if (candidate !== base && !candidate.startsWith(base.endsWith(sep) ? base : base + sep)) return null;
   if (existsSync(candidate) && statSync(candidate).isDirectory()) return join(candidate, 'index.html');
   return candidate;
 }
@@ -47,7 +53,7 @@ export function serveStatic(
     file = null;
   }
   if (file === null) {
-    res.writeHead(400).end('bad path');
+    res.writeHead(404, { 'content-type': 'application/json' }).end('{"error":"not found"}');
     return;
   }
   if (!existsSync(file)) file = join(root, 'index.html');

@@ -6,6 +6,7 @@ import {
   GameState,
   SelfState,
   ServerMessage,
+  type ShutdownMessage,
   type SimEvent,
   type Simulation,
   type ViewRect,
@@ -18,10 +19,13 @@ import {
   resolveRoomOptions,
 } from '../config/room-options.js';
 import { gameMetrics } from '../http/metrics.js';
+import { serverLogger } from '../lifecycle/logger.js';
+import { FaultLog } from './faults.js';
 import { compactEvent, directionsFor, eventsFor } from './fanout.js';
 import { applyMessage, type InboxType } from './inbox.js';
 import { metadataChanged, type RoomMetadata, roomMetadata } from './metadata.js';
 import { ClientBudget } from './rate-limit.js';
+import { serverSideOptions } from './server-options.js';
 import { Session } from './session.js';
 import { SimClock } from './sim-clock.js';
 import { StateSync } from './state-sync.js';
@@ -36,10 +40,10 @@ function phaseOf(roomId: string, periodMs: number): number {
 
 /**
  * Close codes after which a dropped client gets no reconnection window: 4002 is how Colyseus and
- * this room drop floods and invalid frames. (An oversized frame shows up as 1006, like a network
+ * this room drop floods and invalid frames; 4001 is a server shutdown (the room is going away). (An oversized frame shows up as 1006, like a network
  * loss, so it keeps its window; it can do nothing with it but come back politely.)
  */
-const NO_RECONNECT_CODES = new Set<number>([CloseCode.WITH_ERROR]);
+const NO_RECONNECT_CODES = new Set<number>([CloseCode.WITH_ERROR, CloseCode.SERVER_SHUTDOWN]);
 
 /** Colyseus' hard per-client message cap; far above honest traffic (inputs ≤ 60/s). */
 const MAX_MESSAGES_PER_SECOND = 240;
@@ -73,9 +77,17 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
   private lastMetadata: RoomMetadata | undefined;
   private lastBots = 0;
   private patchPhase: NodeJS.Timeout | undefined;
+  private log = serverLogger();
+  private faults = new FaultLog(this.log);
+
+  /** What {@link onBeforeShutdown} tells players; the CLI sets it from `--drain-seconds`. */
+  static shutdownNotice: ShutdownMessage = { reason: 'server restarting', drainSeconds: 10 };
 
   override onCreate(options: GameRoomOptions): void {
-    this.config = resolveRoomOptions(options);
+    // Only the host's options: Colyseus merges the client's join options into `options`.
+    this.config = resolveRoomOptions(serverSideOptions(this.roomName, options));
+    this.log = serverLogger().child({ roomId: this.roomId });
+    this.faults = new FaultLog(this.log);
     const { seed, worldSize, scoreLimit, botCount, physicsRate, patchRate } = this.config;
     this.maxClients = this.config.playerLimit;
     // Rooms created together would otherwise encode their patches in the same instant: start each
@@ -84,7 +96,11 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     this.patchRate = null;
     this.patchPhase = setTimeout(
       () => {
-        this.patchRate = patchMs;
+        try {
+          this.patchRate = patchMs;
+        } catch (error) {
+          this.faults.report('patch timer', error);
+        }
       },
       phaseOf(this.roomId, patchMs),
     );
@@ -107,7 +123,10 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
 
   override onJoin(client: Client, options: unknown): void {
     const join = validateJoinOptions(options);
-    if (!join.ok) throw new ServerError(ErrorCode.APPLICATION_ERROR, `decla.red: ${join.error}`);
+    if (!join.ok) {
+      this.log.info({ sessionId: client.sessionId, reason: join.error }, 'join refused');
+      throw new ServerError(ErrorCode.APPLICATION_ERROR, `decla.red: ${join.error}`);
+    }
     this.sim.joinHuman(client.sessionId, join.value.playerName);
     this.state.self.set(client.sessionId, new SelfState());
     const session = new Session(client.sessionId, client, (kind, bytes) =>
@@ -118,6 +137,7 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     this.sync.sync();
     this.updateInterest(session);
     this.refreshMetadata();
+    this.log.info({ sessionId: client.sessionId, name: join.value.playerName }, 'player joined');
   }
 
   override onDrop(client: Client, code?: number): void {
@@ -129,9 +149,13 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     this.sim.setInput(session.id, { move: { x: 0, y: 0 }, aim: { x: 0, y: 0 }, shoot: false });
     const player = this.state.players.get(session.id);
     if (player) player.connected = false;
-    // Dropped for abuse: no seat kept for a comeback.
+    this.log.info({ sessionId: client.sessionId, code }, 'player dropped');
+    // Dropped for abuse, or the server is going away: no seat kept for a comeback.
     if (code !== undefined && NO_RECONNECT_CODES.has(code)) return;
-    if (this.config.reconnectSeconds > 0) this.allowReconnection(client, this.config.reconnectSeconds);
+    if (this.config.reconnectSeconds > 0) {
+      // Rejects when the window ends or the room is disposing; either way the seat is simply gone.
+      this.allowReconnection(client, this.config.reconnectSeconds).catch(() => {});
+    }
   }
 
   override onReconnect(client: Client): void {
@@ -153,10 +177,21 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     this.sim.leaveHuman(client.sessionId);
     this.sync.sync();
     this.refreshMetadata();
+    this.log.info({ sessionId: client.sessionId }, 'player left');
+  }
+
+  /** Graceful shutdown: tell every player why before Colyseus closes the room with 4001. */
+  override onBeforeShutdown(): void {
+    for (const session of this.sessions.values()) {
+      if (session.connected) session.client.send(ServerMessage.shutdown, GameRoom.shutdownNotice);
+    }
+    super.onBeforeShutdown();
   }
 
   override onDispose(): void {
     clearTimeout(this.patchPhase);
+    // onCreate refused (bad options or the room limit): nothing was counted.
+    if (!this.sim) return;
     this.metrics.rooms.dec();
     this.metrics.bots.dec(this.lastBots);
     for (const session of this.sessions.values()) {
@@ -170,7 +205,17 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     // Keep the room alive whatever a handler threw; the error is logged, never rethrown.
     // Refused joins (ServerError) are the client's problem, not the server's.
     if (error.cause instanceof ServerError) return;
-    console.error(`decla.red room ${this.roomId}: ${methodName} failed:`, error.cause ?? error);
+    this.faults.report(methodName, error.cause ?? error);
+  }
+
+  /** Colyseus' patch timer is not guarded: a throwing patch must not reach the process. */
+  override broadcastPatch(): boolean {
+    try {
+      return super.broadcastPatch();
+    } catch (error) {
+      this.faults.report('onBeforePatch', error);
+      return false;
+    }
   }
 
   /** Runs the fixed steps due after `deltaMs` of wall time. Paused while nobody is connected. */
@@ -291,6 +336,7 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     });
     if (!metadataChanged(this.lastMetadata, next)) return;
     this.lastMetadata = next;
-    void this.setMetadata(next);
+    // Redis may be away; the listing is re-registered when it is back (see lifecycle/redis.ts).
+    this.setMetadata(next).catch((error: unknown) => this.faults.report('setMetadata', error));
   }
 }

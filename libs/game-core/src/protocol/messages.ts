@@ -31,6 +31,11 @@ export const ServerMessage = {
   events: 'events',
   /** The server dropped one of your messages; `reason` says why. At most one per second. */
   rejected: 'rejected',
+  /**
+   * The server is shutting down (a restart or deploy): a {@link ShutdownMessage}, sent just before
+   * the room closes with code 4001. Clients show "server restarting" and may join again shortly.
+   */
+  shutdown: 'shutdown',
 } as const;
 /** One of {@link ServerMessage}'s values. */
 export type ServerMessageName = (typeof ServerMessage)[keyof typeof ServerMessage];
@@ -73,6 +78,14 @@ export interface ClientStatsMessage {
   distanceScale: number;
   /** Render scale of the lights pass, 0–4. */
   lightsScale: number;
+}
+
+/** Payload of {@link ServerMessage.shutdown}. */
+export interface ShutdownMessage {
+  /** Why, for people: e.g. "server restarting". */
+  reason: string;
+  /** Seconds until the server stops at the latest. */
+  drainSeconds: number;
 }
 
 /** Payload of {@link ServerMessage.welcome}. */

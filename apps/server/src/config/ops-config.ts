@@ -1,0 +1,136 @@
+/**
+ * Operating limits of a public server: logging, shutdown drain, abuse limits and metrics access.
+ * Read by the CLI next to the room flags ({@link OPS_FLAGS} are part of `FLAGS`); `createGameServer`
+ * takes the same object as {@link OpsConfig}.
+ */
+import { LOG_LEVELS, type LogFormat, type LogLevel } from '../lifecycle/logger.js';
+import { checkNumber } from './room-options.js';
+
+/** Limits and operations settings of one server process. */
+export interface OpsConfig {
+  /** pino level. @defaultValue `info` */
+  logLevel: LogLevel;
+  /** `json` lines, or `pretty` for a terminal; null = pretty when stdout is a TTY. */
+  logFormat: LogFormat | null;
+  /** Seconds SIGTERM/SIGINT waits for rooms to close before the process exits anyway. */
+  drainSeconds: number;
+  /** Game rooms this process hosts at most; joins that would need another one are refused. */
+  maxRooms: number;
+  /** Concurrent WebSocket connections from one IP address. */
+  maxSocketsPerIp: number;
+  /** Read the client address from X-Forwarded-For (only behind a proxy you run). */
+  trustProxy: boolean;
+  /** Seconds a reserved seat waits for its client to connect. */
+  seatReservationSeconds: number;
+  /** Open `/rooms/stream` (server-sent events) connections at most. */
+  maxStreams: number;
+  /** When set, `/metrics` needs `Authorization: Bearer <token>`. */
+  metricsToken: string | null;
+}
+
+/** Defaults for a small public server (one machine, a few hundred players). */
+export const DEFAULT_OPS_CONFIG: Readonly<OpsConfig> = {
+  logLevel: 'info',
+  logFormat: null,
+  drainSeconds: 10,
+  maxRooms: 16,
+  maxSocketsPerIp: 8,
+  trustProxy: false,
+  seatReservationSeconds: 5,
+  maxStreams: 64,
+  metricsToken: null,
+};
+
+interface OpsFlag {
+  env: string;
+  kind: 'number' | 'string' | 'boolean';
+  description: string;
+}
+
+/** The flags of {@link OpsConfig} with their environment variables. */
+export const OPS_FLAGS: Readonly<Record<string, OpsFlag>> = {
+  'log-level': { env: 'LOG_LEVEL', kind: 'string', description: `${LOG_LEVELS.join('|')} (default info)` },
+  'log-format': {
+    env: 'LOG_FORMAT',
+    kind: 'string',
+    description: 'json|pretty (default pretty in a terminal, json otherwise)',
+  },
+  'drain-seconds': {
+    env: 'DRAIN_SECONDS',
+    kind: 'number',
+    description: 'shutdown waits this long for rooms to close, 0–300 (default 10)',
+  },
+  'max-rooms': { env: 'MAX_ROOMS', kind: 'number', description: 'game rooms per process, 1–256 (default 16)' },
+  'max-sockets-per-ip': {
+    env: 'MAX_SOCKETS_PER_IP',
+    kind: 'number',
+    description: 'concurrent WebSockets per IP address, 1–1000 (default 8)',
+  },
+  'trust-proxy': {
+    env: 'TRUST_PROXY',
+    kind: 'boolean',
+    description: 'take the client address from X-Forwarded-For (default off)',
+  },
+  'seat-reservation-seconds': {
+    env: 'SEAT_RESERVATION_SECONDS',
+    kind: 'number',
+    description: 'a reserved seat waits this long for its client, 1–60 (default 5)',
+  },
+  'max-streams': {
+    env: 'MAX_STREAMS',
+    kind: 'number',
+    description: 'open /rooms/stream connections, 0–10000 (default 64)',
+  },
+  'metrics-token': {
+    env: 'METRICS_TOKEN',
+    kind: 'string',
+    description: '/metrics needs "Authorization: Bearer <token>" (default open)',
+  },
+};
+
+const NUMBER_RULES = {
+  'drain-seconds': { key: 'drainSeconds', min: 0, max: 300, integer: false },
+  'max-rooms': { key: 'maxRooms', min: 1, max: 256, integer: true },
+  'max-sockets-per-ip': { key: 'maxSocketsPerIp', min: 1, max: 1000, integer: true },
+  'seat-reservation-seconds': { key: 'seatReservationSeconds', min: 1, max: 60, integer: false },
+  'max-streams': { key: 'maxStreams', min: 0, max: 10_000, integer: true },
+} as const;
+
+/**
+ * Reads the {@link OPS_FLAGS} through `raw` (flag value, else environment, else undefined) and
+ * appends one sentence per bad value to `problems`.
+ */
+export function parseOpsConfig(raw: (flag: string) => string | undefined, problems: string[]): OpsConfig {
+  const out: OpsConfig = { ...DEFAULT_OPS_CONFIG };
+  const label = (flag: string) => `--${flag} (${OPS_FLAGS[flag]?.env})`;
+  const level = raw('log-level');
+  if (level !== undefined) {
+    if ((LOG_LEVELS as readonly string[]).includes(level)) out.logLevel = level as LogLevel;
+    else problems.push(`${label('log-level')} must be one of ${LOG_LEVELS.join(', ')} (got ${level})`);
+  }
+  const format = raw('log-format');
+  if (format !== undefined) {
+    if (format === 'json' || format === 'pretty') out.logFormat = format;
+    else problems.push(`${label('log-format')} must be json or pretty (got ${format})`);
+  }
+  for (const [flag, rule] of Object.entries(NUMBER_RULES)) {
+    const value = raw(flag);
+    if (value === undefined) continue;
+    const n = value.trim() === '' ? Number.NaN : Number(value);
+    const problem = checkNumber(label(flag), n, rule);
+    if (problem) problems.push(problem.replace('NaN', JSON.stringify(value)));
+    else out[rule.key] = n;
+  }
+  const trust = raw('trust-proxy');
+  if (trust !== undefined) {
+    if (/^(1|true|yes|on)$/i.test(trust)) out.trustProxy = true;
+    else if (/^(0|false|no|off)$/i.test(trust)) out.trustProxy = false;
+    else problems.push(`${label('trust-proxy')} must be true or false (got ${trust})`);
+  }
+  const token = raw('metrics-token');
+  if (token !== undefined) {
+    if (token.length >= 16 && /^[\x21-\x7e]+$/.test(token)) out.metricsToken = token;
+    else problems.push(`${label('metrics-token')} must be 16 or more visible ASCII characters`);
+  }
+  return out;
+}

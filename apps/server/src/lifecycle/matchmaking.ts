@@ -1,0 +1,81 @@
+import { type AuthContext, ErrorCode, matchMaker, ServerError } from '@colyseus/core';
+import { serverLogger, type Logger } from './logger.js';
+
+/** HTTP status of refusals the client may retry shortly (Redis away, shutting down, server full). */
+export const UNAVAILABLE = 503;
+
+/** Options of {@link guardMatchmaking}. */
+export interface MatchmakingGuardOptions {
+  /** Why no seat can be handed out now (shutting down, Redis away), or null. */
+  unavailable?: () => string | null;
+  /** Matchmaking methods clients may call. @defaultValue joinOrCreate, join, joinById, reconnect */
+  allowedMethods?: readonly string[];
+  /** Keys of the client's options the rooms may see, per room name; others are dropped. */
+  clientOptionKeys?: Readonly<Record<string, readonly string[]>>;
+  logger?: Logger;
+}
+
+type Invoke = typeof matchMaker.controller.invokeMethod;
+
+/**
+ * Puts the server's rules in front of Colyseus' matchmaking route (`POST /matchmake/:method/:room`):
+ * clients cannot `create` rooms (rooms open through `joinOrCreate` when every room is full, within
+ * the room limit), only declared option keys reach a room, and while the server cannot hand out a
+ * working seat (Redis unreachable, shutting down) joins get a clear 503 instead of a driver error.
+ * Every refusal is logged. Returns the function that removes the guard.
+ *
+ * @example
+ * ```ts
+ * guardMatchmaking({ clientOptionKeys: { 'decla.red': ['playerName'] } });
+ * ```
+ */
+export function guardMatchmaking(options: MatchmakingGuardOptions = {}): () => void {
+  const controller = matchMaker.controller;
+  const original: Invoke = controller.invokeMethod;
+  const allowed = new Set(options.allowedMethods ?? ['joinOrCreate', 'join', 'joinById', 'reconnect']);
+  const log = (options.logger ?? serverLogger()).child({ component: 'matchmaking' });
+  const unavailable = options.unavailable ?? (() => null);
+
+  const refuse = (code: number, message: string, detail: object): never => {
+    log.warn({ ...detail, code, reason: message }, 'matchmaking refused');
+    throw new ServerError(code, message);
+  };
+
+  const guarded: Invoke = async function (
+    this: typeof controller,
+    method: string,
+    roomName: string,
+    clientOptions: matchMaker.ClientOptions = {},
+    authContext?: AuthContext,
+  ) {
+    const detail = { method, roomName: String(roomName).slice(0, 40) };
+    if (!allowed.has(method)) {
+      refuse(ErrorCode.MATCHMAKE_NO_HANDLER, `"${method}" is not offered: rooms are opened by the server, use joinOrCreate`, detail);
+    }
+    const before = unavailable();
+    if (before) refuse(UNAVAILABLE, `matchmaking unavailable: ${before}; try again in a few seconds`, detail);
+    const keys = options.clientOptionKeys?.[roomName];
+    let forwarded: matchMaker.ClientOptions = clientOptions;
+    if (keys && method !== 'reconnect') {
+      const source = (typeof clientOptions === 'object' && clientOptions !== null ? clientOptions : {}) as Record<
+        string,
+        unknown
+      >;
+      forwarded = Object.fromEntries(keys.filter((key) => key in source).map((key) => [key, source[key]]));
+    }
+    try {
+      return await original.call(this, method, roomName, forwarded, authContext);
+    } catch (error) {
+      // A driver failure mid-call surfaces as ioredis' own words; say what it means instead.
+      const after = unavailable();
+      if (after) refuse(UNAVAILABLE, `matchmaking unavailable: ${after}; try again in a few seconds`, detail);
+      const message = error instanceof Error ? error.message : String(error);
+      log.info({ ...detail, reason: message }, 'matchmaking failed');
+      throw error;
+    }
+  };
+  controller.invokeMethod = guarded;
+  return () => {
+    if (controller.invokeMethod === guarded) controller.invokeMethod = original;
+  };
+}

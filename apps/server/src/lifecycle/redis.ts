@@ -1,0 +1,101 @@
+import { EventEmitter } from 'node:events';
+import { RedisDriver } from '@colyseus/redis-driver';
+import { RedisPresence } from '@colyseus/redis-presence';
+import { Redis, type RedisOptions } from 'ioredis';
+import type { Logger } from './logger.js';
+
+/**
+ * ioredis settings for a server that must outlive Redis: commands fail after one reconnection
+ * attempt instead of twenty (a join during an outage gets its answer in about a second), and
+ * reconnection goes on forever at most a second apart, so recovery is noticed at once.
+ */
+const CLIENT_OPTIONS: RedisOptions = {
+  maxRetriesPerRequest: 1,
+  connectTimeout: 2000,
+  retryStrategy: (times) => Math.min(100 * times, 1000),
+};
+
+/** RedisPresence whose connections report to us instead of logging every failed retry. */
+class WatchedRedisPresence extends RedisPresence {
+  constructor(client: Redis, watch: (name: string, connection: Redis) => void) {
+    super(client);
+    const { pub, sub } = this as unknown as { pub: Redis; sub: Redis };
+    pub.removeAllListeners('error');
+    sub.removeAllListeners('error');
+    watch('presence', pub);
+    watch('subscriber', sub);
+  }
+}
+
+/**
+ * Redis presence + driver for Colyseus with the connection state made visible: {@link problem}
+ * says whether matchmaking works right now, one line is logged when Redis is lost and one when it
+ * is back, and `recovered` is emitted on every return so the server can re-register its rooms
+ * (a Redis restarted without persistence has forgotten them).
+ */
+export class RedisBackend extends EventEmitter<{ recovered: []; lost: [] }> {
+  readonly presence: RedisPresence;
+  readonly driver: RedisDriver;
+  private readonly connections = new Map<string, Redis>();
+  private readonly up = new Set<string>();
+  private lostAt: number | null = null;
+  private closing = false;
+
+  constructor(
+    readonly url: string,
+    private readonly logger: Logger,
+  ) {
+    super();
+    const driverClient = new Redis(url, CLIENT_OPTIONS);
+    this.watch('driver', driverClient);
+    this.driver = new RedisDriver(driverClient);
+    this.presence = new WatchedRedisPresence(new Redis(url, CLIENT_OPTIONS), (name, connection) =>
+      this.watch(name, connection),
+    );
+  }
+
+  /** Why matchmaking cannot work now, or null when every connection is ready. */
+  get problem(): string | null {
+    if (this.up.size === this.connections.size) return null;
+    const down = [...this.connections.keys()].filter((name) => !this.up.has(name));
+    return `Redis is unreachable (${down.join(', ')} connection${down.length > 1 ? 's' : ''} down)`;
+  }
+
+  /** Resolves once every connection is ready; rejects after `timeoutMs`. */
+  async ready(timeoutMs = 10_000): Promise<void> {
+    const deadline = Date.now() + timeoutMs;
+    while (this.problem !== null) {
+      if (Date.now() > deadline) throw new Error(`${this.problem} at ${this.url}`);
+      await new Promise((resolve) => setTimeout(resolve, 50));
+    }
+  }
+
+  /** Stops reconnecting (the presence and driver `shutdown()` quit their connections). */
+  close(): void {
+    this.closing = true;
+  }
+
+  private watch(name: string, connection: Redis): void {
+    this.connections.set(name, connection);
+    if (connection.status === 'ready') this.up.add(name);
+    connection.on('ready', () => {
+      this.up.add(name);
+      if (this.problem === null && this.lostAt !== null) {
+        this.logger.info({ downSeconds: (Date.now() - this.lostAt) / 1000 }, 'Redis is back');
+        this.lostAt = null;
+        this.emit('recovered');
+      }
+    });
+    const down = (error?: Error) => {
+      const wasUp = this.problem === null;
+      this.up.delete(name);
+      if (!wasUp || this.closing) return;
+      this.lostAt = Date.now();
+      this.logger.error({ err: error, url: this.url }, 'Redis connection lost; rooms keep running');
+      this.emit('lost');
+    };
+    // ioredis emits `error` for every failed attempt; only the first of an outage is logged.
+    connection.on('error', (error: Error) => down(error));
+    connection.on('close', () => down());
+  }
+}
