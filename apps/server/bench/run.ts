@@ -51,7 +51,8 @@ console.log(
 const headline = physics[0];
 if (!headline) throw new Error('no physics result');
 
-const game = createGameServer({ room: { seed: 1 } });
+// Hundreds of clients from one address and a room count past the public defaults: capacity, not limits.
+const game = createGameServer({ room: { seed: 1 }, ops: { maxSocketsPerIp: 1000, maxRooms: 256 } });
 // 32 humans + 32 bots: botCount 64 keeps max(0, 64 − humans) bots.
 game.server.define('bench-64', GameRoom, { seed: 1, playerLimit: 32, botCount: 64, name: 'bench-64' });
 const { url } = await game.listen(0, '127.0.0.1');

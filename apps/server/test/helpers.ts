@@ -10,6 +10,7 @@ import {
   type Simulation,
   type WelcomeMessage,
 } from '@decla-red/game-core';
+import type { OpsConfig } from '../src/config/ops-config.js';
 import type { GameRoomOptions } from '../src/config/room-options.js';
 import { GameRoom } from '../src/room/GameRoom.js';
 import { createGameServer, type GameServer } from '../src/server.js';
@@ -28,8 +29,10 @@ export interface TestGame {
 export async function startTestGame(
   room: GameRoomOptions = {},
   variants: Record<string, GameRoomOptions> = {},
+  ops: Partial<OpsConfig> = {},
 ): Promise<TestGame> {
-  const game = createGameServer({ room: { seed: 7, ...room } });
+  // Tests connect many clients from 127.0.0.1: the per-address cap is tested on its own.
+  const game = createGameServer({ room: { seed: 7, ...room }, ops: { maxSocketsPerIp: 200, ...ops } });
   for (const [name, options] of Object.entries(variants)) {
     game.server.define(name, GameRoom, { ...room, seed: 7, ...options, name });
   }
@@ -93,6 +96,8 @@ export interface Joined {
   events: SimEvent[];
   directions: DirectionsMessage[];
   rejected: { type: string; reason: string }[];
+  /** `shutdown` notices received (see ServerMessage.shutdown). */
+  shutdown: unknown[];
 }
 
 /** Joins `room` and registers the message handlers before the first patch can arrive. */
@@ -108,6 +113,8 @@ export async function join(t: TestGame, room: GameRoom, options: object): Promis
   client.onMessage('events', (batch: SimEvent[]) => events.push(...batch));
   client.onMessage('directions', (message: DirectionsMessage) => directions.push(message));
   client.onMessage('rejected', (message: { type: string; reason: string }) => rejected.push(message));
+  const shutdown: unknown[] = [];
+  client.onMessage('shutdown', (message: unknown) => shutdown.push(message));
   await client.waitForInitialState();
-  return { client, welcome, events, directions, rejected };
+  return { client, welcome, events, directions, rejected, shutdown };
 }

@@ -1,4 +1,7 @@
+import { existsSync, readFileSync } from 'node:fs';
+import { join as joinPath } from 'node:path';
 import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
+import { staticRoots } from '../src/http/static.js';
 import { createGameRoom, join, startTestGame, type TestGame, until } from './helpers.js';
 
 let t: TestGame;
@@ -76,10 +79,16 @@ describe('HTTP endpoints', () => {
     expect(body).toMatch(/^decla_rejected_messages_total\{reason="invalid"\} [1-9]/m);
   });
 
-  it('serves the game client or a clear not-built message at /', async () => {
+  it('serves the built game at /', async () => {
+    // The unit tests run after the build (scripts/test-all.sh); a missing build is a failure here.
+    const index = joinPath(staticRoots.game, 'index.html');
+    expect(existsSync(index), `${index} is missing: run pnpm -r build first`).toBe(true);
     const response = await fetch(`${t.url}/`);
-    expect([200, 404]).toContain(response.status);
-    if (response.status === 404) expect(await response.text()).toMatch(/not built/);
-    else expect(response.headers.get('content-type')).toContain('text/html');
+    expect(response.status).toBe(200);
+    expect(response.headers.get('content-type')).toContain('text/html');
+    const html = await response.text();
+    expect(html).toBe(readFileSync(index, 'utf8'));
+    expect(html).toContain('<title>decla.red</title>');
+    expect(html).toMatch(/<script[^>]+src="[^"]+\.js"/);
   });
 });

@@ -6,7 +6,7 @@
 
 /** Options accepted by {@link GameRoom} (all optional; see {@link DEFAULT_ROOM_OPTIONS}). */
 export interface GameRoomOptions {
-  /** Name shown in the lobby. 1–40 characters. @defaultValue `'decla.red'` */
+  /** Name shown in the lobby. 1–40 letters, digits, spaces and simple punctuation. @defaultValue `'decla.red'` */
   name?: string;
   /** Human players per room (bots do not count). 1–64. @defaultValue `16` */
   playerLimit?: number;
@@ -25,6 +25,13 @@ export interface GameRoomOptions {
   /** Seconds a dropped client may take to come back and keep its character. 0–300. @defaultValue `20` */
   reconnectSeconds?: number;
 }
+
+/**
+ * Characters a lobby name may hold: letters and digits of any script with their combining marks,
+ * spaces and a little punctuation; no control, format or line-breaking characters (so no
+ * bidirectional overrides or invisible text in the lobby list).
+ */
+const LOBBY_NAME = /^[\p{L}\p{N}\p{M} .,:!?'()&+#/_-]+$/u;
 
 /** Fully resolved room options. */
 export type ResolvedRoomOptions = Required<GameRoomOptions>;
@@ -101,6 +108,10 @@ export function resolveRoomOptions(input: GameRoomOptions = {}, random = Math.ra
   if (input.name !== undefined) {
     if (typeof input.name !== 'string' || input.name.trim().length < 1 || input.name.length > 40) {
       problems.push(`name must be a string of 1–40 characters (got ${JSON.stringify(input.name)})`);
+    } else if (!LOBBY_NAME.test(input.name) || /\p{M}{3}/u.test(input.name)) {
+      problems.push(
+        `name may hold letters, digits, spaces and . , : ! ? ' ( ) & + # / _ - only (got ${JSON.stringify(input.name)})`,
+      );
     } else {
       out.name = input.name.trim();
     }

@@ -1,0 +1,95 @@
+import { matchMaker } from '@colyseus/core';
+import type { ShutdownMessage } from '@decla-red/game-core';
+import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
+import { GameRoom } from '../src/room/GameRoom.js';
+import { createGameRoom, join, startTestGame, type TestGame, until } from './helpers.js';
+import { captureLogs, watchFaults } from './log-capture.js';
+
+const sleep = (ms: number) => new Promise((resolve) => setTimeout(resolve, ms));
+
+let t: TestGame | undefined;
+let watch: ReturnType<typeof watchFaults>;
+let logs: ReturnType<typeof captureLogs>;
+
+beforeEach(() => {
+  logs = captureLogs();
+  watch = watchFaults();
+});
+afterEach(async () => {
+  vi.restoreAllMocks();
+  await t?.game.close();
+  t = undefined;
+  // Late rejections (a timer after close) would show up here.
+  await sleep(100);
+  watch.stop();
+  expect(watch.faults).toEqual([]);
+});
+
+describe('no crash path', () => {
+  it('shuts down with 2 connected players: "server restarting", close 4001 through onDrop, nothing unhandled', async () => {
+    t = await startTestGame({ botCount: 1, reconnectSeconds: 20 });
+    const drop = vi.spyOn(GameRoom.prototype, 'onDrop');
+    const room = await createGameRoom();
+    const players = [
+      await join(t, room, { playerName: 'first' }),
+      await join(t, room, { playerName: 'second' }),
+    ];
+    const notices = players.map(
+      (p) => new Promise<ShutdownMessage>((resolve) => p.client.onMessage('shutdown', resolve)),
+    );
+    const codes = players.map((p) => new Promise<number>((resolve) => p.client.onLeave(resolve)));
+    const started = Date.now();
+    expect(await t.game.close()).toBe(true);
+    expect(Date.now() - started).toBeLessThan(5000);
+    expect(await Promise.all(notices)).toEqual([
+      { reason: 'server restarting', drainSeconds: 10 },
+      { reason: 'server restarting', drainSeconds: 10 },
+    ]);
+    expect(await Promise.all(codes)).toEqual([4001, 4001]);
+    expect(drop.mock.calls.map((call) => call[1])).toEqual([4001, 4001]);
+    t = undefined;
+  });
+
+  it('keeps a room running while the driver rejects its metadata updates', async () => {
+    t = await startTestGame({ botCount: 2 });
+    const room = await createGameRoom();
+    const persist = vi
+      .spyOn(matchMaker.driver, 'persist')
+      .mockRejectedValue(new Error('driver unreachable (test)'));
+    // Joining replaces a bot: the listing changes and the room persists its metadata.
+    const player = await join(t, room, { playerName: 'meta' });
+    await until(() => persist.mock.calls.length > 0, 3000, 'a metadata write');
+    let patches = 0;
+    player.client.onStateChange(() => patches++);
+    await until(() => patches >= 5, 3000, 'patches after the failed write');
+    await until(() => logs.lines.some((l) => l['where'] === 'setMetadata'), 2000, 'the logged failure');
+    expect(matchMaker.getLocalRoomById(room.roomId)).toBe(room);
+  });
+
+  it('isolates a room whose simulation and patch phase throw; another room keeps patching', async () => {
+    t = await startTestGame({ botCount: 1 });
+    const broken = await createGameRoom();
+    const healthy = await createGameRoom();
+    const victim = await join(t, broken, { playerName: 'victim' });
+    const bystander = await join(t, healthy, { playerName: 'bystander' });
+    vi.spyOn(broken.sim, 'advance').mockImplementation(() => {
+      throw new Error('step exploded (test)');
+    });
+    const sync = (broken as unknown as { sync: { sync(): boolean } }).sync;
+    vi.spyOn(sync, 'sync').mockImplementation(() => {
+      throw new Error('patch exploded (test)');
+    });
+    let patches = 0;
+    bystander.client.onStateChange(() => patches++);
+    const tick = healthy.sim.tick;
+    await sleep(1200);
+    expect(patches).toBeGreaterThanOrEqual(10);
+    expect(healthy.sim.tick - tick).toBeGreaterThan(100);
+    const failures = logs.lines.filter((l) => l['msg'] === `room ${l['where']} failed`);
+    expect(new Set(failures.map((l) => l['where']))).toEqual(new Set(['setTimestep', 'onBeforePatch']));
+    // Rate-limited: two kinds of failure at 60 and 20 per second, a couple of lines in all.
+    expect(failures.length).toBeLessThanOrEqual(4);
+    expect(matchMaker.getLocalRoomById(broken.roomId)).toBe(broken);
+    expect(victim.client.connection.isOpen).toBe(true);
+  });
+});
