@@ -39,7 +39,7 @@ provision_browser() {
 }
 
 provision_redis() {
-  # Only the scale-out test needs it; it is skipped with a message when redis-server is absent.
+  # The Redis tests need it; `./run test` then sets CI_REQUIRE_REDIS=1 so they fail, not skip, without it.
   command -v redis-server >/dev/null 2>&1 && return 0
   if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
     echo "› installing Debian's redis-server package"

@@ -118,7 +118,12 @@ export function createGameServer(options: GameServerOptions = {}): GameServer {
     clientOptionKeys: { [ROOM_NAME]: ['playerName'], lobby: [] },
     logger,
   });
-  backend?.on('recovered', () => void local.reRegister(logger));
+  // After an outage: write our listings back, retrying a few times if Redis is still flaky.
+  const reRegister = async (attempt: number): Promise<void> => {
+    if (draining || (await local.reRegister(logger)) || attempt >= 5) return;
+    setTimeout(() => void reRegister(attempt + 1), 1000).unref();
+  };
+  backend?.on('recovered', () => void reRegister(0));
 
   let closing: Promise<boolean> | undefined;
   return {
@@ -131,7 +136,10 @@ export function createGameServer(options: GameServerOptions = {}): GameServer {
       await server.listen(port, host);
       const address = server.transport.server?.address() as AddressInfo | null;
       const realPort = address?.port ?? port;
-      logger.info({ port: realPort, host, redis: redisUrl !== null, ops: { ...ops, metricsToken: undefined } }, 'listening');
+      logger.info(
+        { port: realPort, host, redis: redisUrl !== null, ops: { ...ops, metricsToken: undefined } },
+        'listening',
+      );
       return { port: realPort, host, url: `http://${host}:${realPort}` };
     },
     async openRoom() {

@@ -16,7 +16,7 @@ describe('hosting the room in your own Colyseus server (README example)', () => 
         [ROOM_NAME]: defineRoom(GameRoom, { name: 'my arena', botCount: 3, scoreLimit: 500 }),
       },
       express: (app) => {
-        installRoutes(app, { gameDir: null, docsDir: null, serverName: "my arena" });
+        installRoutes(app, { gameDir: null, docsDir: null, serverName: 'my arena' });
       },
     });
     await server.listen(0, '127.0.0.1');

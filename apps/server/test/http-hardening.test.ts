@@ -120,7 +120,9 @@ describe('HTTP hardening', () => {
     expect((await fetch(`${url}/metrics`)).status).toBe(401);
     const wrong = await fetch(`${url}/metrics`, { headers: { authorization: 'Bearer nope' } });
     expect(wrong.status).toBe(401);
-    const right = await fetch(`${url}/metrics`, { headers: { authorization: 'Bearer a-long-enough-secret' } });
+    const right = await fetch(`${url}/metrics`, {
+      headers: { authorization: 'Bearer a-long-enough-secret' },
+    });
     expect(right.status).toBe(200);
     expect(await right.text()).toMatch(/^# HELP decla_/m);
   });

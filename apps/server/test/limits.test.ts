@@ -41,7 +41,9 @@ describe('abuse limits', () => {
       most = Math.max(most, matchMaker.stats.local.roomCount);
     }, 2);
     const answers = await Promise.all(
-      Array.from({ length: 60 }, () => post(t!.url, '/matchmake/joinOrCreate/decla.red', { playerName: 'x' })),
+      Array.from({ length: 60 }, () =>
+        post(t!.url, '/matchmake/joinOrCreate/decla.red', { playerName: 'x' }),
+      ),
     );
     clearInterval(watch);
     const ok = answers.filter((a) => a.status === 200).length;
@@ -51,7 +53,8 @@ describe('abuse limits', () => {
     expect(ok + full.length).toBe(60);
     expect(full.length).toBeGreaterThan(40);
     expect(most).toBeLessThanOrEqual(3);
-    expect(((await full[0]?.json()) as { error: string }).error).toMatch(/server full.*3 rooms/);
+    const refusal = (await full[0]?.json()) as { error?: string } | undefined;
+    expect(refusal?.error).toMatch(/server full.*3 rooms/);
     // Nobody connected with those seats: they lapse, the empty rooms close, the slots come back.
     await until(() => matchMaker.stats.local.roomCount === 0, 5000, 'reservations to expire');
     expect((await post(t.url, '/matchmake/joinOrCreate/decla.red', { playerName: 'late' })).status).toBe(200);
@@ -68,13 +71,24 @@ describe('abuse limits', () => {
       name: 'Hacked \u202e',
     });
     const room = matchMaker.getLocalRoomById(client.roomId) as unknown as GameRoom;
-    expect(room.config).toMatchObject({ botCount: 3, name: 'Server name', physicsRate: 200, worldSize: 8000 });
+    expect(room.config).toMatchObject({
+      botCount: 3,
+      name: 'Server name',
+      physicsRate: 200,
+      worldSize: 8000,
+    });
     await client.leave();
   });
 
   it('checks the characters of lobby names', () => {
     expect(resolveRoomOptions({ name: 'Café Zürich #2 (EU)' }).name).toBe('Café Zürich #2 (EU)');
-    for (const name of ['evil\u202ename', 'two\nlines', 'zero\u200bwidth', 'x\u0301\u0301\u0301', '<script>']) {
+    for (const name of [
+      'evil\u202ename',
+      'two\nlines',
+      'zero\u200bwidth',
+      'x\u0301\u0301\u0301',
+      '<script>',
+    ]) {
       expect(() => resolveRoomOptions({ name })).toThrow(/name may hold letters/);
     }
   });

@@ -2,11 +2,13 @@
 import { act, render, screen } from '@testing-library/react';
 import { Profiler } from 'react';
 import { describe, expect, it } from 'vitest';
+import { leaveMessage } from '../net/session.js';
 import { playersRecord } from '../net/state-reader.js';
 import { StoreProvider } from '../store/context.js';
 import { createGameStore } from '../store/game-store.js';
 import { emptyFrame } from '../world/frame.js';
 import { Announcements } from './Announcements.js';
+import { ConnectionBanner } from './ConnectionBanner.js';
 import { RoundEndCard } from './RoundEndCard.js';
 import { ScoreBar } from './ScoreBar.js';
 import { edgePoint, WorldHud } from './world-hud.js';
@@ -123,5 +125,27 @@ describe('HUD', () => {
     const top = edgePoint(Math.PI / 2, 1000, 500, 20);
     expect(top.x).toBeCloseTo(500);
     expect(top.y).toBeCloseTo(20);
+  });
+});
+
+describe('ConnectionBanner', () => {
+  it('says "server restarting" after the server announced a shutdown, and nothing while connected', () => {
+    const store = createGameStore();
+    render(
+      <StoreProvider store={store}>
+        <ConnectionBanner />
+      </StoreProvider>,
+    );
+    expect(screen.queryByRole('alert')).toBeNull();
+    act(() => store.getState().patch({ connection: 'restarting' }));
+    expect(screen.getByTestId('restarting').textContent).toMatch(/Server restarting/);
+    act(() => store.getState().patch({ connection: 'reconnecting' }));
+    expect(screen.getByTestId('reconnecting').textContent).toMatch(/reconnecting/);
+  });
+
+  it('explains a shutdown close (4001) in the lobby', () => {
+    expect(leaveMessage(4001)).toMatch(/server is restarting/i);
+    expect(leaveMessage(4003)).toMatch(/could not be restored/);
+    expect(leaveMessage(4000)).toBe('You left the room (code 4000).');
   });
 });

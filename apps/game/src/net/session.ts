@@ -35,6 +35,15 @@ export interface ControlInput {
   shoot: boolean;
 }
 
+/** What the lobby says after the room closed with `code`. */
+export function leaveMessage(code: number): string {
+  if (code === CloseCode.SERVER_SHUTDOWN) return 'The server is restarting. Join again in a moment.';
+  if (code === CloseCode.FAILED_TO_RECONNECT) {
+    return 'Connection lost and could not be restored. Join again to keep playing.';
+  }
+  return `You left the room (code ${code}).`;
+}
+
 /** Receives game events (sound, vibration, pop-ups). */
 export type EventListener = (events: readonly SimEvent[], selfId: string) => void;
 
@@ -86,6 +95,8 @@ export class GameSession {
     room.onMessage(ServerMessage.rejected, () => {
       // Rejections are counted by the server; nothing for the player to do.
     });
+    // The room closes (4001) right after this; the banner says why until it does.
+    room.onMessage(ServerMessage.shutdown, () => store.getState().patch({ connection: 'restarting' }));
     room.onDrop(() => store.getState().patch({ connection: 'reconnecting' }));
     room.onReconnect(() => {
       this.buffer.clear();
@@ -229,11 +240,7 @@ export class GameSession {
     if (this.leaving) return;
     const store = this.store.getState();
     store.resetGame();
-    const message =
-      code === CloseCode.FAILED_TO_RECONNECT
-        ? 'Connection lost and could not be restored. Join again to keep playing.'
-        : `You left the room (code ${code}).`;
-    store.patch({ screen: 'lobby', connection: 'idle', lobbyMessage: message });
+    store.patch({ screen: 'lobby', connection: 'idle', lobbyMessage: leaveMessage(code) });
   }
 
   private dispose(): void {

@@ -4,8 +4,8 @@ import { loadName, loadSettings, type Settings, saveName, saveSettings } from '.
 /** Which screen is up. */
 export type Screen = 'lobby' | 'game';
 
-/** Connection to the room, as the HUD shows it. */
-export type ConnectionStatus = 'idle' | 'connecting' | 'connected' | 'reconnecting';
+/** Connection to the room, as the HUD shows it (`restarting`: the server said it is shutting down). */
+export type ConnectionStatus = 'idle' | 'connecting' | 'connected' | 'reconnecting' | 'restarting';
 
 /** Scoreboard line of one character. */
 export interface PlayerEntry {

@@ -60,7 +60,11 @@ export const OPS_FLAGS: Readonly<Record<string, OpsFlag>> = {
     kind: 'number',
     description: 'shutdown waits this long for rooms to close, 0–300 (default 10)',
   },
-  'max-rooms': { env: 'MAX_ROOMS', kind: 'number', description: 'game rooms per process, 1–256 (default 16)' },
+  'max-rooms': {
+    env: 'MAX_ROOMS',
+    kind: 'number',
+    description: 'game rooms per process, 1–256 (default 16)',
+  },
   'max-sockets-per-ip': {
     env: 'MAX_SOCKETS_PER_IP',
     kind: 'number',

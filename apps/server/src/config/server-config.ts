@@ -1,4 +1,5 @@
 import { parseArgs } from 'node:util';
+import { OPS_FLAGS, type OpsConfig, parseOpsConfig } from './ops-config.js';
 import {
   ConfigError,
   checkNumber,
@@ -6,7 +7,6 @@ import {
   type ResolvedRoomOptions,
   resolveRoomOptions,
 } from './room-options.js';
-import { type OpsConfig, OPS_FLAGS, parseOpsConfig } from './ops-config.js';
 
 /** Process-level configuration of the CLI server. */
 export interface ServerConfig {

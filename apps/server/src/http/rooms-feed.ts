@@ -70,7 +70,8 @@ export class RoomsFeed {
           const body = JSON.stringify(rooms);
           const changed = body !== this.last;
           this.last = body;
-          for (const res of this.streams) res.write(changed ? `event: rooms\ndata: ${body}\n\n` : ': keep-alive\n\n');
+          for (const res of this.streams)
+            res.write(changed ? `event: rooms\ndata: ${body}\n\n` : ': keep-alive\n\n');
         },
         (error: unknown) => {
           this.options.logger.warn({ err: asError(error) }, 'rooms stream: listing failed');

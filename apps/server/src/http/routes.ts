@@ -2,8 +2,8 @@ import { createHash, timingSafeEqual } from 'node:crypto';
 import { matchMaker } from '@colyseus/core';
 import { ROOM_NAME, type RoomListing } from '@decla-red/game-core';
 import type express from 'express';
-import type { RoomMetadata } from '../room/metadata.js';
 import { asError, serverLogger } from '../lifecycle/logger.js';
+import type { RoomMetadata } from '../room/metadata.js';
 import { gameMetrics } from './metrics.js';
 import { RoomsFeed } from './rooms-feed.js';
 import { serveStatic, staticRoots } from './static.js';
@@ -100,7 +100,11 @@ export function installRoutes(app: express.Application, options: RouteOptions): 
     const known = problem();
     const listed = known ? null : await rooms().catch((error: unknown) => asError(error));
     const reason = known ?? (listed instanceof Error ? `room listing failed: ${listed.message}` : null);
-    const body = { ok: reason === null, name: options.serverName, rooms: Array.isArray(listed) ? listed.length : 0 };
+    const body = {
+      ok: reason === null,
+      name: options.serverName,
+      rooms: Array.isArray(listed) ? listed.length : 0,
+    };
     res.status(reason ? 503 : 200).json(reason ? { ...body, reason } : body);
   });
   app.get('/state', async (_req, res) => {

@@ -36,7 +36,10 @@ export class SocketLimiter {
     const address = clientAddress(info.req, this.trustProxy);
     const current = this.count(address);
     if (current >= this.maxPerAddress) {
-      this.logger.warn({ ip: address, open: current }, 'socket refused: too many connections from one address');
+      this.logger.warn(
+        { ip: address, open: current },
+        'socket refused: too many connections from one address',
+      );
       accept(false, 429, 'Too many connections from your address');
       return;
     }

@@ -1,5 +1,5 @@
 import { type AuthContext, ErrorCode, matchMaker, ServerError } from '@colyseus/core';
-import { serverLogger, type Logger } from './logger.js';
+import { type Logger, serverLogger } from './logger.js';
 
 /** HTTP status of refusals the client may retry shortly (Redis away, shutting down, server full). */
 export const UNAVAILABLE = 503;
@@ -50,17 +50,20 @@ export function guardMatchmaking(options: MatchmakingGuardOptions = {}): () => v
   ) {
     const detail = { method, roomName: String(roomName).slice(0, 40) };
     if (!allowed.has(method)) {
-      refuse(ErrorCode.MATCHMAKE_NO_HANDLER, `"${method}" is not offered: rooms are opened by the server, use joinOrCreate`, detail);
+      refuse(
+        ErrorCode.MATCHMAKE_NO_HANDLER,
+        `"${method}" is not offered: rooms are opened by the server, use joinOrCreate`,
+        detail,
+      );
     }
     const before = unavailable();
     if (before) refuse(UNAVAILABLE, `matchmaking unavailable: ${before}; try again in a few seconds`, detail);
     const keys = options.clientOptionKeys?.[roomName];
     let forwarded: matchMaker.ClientOptions = clientOptions;
     if (keys && method !== 'reconnect') {
-      const source = (typeof clientOptions === 'object' && clientOptions !== null ? clientOptions : {}) as Record<
-        string,
-        unknown
-      >;
+      const source = (
+        typeof clientOptions === 'object' && clientOptions !== null ? clientOptions : {}
+      ) as Record<string, unknown>;
       forwarded = Object.fromEntries(keys.filter((key) => key in source).map((key) => [key, source[key]]));
     }
     try {

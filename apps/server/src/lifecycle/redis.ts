@@ -15,6 +15,30 @@ const CLIENT_OPTIONS: RedisOptions = {
   retryStrategy: (times) => Math.min(100 * times, 1000),
 };
 
+/**
+ * Makes a RedisDriver recover from a failed listing: the stock one caches the in-flight `hgetall`
+ * and clears that cache only on success, so after one failure during an outage every later query
+ * got the same rejected promise, forever (the lobby stayed empty and `/health` at 503 after Redis
+ * was back). Returns the same driver.
+ */
+export function recoverListings(driver: RedisDriver): RedisDriver {
+  const internals = driver as unknown as {
+    getRooms(roomName?: string): Promise<unknown>;
+    _concurrentRoomCacheRequest?: unknown;
+    _roomCacheRequestByName: Record<string, unknown>;
+  };
+  const getRooms = internals.getRooms.bind(driver);
+  internals.getRooms = (roomName?: string) => {
+    const request = getRooms(roomName);
+    request.catch(() => {
+      internals._concurrentRoomCacheRequest = undefined;
+      delete internals._roomCacheRequestByName[roomName as string];
+    });
+    return request;
+  };
+  return driver;
+}
+
 /** RedisPresence whose connections report to us instead of logging every failed retry. */
 class WatchedRedisPresence extends RedisPresence {
   constructor(client: Redis, watch: (name: string, connection: Redis) => void) {
@@ -48,7 +72,7 @@ export class RedisBackend extends EventEmitter<{ recovered: []; lost: [] }> {
     super();
     const driverClient = new Redis(url, CLIENT_OPTIONS);
     this.watch('driver', driverClient);
-    this.driver = new RedisDriver(driverClient);
+    this.driver = recoverListings(new RedisDriver(driverClient));
     this.presence = new WatchedRedisPresence(new Redis(url, CLIENT_OPTIONS), (name, connection) =>
       this.watch(name, connection),
     );

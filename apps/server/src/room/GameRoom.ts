@@ -20,8 +20,8 @@ import {
 } from '../config/room-options.js';
 import { gameMetrics } from '../http/metrics.js';
 import { serverLogger } from '../lifecycle/logger.js';
-import { FaultLog } from './faults.js';
 import { compactEvent, directionsFor, eventsFor } from './fanout.js';
+import { FaultLog } from './faults.js';
 import { applyMessage, type InboxType } from './inbox.js';
 import { metadataChanged, type RoomMetadata, roomMetadata } from './metadata.js';
 import { ClientBudget } from './rate-limit.js';
