@@ -1,7 +1,8 @@
+import { ownerOf } from '@decla-red/game-core';
 import type { PlayerEntry, PointPopup } from '../store/game-store.js';
 import { worldToScreen } from '../world/camera.js';
 import type { FrameState } from '../world/frame.js';
-import { ownerOf, TEAM_CSS } from '../world/palette.js';
+import { TEAM_CSS } from '../world/palette.js';
 
 /** How long a "+1" floats, ms. */
 export const POPUP_MS = 1200;
@@ -95,6 +96,7 @@ export class WorldHud {
       el.classList.toggle('tag-self', c.isSelf);
       const info = players[c.id];
       setText(el.children[0], info?.name ?? '');
+      el.children[0]?.classList.toggle('is-bot', info?.isBot === true);
       const fill = el.children[1]?.firstElementChild as HTMLElement | null;
       if (fill) {
         const w = `${Math.max(0, Math.min(100, c.health))}%`;
