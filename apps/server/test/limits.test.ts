@@ -1,113 +1,109 @@
-import { describe, expect, it } from 'vitest';
-import {
-  ClientLimits,
-  MAX_MESSAGES_PER_SECOND,
-  MESSAGE_BUDGETS,
-  STRIKE_LIMIT,
-  StrikeMeter,
-  TokenBucket,
-} from '../src/room/rate-limit.js';
+import { matchMaker } from '@colyseus/core';
+import { ColyseusSDK } from '@colyseus/sdk';
+import { afterEach, describe, expect, it } from 'vitest';
+import { resolveRoomOptions } from '../src/config/room-options.js';
+import type { GameRoom } from '../src/room/GameRoom.js';
+import { startTestGame, type TestGame, until } from './helpers.js';
 
-describe('TokenBucket', () => {
-  it('allows a burst, then refills at its rate', () => {
-    const bucket = new TokenBucket(10, 2, 0);
-    expect([bucket.take(0), bucket.take(0), bucket.take(0)]).toEqual([true, true, false]);
-    expect(bucket.take(50)).toBe(false);
-    expect(bucket.take(100)).toBe(true);
-    // Never more than the burst, however long it rested.
-    expect([bucket.take(60_000), bucket.take(60_000), bucket.take(60_000)]).toEqual([true, true, false]);
-  });
+let t: TestGame | undefined;
+afterEach(async () => {
+  await t?.game.close();
+  t = undefined;
 });
 
-describe('StrikeMeter (leaky bucket)', () => {
-  it('overflows after capacity strikes in a burst', () => {
-    const meter = new StrikeMeter(100, 5);
-    const over = Array.from({ length: 101 }, () => meter.add(0));
-    expect(over.indexOf(true)).toBe(100);
+const localGameRooms = async () => (await matchMaker.query({ name: 'decla.red' })).length;
+
+function post(url: string, path: string, body: object) {
+  return fetch(`${url}${path}`, {
+    method: 'POST',
+    headers: { 'content-type': 'application/json' },
+    body: JSON.stringify(body),
+  });
+}
+
+describe('abuse limits', () => {
+  it('refuses client-made rooms: 60 POST /matchmake/create leave the room count as it was', async () => {
+    t = await startTestGame({ botCount: 0 }, {}, { maxRooms: 4 });
+    await t.game.openRoom();
+    const answers = await Promise.all(
+      Array.from({ length: 60 }, () => post(t!.url, '/matchmake/create/decla.red', { playerName: 'spam' })),
+    );
+    const bodies = await Promise.all(answers.map((a) => a.json() as Promise<{ error?: string }>));
+    expect(new Set(answers.map((a) => a.status))).toEqual(new Set([520]));
+    expect(bodies[0]?.error).toMatch(/use joinOrCreate/);
+    expect(await localGameRooms()).toBe(1);
   });
 
-  it('forgets strikes at its decay rate, so a slow trickle never overflows', () => {
-    const meter = new StrikeMeter(100, 5);
-    for (let i = 0; i < 50; i++) meter.add(0);
-    expect(meter.current(0)).toBe(50);
-    expect(meter.current(4000)).toBeCloseTo(30);
-    expect(meter.current(20_000)).toBe(0);
-    // 4 bad messages a second for an hour (simulated): under the 5/s decay, never dropped.
-    const slow = new StrikeMeter(100, 5);
-    let dropped = false;
-    for (let t = 0; t < 3_600_000; t += 250) dropped ||= slow.add(t);
-    expect(dropped).toBe(false);
-    expect(slow.current(3_600_000)).toBeLessThan(2);
+  it('opens rooms through joinOrCreate only up to the room limit; unused seats expire', async () => {
+    t = await startTestGame({ botCount: 0, playerLimit: 1 }, {}, { maxRooms: 3, seatReservationSeconds: 1 });
+    let most = 0;
+    const watch = setInterval(() => {
+      most = Math.max(most, matchMaker.stats.local.roomCount);
+    }, 2);
+    const answers = await Promise.all(
+      Array.from({ length: 60 }, () =>
+        post(t!.url, '/matchmake/joinOrCreate/decla.red', { playerName: 'x' }),
+      ),
+    );
+    clearInterval(watch);
+    const ok = answers.filter((a) => a.status === 200).length;
+    const full = answers.filter((a) => a.status === 503);
+    // A lapsed seat (1 s) frees its room for a later request, so a few more than 3 may get one.
+    expect(ok).toBeGreaterThanOrEqual(3);
+    expect(ok + full.length).toBe(60);
+    expect(full.length).toBeGreaterThan(40);
+    expect(most).toBeLessThanOrEqual(3);
+    const refusal = (await full[0]?.json()) as { error?: string } | undefined;
+    expect(refusal?.error).toMatch(/server full.*3 rooms/);
+    // Nobody connected with those seats: they lapse, the empty rooms close, the slots come back.
+    await until(() => matchMaker.stats.local.roomCount === 0, 5000, 'reservations to expire');
+    expect((await post(t.url, '/matchmake/joinOrCreate/decla.red', { playerName: 'late' })).status).toBe(200);
   });
 
-  it('drops 250 invalid messages in one second after about capacity of them', () => {
-    const meter = new StrikeMeter(STRIKE_LIMIT.capacity, STRIKE_LIMIT.decayPerSecond);
-    let droppedAt = -1;
-    for (let i = 0; i < 250 && droppedAt < 0; i++) if (meter.add(i * 4)) droppedAt = i + 1;
-    expect(droppedAt).toBeGreaterThan(STRIKE_LIMIT.capacity);
-    expect(droppedAt).toBeLessThan(STRIKE_LIMIT.capacity + 5);
-  });
-});
-
-describe('ClientLimits', () => {
-  it('applies within budget, defers the newest over-budget message and applies it once refilled', () => {
-    const limits = new ClientLimits();
-    const applied: number[] = [];
-    const { burst, perSecond } = MESSAGE_BUDGETS.view;
-    let fits = 0;
-    for (let i = 0; i < 100; i++) if (limits.offer('view', 0, () => applied.push(i))) fits++;
-    expect(fits).toBe(burst);
-    expect(applied).toEqual(Array.from({ length: burst }, (_, i) => i));
-    limits.flush(1);
-    expect(applied.length).toBe(burst);
-    // One token back after 1/perSecond: the newest message (99), not any older one.
-    limits.flush(1000 / perSecond + 1);
-    expect(applied.at(-1)).toBe(99);
-    limits.flush(60_000);
-    expect(applied.length).toBe(burst + 1);
+  it('takes room options from the server only, whatever the client sends', async () => {
+    t = await startTestGame({ botCount: 3, name: 'Server name', physicsRate: 200 });
+    const sdk = new ColyseusSDK(t.url.replace('http', 'ws'));
+    const client = await sdk.joinOrCreate('decla.red', {
+      playerName: 'sneaky',
+      botCount: 0,
+      physicsRate: 20,
+      worldSize: 1000,
+      name: 'Hacked \u202e',
+    });
+    const room = matchMaker.getLocalRoomById(client.roomId) as unknown as GameRoom;
+    expect(room.config).toMatchObject({
+      botCount: 3,
+      name: 'Server name',
+      physicsRate: 200,
+      worldSize: 8000,
+    });
+    await client.leave();
   });
 
-  it('drops a deferred message when a newer one fits the budget, and on forgetDeferred', () => {
-    const limits = new ClientLimits();
-    const applied: string[] = [];
-    for (let i = 0; i < MESSAGE_BUDGETS.view.burst; i++) limits.offer('view', 0, () => applied.push('burst'));
-    expect(limits.offer('view', 0, () => applied.push('old'))).toBe(false);
-    expect(limits.offer('view', 1000, () => applied.push('new'))).toBe(true);
-    limits.flush(60_000);
-    expect(applied.filter((a) => a !== 'burst')).toEqual(['new']);
-    for (let i = 0; i < 20; i++) limits.offer('view', 60_000, () => applied.push('late'));
-    limits.forgetDeferred();
-    limits.flush(120_000);
-    expect(applied.filter((a) => a === 'late').length).toBe(MESSAGE_BUDGETS.view.burst);
-  });
-
-  it('keeps budgets per type apart', () => {
-    const limits = new ClientLimits();
-    for (let i = 0; i < 50; i++) limits.offer('view', 0, () => undefined);
-    expect(limits.offer('input', 0, () => undefined)).toBe(true);
-  });
-
-  it('lets an eager 240 Hz client steer at the budget rate (simulated 30 s)', () => {
-    const limits = new ClientLimits();
-    let last = -1;
-    let applied = 0;
-    for (let i = 0; i < 240 * 30; i++) {
-      const now = (i * 1000) / 240;
-      limits.offer('input', now, () => {
-        last = i;
-        applied++;
-      });
-      limits.flush(now + 1);
+  it('checks the characters of lobby names', () => {
+    expect(resolveRoomOptions({ name: 'Café Zürich #2 (EU)' }).name).toBe('Café Zürich #2 (EU)');
+    for (const name of [
+      'evil\u202ename',
+      'two\nlines',
+      'zero\u200bwidth',
+      'x\u0301\u0301\u0301',
+      '<script>',
+    ]) {
+      expect(() => resolveRoomOptions({ name })).toThrow(/name may hold letters/);
     }
-    expect(applied / 30).toBeGreaterThan(MESSAGE_BUDGETS.input.perSecond * 0.95);
-    expect(applied / 30).toBeLessThan(MESSAGE_BUDGETS.input.perSecond * 1.05 + 1);
-    limits.flush(60_000);
-    expect(last).toBe(240 * 30 - 1);
   });
 
-  it("sets Colyseus' flood cap above an eager 240 Hz client resizing its window", () => {
-    expect(MAX_MESSAGES_PER_SECOND).toBeGreaterThan((240 + 400 / 3) * 1.5);
-    // …and above a burst of invalid messages, which strikes must end first.
-    expect(MAX_MESSAGES_PER_SECOND).toBeGreaterThan(250);
+  it('refuses the socket past the per-address cap and frees the slot when one leaves', async () => {
+    t = await startTestGame({ botCount: 0 }, {}, { maxSocketsPerIp: 3 });
+    await t.game.openRoom();
+    const sdk = new ColyseusSDK(t.url.replace('http', 'ws'));
+    const joined = [];
+    for (let i = 0; i < 3; i++) joined.push(await sdk.joinOrCreate('decla.red', { playerName: `p${i}` }));
+    await expect(sdk.joinOrCreate('decla.red', { playerName: 'fourth' })).rejects.toThrow();
+    await joined[0]?.leave();
+    await new Promise((resolve) => setTimeout(resolve, 200));
+    const again = await sdk.joinOrCreate('decla.red', { playerName: 'again' });
+    expect(again.connection.isOpen).toBe(true);
+    for (const room of [...joined.slice(1), again]) await room.leave();
   });
 });

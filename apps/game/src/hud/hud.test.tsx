@@ -2,11 +2,13 @@
 import { act, render, screen, within } from '@testing-library/react';
 import { Profiler } from 'react';
 import { describe, expect, it } from 'vitest';
+import { leaveMessage } from '../net/session.js';
 import { playersRecord } from '../net/state-reader.js';
 import { StoreProvider } from '../store/context.js';
 import { createGameStore } from '../store/game-store.js';
 import { emptyFrame } from '../world/frame.js';
 import { Announcements } from './Announcements.js';
+import { ConnectionBanner } from './ConnectionBanner.js';
 import { KillFeed } from './KillFeed.js';
 import { NetStatus } from './NetStatus.js';
 import { RoundEndCard } from './RoundEndCard.js';
@@ -49,13 +51,23 @@ describe('HUD', () => {
     );
     act(() =>
       store.getState().patch({
-        self: { id: 'me', team: 0, alive: false, health: 0, respawnIn: 4 },
+        self: { id: 'me', team: 0, alive: false, health: 0, respawnIn: 4, watching: null },
         players: {
           me: { id: 'me', name: 'me', team: 0, isBot: false, kills: 0, deaths: 1, captures: 0, ping: 0 },
         },
       }),
     );
     expect(screen.getByRole('status').textContent).toBe('Reviving in 4');
+    act(() =>
+      store.getState().patch({
+        self: { ...store.getState().self, watching: 'k' },
+        players: {
+          ...store.getState().players,
+          k: { id: 'k', name: 'Kat', team: 1, isBot: false, kills: 1, deaths: 0, captures: 0, ping: 0 },
+        },
+      }),
+    );
+    expect(screen.getByRole('status').textContent).toBe('Reviving in 4 · watching Kat');
     act(() => store.getState().patch({ round: { ...store.getState().round, phase: 'ended', winner: 1 } }));
     expect(screen.getByRole('status').textContent).toBe('red won the round');
   });
@@ -218,5 +230,27 @@ describe('HUD', () => {
     act(() => store.getState().netMeasured({ serverLoad: 95 }));
     expect(out.textContent).toBe('42 ms · server busy');
     expect(out.classList.contains('poor')).toBe(true);
+  });
+});
+
+describe('ConnectionBanner', () => {
+  it('says "server restarting" after the server announced a shutdown, and nothing while connected', () => {
+    const store = createGameStore();
+    render(
+      <StoreProvider store={store}>
+        <ConnectionBanner />
+      </StoreProvider>,
+    );
+    expect(screen.queryByRole('alert')).toBeNull();
+    act(() => store.getState().patch({ connection: 'restarting' }));
+    expect(screen.getByTestId('restarting').textContent).toMatch(/Server restarting/);
+    act(() => store.getState().patch({ connection: 'reconnecting' }));
+    expect(screen.getByTestId('reconnecting').textContent).toMatch(/reconnecting/);
+  });
+
+  it('explains a shutdown close (4001) in the lobby', () => {
+    expect(leaveMessage(4001)).toMatch(/server is restarting/i);
+    expect(leaveMessage(4003)).toMatch(/could not be restored/);
+    expect(leaveMessage(4000)).toBe('You left the room (code 4000).');
   });
 });

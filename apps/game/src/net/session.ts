@@ -4,10 +4,12 @@ import {
   type DirectionsMessage,
   GameState,
   type JoinOptions,
+  type MinimapMessage,
   ROOM_NAME,
   ServerMessage,
   type SimEvent,
   type WelcomeMessage,
+  type World,
 } from '@decla-red/game-core';
 import type { GameStore } from '../store/game-store.js';
 import { emptyFrame, type FrameState } from '../world/frame.js';
@@ -34,6 +36,15 @@ export interface ControlInput {
   aimX: number;
   aimY: number;
   shoot: boolean;
+}
+
+/** What the lobby says after the room closed with `code`. */
+export function leaveMessage(code: number): string {
+  if (code === CloseCode.SERVER_SHUTDOWN) return 'The server is restarting. Join again in a moment.';
+  if (code === CloseCode.FAILED_TO_RECONNECT) {
+    return 'Connection lost and could not be restored. Join again to keep playing.';
+  }
+  return `You left the room (code ${code}).`;
 }
 
 /** Receives game events (sound, vibration, pop-ups). */
@@ -63,6 +74,10 @@ export class GameSession {
   private leaving = false;
   private lastAim = { x: 1, y: 0 };
   private pinged = false;
+  /** Latest minimap payload (planet owners, allies), or null before the first. */
+  minimap: MinimapMessage | null = null;
+  /** Who killed the own character, until it respawns (kill cam). */
+  killerId: string | null = null;
 
   private constructor(
     readonly room: Room<unknown, GameState>,
@@ -82,11 +97,21 @@ export class GameSession {
     });
     room.onMessage(ServerMessage.events, (events: SimEvent[]) => {
       if (!Array.isArray(events)) return;
+      for (const e of events) {
+        if (e.type === 'kill' && e.victimId === this.selfId && e.killerId !== this.selfId)
+          this.killerId = e.killerId;
+        if (e.type === 'respawn' && e.id === this.selfId) this.killerId = null;
+      }
       for (const listener of this.eventListeners) listener(events, this.selfId);
+    });
+    room.onMessage(ServerMessage.minimap, (m: MinimapMessage) => {
+      if (m && Array.isArray(m.owners) && Array.isArray(m.allies)) this.minimap = m;
     });
     room.onMessage(ServerMessage.rejected, () => {
       // Rejections are counted by the server; nothing for the player to do.
     });
+    // The room closes (4001) right after this; the banner says why until it does.
+    room.onMessage(ServerMessage.shutdown, () => store.getState().patch({ connection: 'restarting' }));
     room.onDrop(() => store.getState().patch({ connection: 'reconnecting' }));
     room.onReconnect(() => {
       this.buffer.clear();
@@ -214,8 +239,15 @@ export class GameSession {
       alive: self?.alive ?? false,
       health: self?.health ?? 0,
       respawnIn: self?.respawnIn ?? 0,
+      watching: self?.alive ? null : this.killerId,
     };
     if (!sameSelf(store.self, nextSelf)) store.patch({ self: nextSelf });
+  }
+
+  /** This round's world as the client generates it from the seed, or null before the first patch. */
+  roundWorld(): World | null {
+    const round = this.room.state?.round;
+    return round && round.seed !== 0 ? CoreStepper.worldFor(round.seed, round.worldSize) : null;
   }
 
   /** Own character's last authoritative state (for the camera while dead). */
@@ -237,11 +269,7 @@ export class GameSession {
     if (this.leaving) return;
     const store = this.store.getState();
     store.resetGame();
-    const message =
-      code === CloseCode.FAILED_TO_RECONNECT
-        ? 'Connection lost and could not be restored. Join again to keep playing.'
-        : `You left the room (code ${code}).`;
-    store.patch({ screen: 'lobby', connection: 'idle', lobbyMessage: message });
+    store.patch({ screen: 'lobby', connection: 'idle', lobbyMessage: leaveMessage(code) });
   }
 
   private dispose(): void {

@@ -36,11 +36,18 @@ export const ServerMessage = {
    * hit, respawn, point) and those of global interest (kill, captured, roundEnd, roundStart).
    */
   events: 'events',
+  /** Planet owners and your allies' positions for the minimap, once a second. */
+  minimap: 'minimap',
   /**
    * The server refused one of your messages as invalid (a strike); `reason` says why. At most one
    * per second. Valid messages over budget are dropped without it.
    */
   rejected: 'rejected',
+  /**
+   * The server is shutting down (a restart or deploy): a {@link ShutdownMessage}, sent just before
+   * the room closes with code 4001. Clients show "server restarting" and may join again shortly.
+   */
+  shutdown: 'shutdown',
 } as const;
 /** One of {@link ServerMessage}'s values. */
 export type ServerMessageName = (typeof ServerMessage)[keyof typeof ServerMessage];
@@ -88,6 +95,14 @@ export interface ClientStatsMessage {
   lightsScale: number;
 }
 
+/** Payload of {@link ServerMessage.shutdown}. */
+export interface ShutdownMessage {
+  /** Why, for people: e.g. "server restarting". */
+  reason: string;
+  /** Seconds until the server stops at the latest. */
+  drainSeconds: number;
+}
+
 /** Payload of {@link ServerMessage.welcome}. */
 export interface WelcomeMessage {
   /** Key of your character in `state.characters` and `state.players`. */
@@ -107,6 +122,20 @@ export interface DirectionsMessage {
   allies: number[];
   /** Directions to living characters of the other team outside your view. */
   enemies: number[];
+}
+
+/** World units per step of {@link MinimapMessage.allies}' coordinates. */
+export const MINIMAP_UNIT = 10;
+
+/**
+ * Payload of {@link ServerMessage.minimap}. The client generates the round's planets from the
+ * seed; this adds what changes: who owns each one, and where your team is (never the enemy).
+ */
+export interface MinimapMessage {
+  /** Owner of each planet by id: 0 decla, 1 red, −1 neutral. */
+  owners: number[];
+  /** Living allies (you included) as [x0, y0, x1, y1, …] in {@link MINIMAP_UNIT} steps. */
+  allies: number[];
 }
 
 /** Payload of {@link ServerMessage.rejected}. */
