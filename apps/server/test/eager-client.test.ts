@@ -76,6 +76,11 @@ async function resizeDrag(joined: Joined, total: number, ms: number): Promise<nu
 
 const sleep = (ms: number) => new Promise((resolve) => setTimeout(resolve, Math.max(0, ms)));
 
+/** Until `performance.now()` reaches `at` (timers may fire a fraction of a millisecond early). */
+async function sleepUntil(at: number): Promise<void> {
+  while (performance.now() < at) await sleep(at - performance.now() + 1);
+}
+
 describe('an eager honest client', () => {
   it(
     'sending valid input at 144 and 240 Hz plus 400 views in 3 s stays connected for 30 s and keeps its character',
@@ -94,11 +99,11 @@ describe('an eager honest client', () => {
       // A drag on each at different moments (2–5 s, 8–11 s), and the fast one again at the end.
       await sleep(2000);
       const dragged = [await resizeDrag(slow, 400, 3000)];
-      await sleep(started + 8000 - performance.now());
+      await sleepUntil(started + 8000);
       dragged.push(await resizeDrag(fast, 400, 3000));
-      await sleep(started + DURATION_MS - 3200 - performance.now());
+      await sleepUntil(started + DURATION_MS - 3200);
       dragged.push(await resizeDrag(fast, 400, 3000));
-      await sleep(started + DURATION_MS - performance.now());
+      await sleepUntil(started + DURATION_MS);
       const sent = [a.stop(), b.stop()] as const;
       const seconds = (performance.now() - started) / 1000;
       console.log(
