@@ -5,6 +5,8 @@
  *
  * @packageDocumentation
  */
+
+export { DEFAULT_OPS_CONFIG, type OpsConfig } from './config/ops-config.js';
 export {
   ConfigError,
   DEFAULT_ROOM_OPTIONS,
@@ -15,7 +17,22 @@ export {
 } from './config/room-options.js';
 export { FLAGS, parseServerConfig, type ServerConfig, usage } from './config/server-config.js';
 export { GameMetrics, gameMetrics } from './http/metrics.js';
-export { installRoutes, listRooms, type RoomListing, type RouteOptions } from './http/routes.js';
+export {
+  type InstalledRoutes,
+  installRoutes,
+  listRooms,
+  type RoomListing,
+  type RouteOptions,
+} from './http/routes.js';
+export {
+  createLogger,
+  type Logger,
+  type LogOptions,
+  serverLogger,
+  setServerLogger,
+} from './lifecycle/logger.js';
+export { guardMatchmaking, type MatchmakingGuardOptions } from './lifecycle/matchmaking.js';
+export { installProcessGuard } from './lifecycle/process-guard.js';
 export { GameRoom } from './room/GameRoom.js';
 export type { RoomMetadata } from './room/metadata.js';
 export { createGameServer, type GameServer, type GameServerOptions } from './server.js';

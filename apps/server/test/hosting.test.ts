@@ -1,5 +1,5 @@
 import type { AddressInfo } from 'node:net';
-import { defineRoom, defineServer } from '@colyseus/core';
+import { defineRoom, defineServer, matchMaker } from '@colyseus/core';
 import { ColyseusSDK } from '@colyseus/sdk';
 import { WebSocketTransport } from '@colyseus/ws-transport';
 import { ROOM_NAME } from '@decla-red/game-core';
@@ -23,9 +23,25 @@ describe('hosting the room in your own Colyseus server (README example)', () => 
     try {
       const { port } = server.transport.server!.address() as AddressInfo;
       const sdk = new ColyseusSDK(`ws://127.0.0.1:${port}`);
-      const room = await sdk.joinOrCreate(ROOM_NAME, { playerName: 'host' });
-      const rooms = (await (await fetch(`http://127.0.0.1:${port}/rooms`)).json()) as { name: string }[];
+      // A client naming room options it should not pick: the host's definition is all that counts.
+      const room = await sdk.joinOrCreate(ROOM_NAME, {
+        playerName: 'host',
+        name: 'pwned',
+        botCount: 0,
+        physicsRate: 20,
+      });
+      const rooms = (await (await fetch(`http://127.0.0.1:${port}/rooms`)).json()) as {
+        name: string;
+        bots: number;
+      }[];
       expect(rooms.map((r) => r.name)).toEqual(['my arena']);
+      const hosted = matchMaker.getLocalRoomById(room.roomId) as unknown as GameRoom;
+      expect(hosted.config).toMatchObject({
+        name: 'my arena',
+        botCount: 3,
+        scoreLimit: 500,
+        physicsRate: 200,
+      });
       await room.leave();
     } finally {
       await server.gracefullyShutdown(false);

@@ -122,7 +122,7 @@ export function parseOpsConfig(raw: (flag: string) => string | undefined, proble
     if (value === undefined) continue;
     const n = value.trim() === '' ? Number.NaN : Number(value);
     const problem = checkNumber(label(flag), n, rule);
-    if (problem) problems.push(problem.replace('NaN', JSON.stringify(value)));
+    if (problem) problems.push(problem.replace('(got null)', `(got ${JSON.stringify(value)})`));
     else out[rule.key] = n;
   }
   const trust = raw('trust-proxy');
