@@ -5,6 +5,7 @@
  */
 import { matchMaker } from '@colyseus/core';
 import { ROOM_NAME } from '@decla-red/game-core';
+import { createLogger, setServerLogger } from '../src/lifecycle/logger.js';
 import { GameRoom } from '../src/room/GameRoom.js';
 import { createGameServer } from '../src/server.js';
 import { ClientFleet, type LoadLevel, runLevel } from './load.js';
@@ -51,6 +52,8 @@ console.log(
 const headline = physics[0];
 if (!headline) throw new Error('no physics result');
 
+// Joins and leaves of hundreds of bench clients are not what is measured: warnings only.
+setServerLogger(createLogger({ level: 'warn', format: 'json' }));
 // Hundreds of clients from one address and a room count past the public defaults: capacity, not limits.
 const game = createGameServer({ room: { seed: 1 }, ops: { maxSocketsPerIp: 1000, maxRooms: 256 } });
 // 32 humans + 32 bots: botCount 64 keeps max(0, 64 − humans) bots.

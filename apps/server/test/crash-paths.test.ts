@@ -39,7 +39,15 @@ describe('no crash path', () => {
     );
     const codes = players.map((p) => new Promise<number>((resolve) => p.client.onLeave(resolve)));
     const started = Date.now();
-    expect(await t.game.close()).toBe(true);
+    const closing = t.game.close();
+    // No new seats from the moment the shutdown starts.
+    const late = await fetch(`${t.url}/matchmake/joinOrCreate/decla.red`, {
+      method: 'POST',
+      headers: { 'content-type': 'application/json' },
+      body: JSON.stringify({ playerName: 'late' }),
+    }).catch(() => null);
+    expect(late === null || late.status === 503).toBe(true);
+    expect(await closing).toBe(true);
     expect(Date.now() - started).toBeLessThan(5000);
     expect(await Promise.all(notices)).toEqual([
       { reason: 'server restarting', drainSeconds: 10 },
@@ -47,6 +55,21 @@ describe('no crash path', () => {
     ]);
     expect(await Promise.all(codes)).toEqual([4001, 4001]);
     expect(drop.mock.calls.map((call) => call[1])).toEqual([4001, 4001]);
+    t = undefined;
+  });
+
+  it('gives up waiting after the drain time when a room does not close', async () => {
+    t = await startTestGame({ botCount: 1 }, {}, { drainSeconds: 0.5 });
+    const room = await createGameRoom();
+    await join(t, room, { playerName: 'stuck' });
+    // A room that ignores the shutdown (a host's override, a hung handler).
+    vi.spyOn(room, 'onBeforeShutdown').mockImplementation(() => {});
+    const started = Date.now();
+    expect(await t.game.close()).toBe(false);
+    expect(Date.now() - started).toBeGreaterThanOrEqual(450);
+    expect(Date.now() - started).toBeLessThan(3000);
+    expect(logs.lines.find((l) => l['msg'] === 'drain time over')).toMatchObject({ inTime: false });
+    await room.disconnect();
     t = undefined;
   });
 

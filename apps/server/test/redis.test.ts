@@ -172,6 +172,8 @@ describe.skipIf(!haveRedis && !required)('scale-out over Redis', () => {
       .flatMap((g) => logLines(g))
       .filter((l) => l['msg'] === 'Redis connection lost; rooms keep running');
     expect(lost.length).toBe(2);
+    // Colyseus' own fire-and-forget Redis calls fail during the outage too; none may go unhandled.
+    expect(unhandled.map((l) => (l['err'] as { message?: string } | undefined)?.message)).toEqual([]);
     console.log(
       `redis outage: /health 503 after ${degraded.toFixed(2)} s, join refused in ${refusedIn.toFixed(2)} s, ` +
         `patches in the first 3 s of the outage ${duringOutage.join(' / ')}, ` +

@@ -39,6 +39,55 @@ export function recoverListings(driver: RedisDriver): RedisDriver {
   return driver;
 }
 
+/**
+ * Colyseus calls several presence and driver methods without awaiting them (lobby broadcasts,
+ * stats writes, listing removals). During an outage each of those would be an unhandled rejection.
+ * This attaches a handler to every returned promise, so a caller that awaits still sees the error
+ * and one that does not leaves nothing unhandled; the outage itself is logged once by the backend.
+ */
+function settleQuietly(target: object, methods: readonly string[]): void {
+  const callable = target as Record<string, unknown>;
+  for (const name of methods) {
+    const method = callable[name];
+    if (typeof method !== 'function') continue;
+    callable[name] = (...args: unknown[]) => {
+      const result: unknown = method.apply(target, args);
+      if (result instanceof Promise) result.catch(() => {});
+      return result;
+    };
+  }
+}
+
+const PRESENCE_METHODS = [
+  'publish',
+  'subscribe',
+  'unsubscribe',
+  'channels',
+  'exists',
+  'get',
+  'del',
+  'hset',
+  'hget',
+  'hdel',
+  'hgetall',
+  'hincrby',
+  'hincrbyex',
+  'sadd',
+  'srem',
+  'setex',
+  'expire',
+] as const;
+const DRIVER_METHODS = [
+  'persist',
+  'update',
+  'remove',
+  'cleanup',
+  'findOne',
+  'findByIds',
+  'query',
+  'has',
+] as const;
+
 /** RedisPresence whose connections report to us instead of logging every failed retry. */
 class WatchedRedisPresence extends RedisPresence {
   constructor(client: Redis, watch: (name: string, connection: Redis) => void) {
@@ -76,6 +125,8 @@ export class RedisBackend extends EventEmitter<{ recovered: []; lost: [] }> {
     this.presence = new WatchedRedisPresence(new Redis(url, CLIENT_OPTIONS), (name, connection) =>
       this.watch(name, connection),
     );
+    settleQuietly(this.driver, DRIVER_METHODS);
+    settleQuietly(this.presence, PRESENCE_METHODS);
   }
 
   /** Why matchmaking cannot work now, or null when every connection is ready. */
