@@ -8,9 +8,16 @@ export const ROOM_NAME = 'decla.red';
 
 /** Messages a client sends. */
 export const ClientMessage = {
-  /** Movement, aim and trigger; send on change and at least every 250 ms while held. */
+  /**
+   * Movement, aim and trigger. Send on change, at most `INPUT_HZ` (40) a second, coalescing the
+   * changes in between, and every 200 ms while unchanged. The server takes 60 a second (burst 20);
+   * more are dropped without penalty, the newest applied once the budget refills.
+   */
   input: 'input',
-  /** Size of the client's view rectangle in world units; the server bounds it by the fair view. */
+  /**
+   * Size of the client's view rectangle in world units; the server bounds it by the fair view.
+   * Debounce resizes (the server takes 4 a second, burst 8).
+   */
   view: 'view',
   /** Frame-rate report every 15 s, collected into the server's Prometheus histogram. */
   clientStats: 'clientStats',
@@ -31,8 +38,16 @@ export const ServerMessage = {
   events: 'events',
   /** Planet owners and your allies' positions for the minimap, once a second. */
   minimap: 'minimap',
-  /** The server dropped one of your messages; `reason` says why. At most one per second. */
+  /**
+   * The server refused one of your messages as invalid (a strike); `reason` says why. At most one
+   * per second. Valid messages over budget are dropped without it.
+   */
   rejected: 'rejected',
+  /**
+   * The server is shutting down (a restart or deploy): a {@link ShutdownMessage}, sent just before
+   * the room closes with code 4001. Clients show "server restarting" and may join again shortly.
+   */
+  shutdown: 'shutdown',
 } as const;
 /** One of {@link ServerMessage}'s values. */
 export type ServerMessageName = (typeof ServerMessage)[keyof typeof ServerMessage];
@@ -42,7 +57,10 @@ export type ServerMessageName = (typeof ServerMessage)[keyof typeof ServerMessag
  * options into room options, where `name` is the room's name.
  */
 export interface JoinOptions {
-  /** Player name, 1–20 characters after trimming; control characters are rejected. */
+  /**
+   * Player name, 1–20 characters after trimming; control, invisible and line-breaking characters
+   * and more than 2 stacked combining marks are refused (`PlayerNameSchema`).
+   */
   playerName: string;
 }
 
@@ -75,6 +93,14 @@ export interface ClientStatsMessage {
   distanceScale: number;
   /** Render scale of the lights pass, 0–4. */
   lightsScale: number;
+}
+
+/** Payload of {@link ServerMessage.shutdown}. */
+export interface ShutdownMessage {
+  /** Why, for people: e.g. "server restarting". */
+  reason: string;
+  /** Seconds until the server stops at the latest. */
+  drainSeconds: number;
 }
 
 /** Payload of {@link ServerMessage.welcome}. */
