@@ -95,7 +95,9 @@ describe('interest management', () => {
       Array.from({ length: VIEW_MAX_CHARACTERS }, (_, i) => `in${i}`),
     );
     expect(view.projectiles).toHaveLength(VIEW_MAX_PROJECTILES);
-    expect(Math.max(...view.projectiles.map((p) => Math.hypot(p.x, p.y)))).toBeLessThanOrEqual(5 * VIEW_MAX_PROJECTILES / 2);
+    expect(Math.max(...view.projectiles.map((p) => Math.hypot(p.x, p.y)))).toBeLessThanOrEqual(
+      (5 * VIEW_MAX_PROJECTILES) / 2,
+    );
     const perTeam = (team: number) => view.offscreen.filter((o) => o.team === team);
     expect(perTeam(TEAM_DECLA)).toHaveLength(VIEW_MAX_DIRECTIONS_PER_TEAM);
     expect(perTeam(TEAM_RED)).toHaveLength(VIEW_MAX_DIRECTIONS_PER_TEAM);

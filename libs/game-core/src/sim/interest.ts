@@ -136,5 +136,8 @@ function nearestPerTeam(items: OffscreenCharacter[], max: number): OffscreenChar
   if (items.length <= max) return items;
   items.sort((a, b) => a.distance - b.distance);
   const kept = [0, 0];
-  return items.filter((o) => (kept[o.team] = (kept[o.team] ?? 0) + 1) <= max);
+  return items.filter((o) => {
+    kept[o.team] = (kept[o.team] ?? 0) + 1;
+    return (kept[o.team] ?? 0) <= max;
+  });
 }
