@@ -1,10 +1,10 @@
 import { CloseCode } from '@colyseus/core';
 import {
   ClientMessageSchemas,
-  check,
   clampViewArea,
   ServerMessage,
   type Simulation,
+  validateWith,
 } from '@decla-red/game-core';
 import type { GameMetrics } from '../http/metrics.js';
 import type { Session } from './session.js';
@@ -74,14 +74,14 @@ function validated(
   message: unknown,
 ): (() => void) | string {
   if (type === 'input') {
-    const input = check(ClientMessageSchemas.input, message);
+    const input = validateWith(ClientMessageSchemas.input, message);
     if (!input.ok) return input.error;
     const { moveX, moveY, aimX, aimY, shoot } = input.value;
     return () =>
       ctx.sim.setInput(session.id, { move: { x: moveX, y: moveY }, aim: { x: aimX, y: aimY }, shoot });
   }
   if (type === 'view') {
-    const view = check(ClientMessageSchemas.view, message);
+    const view = validateWith(ClientMessageSchemas.view, message);
     if (!view.ok) return view.error;
     // Bounded once here, so asking for a larger view than the fair one never widens the interest.
     const bounded = clampViewArea({ x: 0, y: 0, ...view.value });
@@ -90,7 +90,7 @@ function validated(
       session.interest.height = bounded.height;
     };
   }
-  const stats = check(ClientMessageSchemas.clientStats, message);
+  const stats = validateWith(ClientMessageSchemas.clientStats, message);
   if (!stats.ok) return stats.error;
   const { fps, distanceScale, lightsScale } = stats.value;
   return () => {

@@ -15,7 +15,7 @@ export type Validated<T> = { ok: true; value: T } | { ok: false; error: string }
  * Runs `schema` on untrusted `value`; the error is the first issue as one sentence that names the
  * field (`"moveX must be a finite number"`), or the issue alone at the top level.
  */
-export function check<T>(schema: z.ZodMiniType<T>, value: unknown, label?: string): Validated<T> {
+export function validateWith<T>(schema: z.ZodMiniType<T>, value: unknown, label?: string): Validated<T> {
   const result = z.safeParse(schema, value);
   if (result.success) return { ok: true, value: result.data };
   const issue = result.error.issues[0];
@@ -34,25 +34,25 @@ export function check<T>(schema: z.ZodMiniType<T>, value: unknown, label?: strin
  * ```
  */
 export function validateName(name: unknown): Validated<string> {
-  return check(PlayerNameSchema, name, 'name');
+  return validateWith(PlayerNameSchema, name, 'name');
 }
 
 /** Validates join options with {@link JoinOptionsSchema}; only `playerName` is read. */
 export function validateJoinOptions(options: unknown): Validated<JoinOptions> {
-  return check(JoinOptionsSchema, options);
+  return validateWith(JoinOptionsSchema, options);
 }
 
 /** Validates an {@link InputMessage} with {@link InputMessageSchema}; extra keys are dropped. */
 export function validateInput(message: unknown): Validated<InputMessage> {
-  return check(InputMessageSchema, message);
+  return validateWith(InputMessageSchema, message);
 }
 
 /** Validates a {@link ViewMessage} with {@link ViewMessageSchema}. */
 export function validateView(message: unknown): Validated<ViewMessage> {
-  return check(ViewMessageSchema, message);
+  return validateWith(ViewMessageSchema, message);
 }
 
 /** Validates a {@link ClientStatsMessage} with {@link ClientStatsMessageSchema}. */
 export function validateClientStats(message: unknown): Validated<ClientStatsMessage> {
-  return check(ClientStatsMessageSchema, message);
+  return validateWith(ClientStatsMessageSchema, message);
 }

@@ -1,11 +1,12 @@
 import { describe, expect, it } from 'vitest';
-import { ClientMessageSchemas, InputMessageSchema } from '../../src/protocol/schemas.js';
+import { ClientMessageSchemas, InputMessageSchema, PlayerNameSchema } from '../../src/protocol/schemas.js';
 import {
   validateClientStats,
   validateInput,
   validateJoinOptions,
   validateName,
   validateView,
+  validateWith,
 } from '../../src/protocol/validate.js';
 
 const goodInput = { seq: 1, moveX: 0.5, moveY: -1, aimX: 1, aimY: 0, shoot: true };
@@ -181,5 +182,17 @@ describe('schemas', () => {
     }
     const result = InputMessageSchema['~standard'].validate(goodInput);
     expect(result).toEqual({ value: goodInput });
+  });
+
+  it('validateWith names the field, or the label at the top level', () => {
+    expect(validateWith(ClientMessageSchemas.view, { width: 1 })).toEqual({
+      ok: false,
+      error: 'height must be a finite number',
+    });
+    expect(validateWith(PlayerNameSchema, '', 'playerName')).toEqual({
+      ok: false,
+      error: 'playerName must be 1–20 characters',
+    });
+    expect(validateWith(PlayerNameSchema, '')).toEqual({ ok: false, error: 'must be 1–20 characters' });
   });
 });
