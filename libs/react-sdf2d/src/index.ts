@@ -11,10 +11,12 @@ export {
   Circle,
   CircleLight,
   ColorfulCircle,
+  DirectionalLight,
   Droplet,
   Flashlight,
   Hexagon,
   InvertedTunnel,
+  LineLight,
   MetaCircle,
   NoisyPolygon,
   type NoisyPolygonProps,
@@ -22,6 +24,7 @@ export {
   type PolygonProps,
   RotatedRectangle,
   RoundedBox,
+  SpotLight,
 } from './components/builtins.js';
 export {
   createSdfComponent,

@@ -12,6 +12,11 @@ import type { Shape } from './drawables/shape.js';
 import type { LightDescriptor } from './lights/descriptor.js';
 import { Light } from './lights/descriptor.js';
 import { circleLightDescriptor, flashlightDescriptor } from './lights/lights.js';
+import {
+  directionalLightDescriptor,
+  lineLightDescriptor,
+  spotLightDescriptor,
+} from './lights/more-lights.js';
 import { DistancePass } from './passes/distance-pass.js';
 import { DistancePlanner } from './passes/distance-plan.js';
 import { FieldTarget } from './passes/field-target.js';
@@ -40,6 +45,18 @@ export interface SdfRendererEventMap {
   /** A frame was submitted; `stats` is the renderer's live stats object. */
   render: { stats: SdfFrameStats };
 }
+
+/**
+ * Every built-in light type, the default of `options.lights` (one light shader handles any mix).
+ * Add user types after them: `lights: [...builtinLightTypes, myLightDescriptor]`.
+ */
+export const builtinLightTypes: readonly LightDescriptor[] = [
+  circleLightDescriptor,
+  flashlightDescriptor,
+  spotLightDescriptor,
+  directionalLightDescriptor,
+  lineLightDescriptor,
+];
 
 const size = new Vector2();
 
@@ -86,7 +103,7 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
   ) {
     super();
     this.settings = { ...defaultSettings(), ...options.settings };
-    this.lightTypes = options.lights ?? [circleLightDescriptor, flashlightDescriptor];
+    this.lightTypes = options.lights ?? builtinLightTypes;
     this.paletteSize = options.paletteSize ?? 256;
     this.extraTypes = options.shapes ?? [];
     const encoding = options.fieldEncoding ?? 'auto';
@@ -245,6 +262,7 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
           size: this.fieldSize,
           decodeScale: this.distance.decodeScale,
           viewSize: this.view.size,
+          clampDistance: this.distance.programs.frame.clamp,
           inverted: s.isWorldInverted,
         },
         lights: this.lights,
