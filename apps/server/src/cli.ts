@@ -59,7 +59,7 @@ async function main(argv: string[]): Promise<void> {
   if (!existsSync(gameDir)) logger.warn({ gameDir }, 'no built game (run pnpm -r build)');
   logger.info(
     {
-      name: config.room.name,
+      server: config.room.name,
       redis: config.redisUrl !== null,
       play: `${url}/`,
       docs: `${url}/docs/`,
