@@ -6,7 +6,7 @@ import { logLines, startGameProcess, stopAll } from './processes.js';
 afterAll(stopAll);
 
 describe('graceful shutdown of the CLI', () => {
-  it('SIGTERM with 2 players: both hear "server restarting", leave with 4001, exit 0 in time', async () => {
+  it('SIGTERM with 2 players and a room stream: "server restarting", 4001, stream ended, exit 0 in time', async () => {
     const { spawned, ready } = startGameProcess(['--port', '0', '--bot-count', '1', '--drain-seconds', '5']);
     const url = await ready;
     const sdk = new ColyseusSDK(url.replace('http', 'ws'));
@@ -19,6 +19,12 @@ describe('graceful shutdown of the CLI', () => {
     );
     const codes = players.map((room) => new Promise<number>((resolve) => room.onLeave(resolve)));
     for (const room of players) room.onMessage('*', () => {});
+    const stream = (await fetch(`${url}/rooms/stream`)).body?.getReader();
+    if (!stream) throw new Error('no stream');
+    await stream.read();
+    const streamEnded = (async () => {
+      for (;;) if ((await stream.read()).done) return true;
+    })().catch(() => true);
     const started = Date.now();
     spawned.child.kill('SIGTERM');
     const code = await spawned.exited;
@@ -31,6 +37,7 @@ describe('graceful shutdown of the CLI', () => {
       { reason: 'server restarting', drainSeconds: 5 },
     ]);
     expect(await Promise.all(codes)).toEqual([4001, 4001]);
+    expect(await streamEnded).toBe(true);
     const lines = logLines(spawned);
     expect(spawned.output()).not.toMatch(/unhandled|uncaught/i);
     expect(lines.filter((l) => l['level'] === 50 || l['level'] === 60)).toEqual([]);
