@@ -79,6 +79,17 @@ describe('HTTP endpoints', () => {
     expect(body).toMatch(/^decla_rejected_messages_total\{reason="invalid"\} [1-9]/m);
   });
 
+  it('puts the ping a client reports into its scoreboard line', async () => {
+    const room = await createGameRoom();
+    const a = await join(t, room, { playerName: 'pinger' });
+    expect(room.state.players.get(a.client.sessionId)?.ping).toBe(0);
+    a.client.send('clientStats', { fps: 60, distanceScale: 1, lightsScale: 1, ping: 87.4 });
+    await until(() => room.state.players.get(a.client.sessionId)?.ping === 87, 3000, 'ping in the state');
+    a.client.send('clientStats', { fps: 60, distanceScale: 1, lightsScale: 1, ping: -3 });
+    await until(() => a.rejected.length > 0, 2000, 'refused negative ping');
+    expect(room.state.players.get(a.client.sessionId)?.ping).toBe(87);
+  });
+
   it('serves the built game at /', async () => {
     // The unit tests run after the build (scripts/test-all.sh); a missing build is a failure here.
     const index = joinPath(staticRoots.game, 'index.html');

@@ -12,6 +12,7 @@ import { drawOverlay } from './overlay.js';
 
 /** How often the client reports its frame rate and render scales (server metrics). */
 export const STATS_INTERVAL_MS = 15_000;
+const FIRST_STATS_MS = 2000;
 
 export interface LoopElements {
   root: HTMLElement;
@@ -37,6 +38,7 @@ export class GameLoop {
   private readonly stopEvents: () => void;
   private last = performance.now();
   private statsFrames = 0;
+  private statsReports = 0;
   private statsSince = performance.now();
   private selfScreen = { x: 0, y: 0 };
   private width = 0;
@@ -117,11 +119,14 @@ export class GameLoop {
     renderStats.frameTimes.push(dt);
     if (renderStats.frameTimes.length > 600) renderStats.frameTimes.shift();
     this.statsFrames++;
-    if (now - this.statsSince >= STATS_INTERVAL_MS) {
+    // The first report comes after 2 s so the scoreboard shows your ping early; then every 15 s.
+    const due = this.statsReports === 0 ? FIRST_STATS_MS : STATS_INTERVAL_MS;
+    if (now - this.statsSince >= due) {
       const fps = (this.statsFrames * 1000) / (now - this.statsSince);
       const { distanceScale, lightsScale } = this.scales();
       session.sendStats(fps, distanceScale, lightsScale);
       renderStats.statsSent++;
+      this.statsReports++;
       this.statsFrames = 0;
       this.statsSince = now;
     }

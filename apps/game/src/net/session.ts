@@ -182,6 +182,7 @@ export class GameSession {
       fps: clamp(fps, 1000),
       distanceScale: clamp(distanceScale, 4),
       lightsScale: clamp(lightsScale, 4),
+      ping: clamp(Math.round(this.rtt), 10_000),
     });
   }
 

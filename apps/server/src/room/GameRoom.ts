@@ -246,6 +246,8 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     this.patches++;
     for (const session of this.sessions.values()) {
       if (!session.connected) continue;
+      const info = this.state.players.get(session.id);
+      if (info && info.ping !== session.ping) info.ping = Math.min(65535, session.ping);
       // Sent with the first patch, not in onJoin, so a client's handlers registered right after
       // `joinOrCreate` resolves still see it.
       if (session.needsWelcome) this.welcome(session);

@@ -92,8 +92,9 @@ function validated(
   }
   const stats = validateWith(ClientMessageSchemas.clientStats, message);
   if (!stats.ok) return stats.error;
-  const { fps, distanceScale, lightsScale } = stats.value;
+  const { fps, distanceScale, lightsScale, ping } = stats.value;
   return () => {
+    if (ping !== undefined) session.ping = Math.round(ping);
     ctx.metrics.clientFps.observe(fps);
     ctx.metrics.clientDistanceScale.observe(distanceScale);
     ctx.metrics.clientLightsScale.observe(lightsScale);

@@ -19,6 +19,8 @@ export class Session {
   readonly limits = new ClientLimits();
   readonly sent: SentBytes = { patch: 0, message: 0 };
   connected = true;
+  /** Round trip the client last reported (clientStats), ms; 0 until then. */
+  ping = 0;
   /** The `welcome` message is due (after joining and after every reconnection). */
   needsWelcome = true;
   /** When the last `rejected` notice went out (ms), to send at most one per second. */

@@ -93,6 +93,8 @@ export interface ClientStatsMessage {
   distanceScale: number;
   /** Render scale of the lights pass, 0–4. */
   lightsScale: number;
+  /** The client's smoothed round trip, ms, 0–10 000: shown beside your name on the scoreboard. */
+  ping?: number | undefined;
 }
 
 /** Payload of {@link ServerMessage.shutdown}. */

@@ -78,9 +78,14 @@ export const ViewMessageSchema = z.object(
   { error: 'view must be an object' },
 ) satisfies z.ZodMiniType<ViewMessage>;
 
-/** {@link ClientStatsMessage}: fps 0–1000, render scales 0–4. */
+/** {@link ClientStatsMessage}: fps 0–1000, render scales 0–4, optional ping 0–10 000 ms. */
 export const ClientStatsMessageSchema = z.object(
-  { fps: numberIn(0, 1000), distanceScale: numberIn(0, 4), lightsScale: numberIn(0, 4) },
+  {
+    fps: numberIn(0, 1000),
+    distanceScale: numberIn(0, 4),
+    lightsScale: numberIn(0, 4),
+    ping: z.optional(numberIn(0, 10_000)),
+  },
   { error: 'clientStats must be an object' },
 ) satisfies z.ZodMiniType<ClientStatsMessage>;
 
