@@ -68,3 +68,24 @@ test('LineLight glows along its length and a circle casts a soft shadow from the
   // Far to the side the circle hides nothing.
   expect(Math.abs(at(image, 70, 130) - at(alone, 70, 130))).toBeLessThan(4);
 });
+
+test('hemisphere ambient: sky colour on top of a shape, ground colour below; off is flat', async ({
+  page,
+}, testInfo) => {
+  const image = await renderScene(page, 'hemisphere');
+  const flat = await renderScene(page, 'flatAmbient');
+  writeFileSync(testInfo.outputPath('hemisphere.png'), scenePng(image, 3));
+  // 4 units inside the rim: the normal fades toward the mean deeper in (the field is clamped).
+  const [tr, , tb] = world(image, 160, 156);
+  const [br, , bb] = world(image, 160, 44);
+  expect(tb).toBeGreaterThan(tr + 100);
+  expect(br).toBeGreaterThan(bb + 100);
+  // Left and right edges face sideways: an even mix.
+  const [sr, , sb] = world(image, 104, 100);
+  expect(Math.abs(sr - sb)).toBeLessThan(40);
+  // Deep inside: the mean of sky and ground.
+  const [cr, , cb] = world(image, 160, 100);
+  expect(Math.abs(cr - cb)).toBeLessThan(20);
+  // Off: sdf-2d's flat ambient, top equals bottom.
+  expect(brightness(world(flat, 160, 150))).toBeCloseTo(brightness(world(flat, 160, 50)), 0);
+});

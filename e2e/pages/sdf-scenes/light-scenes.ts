@@ -96,3 +96,15 @@ Object.assign(lightScenes, {
     settings: dark,
   }),
 } satisfies Record<string, () => Scene>);
+
+// A white circle with no lights: only the ambient (flat, or sky blue above / ground red below).
+const hemisphere = (on: boolean): Scene => ({
+  drawables: [new Circle(V(160, 100), 60, { color: 0xffffff })],
+  settings: {
+    ambientLight: new THREE.Color(0.3, 0.3, 0.3),
+    lightPenetrationRatio: 1,
+    hemisphereLight: on ? { sky: new THREE.Color(0, 0, 1), ground: new THREE.Color(1, 0, 0) } : null,
+  },
+});
+lightScenes['hemisphere'] = () => hemisphere(true);
+lightScenes['flatAmbient'] = () => hemisphere(false);

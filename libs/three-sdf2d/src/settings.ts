@@ -31,6 +31,12 @@ export interface SdfSettings {
    * half resolution well and the traces are most of a frame's cost. @defaultValue 0.5
    */
   shadowScale: number;
+  /**
+   * Hemisphere ambient inside objects instead of `ambientLight`: `sky` where the shape's outward
+   * normal (the field's gradient) points up, `ground` where it points down, mixed between. Lights
+   * shapes from above like a sky does. `null`: off (sdf-2d's flat ambient). @defaultValue null
+   */
+  hemisphereLight: { sky: Color; ground: Color } | null;
   /** Light fraction reaching the inside of objects. @defaultValue 0.75 */
   lightPenetrationRatio: number;
   /** Sphere-trace steps per light (8–32); recompiles the lighting shader. @defaultValue 16 */
@@ -142,6 +148,7 @@ export function defaultSettings(): SdfSettings {
     palette: [],
     textures: {},
     shadowScale: 0.5,
+    hemisphereLight: null,
     lightPenetrationRatio: 0.75,
     shadowTraceCount: 16,
     secondShadows: true,

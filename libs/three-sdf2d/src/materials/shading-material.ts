@@ -16,6 +16,7 @@ export interface ShadingLook {
   readonly backgroundColor: Color;
   readonly backgroundOpacity: number;
   readonly lightPenetrationRatio: number;
+  readonly hemisphereLight: { readonly sky: Color; readonly ground: Color } | null;
 }
 
 /**
@@ -41,6 +42,10 @@ export class ShadingMaterial extends RawShaderMaterial {
     u_penetration: { value: 0.75 },
     u_encodeSrgb: { value: false },
     u_dither: { value: false },
+    u_sky: { value: new Vector3() },
+    u_ground: { value: new Vector3() },
+    u_fieldTexel: { value: new Vector2(1, 1) },
+    u_fieldClamp: { value: 1 },
   };
 
   constructor({ byteField = false }: { readonly byteField?: boolean } = {}) {
@@ -65,6 +70,8 @@ export class ShadingMaterial extends RawShaderMaterial {
     u.u_fieldUvClamp.value.set((f.used.x - 0.5) / f.size.x, (f.used.y - 0.5) / f.size.y);
     u.u_fieldUnscale.value = f.decodeScale;
     u.u_inverted.value = f.inverted ? -1 : 1;
+    u.u_fieldTexel.value.set(1 / f.size.x, 1 / f.size.y);
+    u.u_fieldClamp.value = f.clampDistance;
   }
 
   setLightSums(l: LightSums): void {
@@ -83,6 +90,17 @@ export class ShadingMaterial extends RawShaderMaterial {
     u.u_background.value.set(b.r, b.g, b.b);
     u.u_backgroundOpacity.value = look.backgroundOpacity;
     u.u_penetration.value = look.lightPenetrationRatio;
+    const h = look.hemisphereLight;
+    // A define, so the gradient reads cost nothing when off; flipping it recompiles once.
+    if ((h !== null) !== 'HEMISPHERE' in this.defines) {
+      if (h) this.defines['HEMISPHERE'] = '';
+      else delete this.defines['HEMISPHERE'];
+      this.needsUpdate = true;
+    }
+    if (h) {
+      u.u_sky.value.set(h.sky.r, h.sky.g, h.sky.b);
+      u.u_ground.value.set(h.ground.r, h.ground.g, h.ground.b);
+    }
   }
 
   /** World size of one output pixel (the antialiasing ramp's width). */

@@ -45,6 +45,12 @@ uniform vec2 u_lightUvScale; // used part of the (growing) light target
 uniform vec2 u_lightUvClamp;
 uniform float u_pixelSize;
 uniform vec3 u_ambient;
+#ifdef HEMISPHERE
+uniform vec3 u_sky;
+uniform vec3 u_ground;
+uniform vec2 u_fieldTexel; // one field texel in uv
+uniform float u_fieldClamp; // the field is clamped to ±this: no gradient deeper inside
+#endif
 uniform vec3 u_background;
 uniform float u_backgroundOpacity;
 uniform float u_penetration;
@@ -64,7 +70,21 @@ void main() {
   // 1 inside, 0 outside, a ramp one output pixel wide across the edge.
   float coverage = clamp(0.5 - d / u_pixelSize, 0.0, 1.0);
   vec3 outside = u_background * (u_ambient + shadowed);
-  vec3 inside = objectColor.rgb * (u_ambient + unshadowed) * u_penetration;
+  vec3 insideAmbient = u_ambient;
+#ifdef HEMISPHERE
+  // Hemisphere ambient inside objects: sky above, ground below, by the field's outward normal
+  // (its gradient). The field is clamped, so the normal fades to the mean toward the clamp depth
+  // (no seam where the gradient vanishes): a rim of sky and ground light.
+  vec2 e = vec2(u_fieldTexel.x, 0.0);
+  vec2 f = vec2(0.0, u_fieldTexel.y);
+  vec2 g = vec2(
+    sdfDecodeField(texture(u_distanceField, min(fieldUv + e, u_fieldUvClamp)).r) - sdfDecodeField(texture(u_distanceField, max(fieldUv - e, vec2(0.0))).r),
+    sdfDecodeField(texture(u_distanceField, min(fieldUv + f, u_fieldUvClamp)).r) - sdfDecodeField(texture(u_distanceField, max(fieldUv - f, vec2(0.0))).r));
+  float up = dot(g, g) > 1e-12 ? normalize(g).y : 0.0;
+  up *= 1.0 - smoothstep(0.0, 0.9 * u_fieldClamp, -d);
+  insideAmbient = mix(u_ground, u_sky, 0.5 + 0.5 * up);
+#endif
+  vec3 inside = objectColor.rgb * (insideAmbient + unshadowed) * u_penetration;
   float insideAlpha = coverage * objectColor.a;
   vec3 rgb = mix(outside, inside, insideAlpha);
   float alpha = mix(u_backgroundOpacity, 1.0, insideAlpha);
