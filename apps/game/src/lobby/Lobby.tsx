@@ -72,7 +72,7 @@ export function Lobby() {
               spellCheck={false}
             />
           </label>
-          <button type="submit" disabled={!canJoin || !typed}>
+          <button type="submit" className="code-join-submit" disabled={!canJoin || !typed}>
             Join
           </button>
         </form>
