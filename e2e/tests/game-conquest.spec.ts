@@ -41,9 +41,12 @@ test('holding a planet raises the team score, with an ownership ring and +1 pop-
   // Game layout baseline: the HUD around a hidden world (the world and live numbers move on their own).
   await page.addStyleTag({
     content:
-      '.world-canvas, .overlay-canvas, .world-hud, .score-value, .score-fill { display: none !important; }',
+      '.world-canvas, .overlay-canvas, .world-hud, .score-value, .score-fill, .kill-feed { display: none !important; }',
   });
-  await expect(page).toHaveScreenshot('game.png');
+  // Ping and the minimap change on their own: masked boxes keep their place in the layout.
+  await expect(page).toHaveScreenshot('game.png', {
+    mask: [page.getByTestId('net-status'), page.getByTestId('minimap')],
+  });
 
   // Every 15 s the client reports its frame rate and render scales; the server's metrics count them.
   await expect.poll(async () => (await clientStats(page)).statsSent, { timeout: 30_000 }).toBeGreaterThan(0);

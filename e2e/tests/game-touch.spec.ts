@@ -10,7 +10,7 @@ test.use({
 });
 
 const HIDE_WORLD =
-  '.world-canvas, .overlay-canvas, .world-hud, .score-value, .score-fill { display: none !important; }';
+  '.world-canvas, .overlay-canvas, .world-hud, .score-value, .score-fill, .kill-feed { display: none !important; }';
 
 type Point = { x: number; y: number; id: number };
 const touch = (cdp: CDPSession, type: 'touchStart' | 'touchMove' | 'touchEnd', points: Point[]) =>
@@ -61,5 +61,8 @@ test('phone: the joystick moves, a tap and a second finger shoot; layout baselin
   await expect(page.getByLabel('Vibration')).toBeVisible();
   // The world moves on its own: hide it (its gradient backdrop stays) and mask the live scores.
   await page.addStyleTag({ content: HIDE_WORLD });
-  await expect(page).toHaveScreenshot('phone.png');
+  // Ping, the minimap and the room code change on their own: masked, they keep their place.
+  await expect(page).toHaveScreenshot('phone.png', {
+    mask: [page.getByTestId('net-status'), page.getByTestId('minimap'), page.getByTestId('room-code')],
+  });
 });

@@ -43,8 +43,10 @@ export class MinimapView {
     ctx.clearRect(0, 0, px, px);
     const world = input.world;
     if (!world) return;
-    // Planets reach a little past the generation radius; fit the whole disc.
-    const reach = world.size * 1.1;
+    // Fit the generation disc and every planet (the first one can be bigger than a tiny world).
+    let reach = world.size;
+    for (const p of world.planets) reach = Math.max(reach, Math.hypot(p.x, p.y) + p.boundRadius);
+    reach *= 1.05;
     const k = px / 2 / reach;
     const toX = (x: number) => px / 2 + x * k;
     const toY = (y: number) => px / 2 - y * k;
