@@ -37,3 +37,32 @@ for (const id of DEMOS) {
     await page.screenshot({ path: test.info().outputPath(`${id}.png`) });
   });
 }
+
+// The source panel must never be cut off: at 1280 px it wraps below the canvas (the canvas takes
+// 800 px of a ~976 px column), on a wide screen it sits beside it.
+for (const { width, beside } of [
+  { width: 1280, beside: false },
+  { width: 1920, beside: true },
+]) {
+  test(`at ${width} px the source panel is inside the viewport (${beside ? 'beside' : 'below'} the canvas)`, async ({
+    page,
+    docs,
+  }) => {
+    await page.setViewportSize({ width, height: 900 });
+    // The page's own stage size (no ?w=): the layout users get. Layout only, no frame awaited.
+    await page.goto(docs.url('#/demo/blob'));
+    await expect(page.locator('.code code')).toContainText('export default function');
+    const panel = (await page.locator('.code').boundingBox())!;
+    const pre = (await page.locator('.code pre').boundingBox())!;
+    const stage = (await page.locator('.demo-stage').boundingBox())!;
+    expect(stage.width).toBe(800);
+    for (const box of [panel, pre]) {
+      expect(box.x).toBeGreaterThanOrEqual(0);
+      expect(box.x + box.width).toBeLessThanOrEqual(width);
+    }
+    expect(panel.width, 'readable width').toBeGreaterThan(400);
+    if (beside) expect(panel.x).toBeGreaterThanOrEqual(stage.x + stage.width);
+    else expect(panel.y).toBeGreaterThanOrEqual(stage.y + stage.height);
+    await page.screenshot({ path: test.info().outputPath(`layout-${width}.png`) });
+  });
+}

@@ -53,6 +53,17 @@ test('the API reference is part of the site and covers both libraries', async ({
   }
 });
 
+test('the API reference links API.md as a rendered page, not a Markdown download', async ({ page, docs }) => {
+  await page.goto(docs.url('api/modules/three-sdf2d.html'));
+  const link = page.locator('.tsd-panel a:text-is("API.md"), .col-content a:text-is("API.md")').first();
+  await expect(link).toBeAttached();
+  expect(await link.getAttribute('href')).toMatch(/\.html$/);
+  // Following it opens a page (a download would never navigate) whose content is API.md's.
+  await Promise.all([page.waitForURL(/documents\/.*\.html$/), link.click()]);
+  await expect(page.locator('h1, h2').filter({ hasText: 'three-sdf2d API' }).first()).toBeVisible();
+  await expect(page.locator('table').first()).toBeVisible();
+});
+
 test('links inside the guides point at pages that exist', async ({ page, docs, request }) => {
   await page.goto(docs.url(''));
   await waitForReady(page);

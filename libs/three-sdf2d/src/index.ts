@@ -1,6 +1,8 @@
 /**
  * three-sdf2d: 2D signed-distance-field scenes with soft shadows, rendered by three.js.
- * @see ../API.md
+ *
+ * @packageDocumentation
+ * @document ../API.md
  */
 export { ViewTransform } from './coordinates.js';
 export {
