@@ -14,7 +14,7 @@ import { Light } from './lights/descriptor.js';
 import { circleLightDescriptor, flashlightDescriptor } from './lights/lights.js';
 import { DistancePass } from './passes/distance-pass.js';
 import { DistancePlanner } from './passes/distance-plan.js';
-import { FieldTarget } from './passes/field-target.js';
+import { FieldTarget, resolveFieldEncoding } from './passes/field-target.js';
 import { LightsPass } from './passes/lights-pass.js';
 import {
   defaultSettings,
@@ -89,17 +89,7 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     this.lightTypes = options.lights ?? [circleLightDescriptor, flashlightDescriptor];
     this.paletteSize = options.paletteSize ?? 256;
     this.extraTypes = options.shapes ?? [];
-    const encoding = options.fieldEncoding ?? 'auto';
-    if (encoding !== 'auto' && encoding !== 'float' && encoding !== 'byte')
-      throw new Error(
-        `three-sdf2d: fieldEncoding must be 'auto', 'float' or 'byte', not ${String(encoding)}`,
-      );
-    const floatTargets = renderer.extensions.has('EXT_color_buffer_float');
-    if (encoding === 'float' && !floatTargets)
-      throw new Error(
-        "three-sdf2d: fieldEncoding 'float' needs EXT_color_buffer_float; use 'auto' or 'byte'",
-      );
-    this.fieldEncoding = encoding === 'auto' ? (floatTargets ? 'float' : 'byte') : encoding;
+    this.fieldEncoding = resolveFieldEncoding(options.fieldEncoding, renderer);
     renderer.getSize(size);
     this.pixelRatio = options.pixelRatio ?? renderer.getPixelRatio();
     this.view.displaySize.set(options.width ?? size.x, options.height ?? size.y);
@@ -271,18 +261,6 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     r.setRenderTarget(previousTarget);
     r.autoClear = previousAutoClear;
     stats.drawCalls = this.distance.draws + l.draws;
-    stats.distanceWidth = field.used.x;
-    stats.distanceHeight = field.used.y;
-    const programs = this.distance.programs;
-    stats.variantsPending = programs.pendingCount;
-    stats.variantsReady = programs.variants.size - stats.variantsPending;
-    if (programs.hasQueued) {
-      this.distance.compile(r, field).then(
-        () => this.dispatchEvent({ type: 'compiled' }),
-        // A lost context rejects pending compiles; rebuild() recompiles everything.
-        () => undefined,
-      );
-    }
     stats.cpuMs = performance.now() - start;
     this.dispatchEvent({ type: 'render', stats });
   }
@@ -301,7 +279,20 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     for (const name of frame.textureNames()) frame.setTexture(name, this.textureFor(name));
     const plan = this.planner.plan(this.shapes, this.view, this.settings, this.field.used.x);
     this.distance.render(this.renderer, plan, this.field);
-    Object.assign(this.stats, plan.stats);
-    this.stats.chunkedTiles = this.distance.chunkedTiles;
+    const stats = Object.assign(this.stats, plan.stats);
+    stats.chunkedTiles = this.distance.chunkedTiles;
+    stats.distanceWidth = this.field.used.x;
+    stats.distanceHeight = this.field.used.y;
+    const programs = this.distance.programs;
+    stats.variantsPending = programs.pendingCount;
+    stats.variantsReady = programs.variants.size - stats.variantsPending;
+    if (programs.hasQueued) {
+      // Variants first needed this frame compile in the background (tiles used ready ones).
+      this.distance.compile(this.renderer, this.field).then(
+        () => this.dispatchEvent({ type: 'compiled' }),
+        // A lost context rejects pending compiles; rebuild() recompiles everything.
+        () => undefined,
+      );
+    }
   }
 }

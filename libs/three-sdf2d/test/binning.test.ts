@@ -143,7 +143,7 @@ describe('binTileTypes', () => {
     }
     // Crowded: far fewer objects per tile than clamp binning keeps.
     expect(tight).toBeLessThan(loose / 2);
-  }, 60_000); // thousands of exact distance samples: slow on a loaded 2-core machine, never flaky
+  });
 
   it('only clamp-bins inverted types, and keeps everything when no type gives an upper bound', () => {
     const objects = circles(300, 13, 1000, 25);

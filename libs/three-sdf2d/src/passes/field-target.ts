@@ -1,5 +1,28 @@
-import { HalfFloatType, LinearFilter, RedFormat, UnsignedByteType, Vector2, WebGLRenderTarget } from 'three';
+import {
+  HalfFloatType,
+  LinearFilter,
+  RedFormat,
+  UnsignedByteType,
+  Vector2,
+  type WebGLRenderer,
+  WebGLRenderTarget,
+} from 'three';
+import type { FieldEncoding } from '../settings.js';
 import { growTo } from './grow.js';
+
+/** The `fieldEncoding` option resolved for `renderer`: 'auto' takes float where it can render to it. */
+export function resolveFieldEncoding(
+  requested: FieldEncoding | 'auto' | undefined,
+  renderer: WebGLRenderer,
+): FieldEncoding {
+  const encoding = requested ?? 'auto';
+  if (encoding !== 'auto' && encoding !== 'float' && encoding !== 'byte')
+    throw new Error(`three-sdf2d: fieldEncoding must be 'auto', 'float' or 'byte', not ${String(encoding)}`);
+  const floatTargets = renderer.extensions.has('EXT_color_buffer_float');
+  if (encoding === 'float' && !floatTargets)
+    throw new Error("three-sdf2d: fieldEncoding 'float' needs EXT_color_buffer_float; use 'auto' or 'byte'");
+  return encoding === 'auto' ? (floatTargets ? 'float' : 'byte') : encoding;
+}
 
 /**
  * The memoised field the distance pass writes and the light pass reads: colour (RGBA8) and
