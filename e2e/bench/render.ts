@@ -7,6 +7,7 @@ import { parseArgs } from 'node:util';
 import { chromium, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { sweepChart } from './chart.ts';
+import { configGrid, configLabel, fastestComplete, type Sdf2dConfig, stepsUpTo } from './sdf2d-configs.ts';
 import { serveStatic } from './serve.ts';
 
 const { values: flags } = parseArgs({
@@ -23,13 +24,20 @@ const { values: flags } = parseArgs({
     'sweep-objects': { type: 'string', default: '50,200,500,1000,2000' },
     'sweep-lights': { type: 'string', default: '1,2,4,8,16,32' },
     'sweep-frames': { type: 'string', default: '5' },
-    'sdf2d-steps': { type: 'string', default: '0,1,2,4,8,16,32,64' },
+    // sdf-2d's configurations tried (tiles per side × largest step); the fastest complete one races.
+    'sdf2d-tiles': { type: 'string', default: '8,12,16,24' },
+    'sdf2d-caps': { type: 'string', default: '16,32,64' },
+    'sdf2d-grid-frames': { type: 'string', default: '3' },
     'sweep-variants': { type: 'string', default: 'tiled,sdf2d' },
     'no-sweep': { type: 'boolean', default: false },
     'no-naive': { type: 'boolean', default: false },
+    // Skip (b), the memoised field as one tile: the slowest variant after naive (loaded machines).
+    'no-memoised': { type: 'boolean', default: false },
     seed: { type: 'string', default: '1' },
     // JSON merged into the tiled variant's settings, e.g. '{"shadowScale":0.35}' (experiments).
     'tiled-settings': { type: 'string', default: '{}' },
+    // JSON on top of those for a second tiled variant timed in the same rounds ("before/after").
+    'tiled-alt': { type: 'string', default: '' },
   },
 });
 const num = (k: keyof typeof flags) => Number(flags[k]);
@@ -37,11 +45,11 @@ const list = (k: keyof typeof flags) => String(flags[k]).split(',').map(Number);
 const width = num('width');
 const height = num('height');
 
-type Variant = 'naive' | 'memoised' | 'tiled' | 'sdf2d';
+type Variant = 'naive' | 'memoised' | 'tiled' | 'tiledAlt' | 'sdf2d';
 
 /** What e2e/pages/sdf-bench exposes on window. */
 interface BenchApi {
-  setup(variant: Variant, scene: object, circleSteps: number[]): Promise<boolean>;
+  setup(variant: Variant, scene: object, sdf2d: Sdf2dConfig): Promise<boolean>;
   use(variant: Variant): void;
   run(frames: number): number[];
   coverage(scene: object): { coverage: number; extra: number };
@@ -101,11 +109,15 @@ const median = (xs: number[]) => {
   return s.length % 2 ? s[m]! : (s[m - 1]! + s[m]!) / 2;
 };
 
-const setup = (page: Page, variant: Variant, scene: object) =>
-  page.evaluate(([v, sc, st]) => (window as unknown as W).bench.setup(v, sc, st), [
+/** Largest step of the reference sdf-2d configuration (8×8 tiles), checked to drop nothing below. */
+const REFERENCE_CAP = 64;
+/** sdf-2d's configuration for every later setup (the fastest complete one once measured). */
+let sdf2dConfig: Sdf2dConfig = { tileMultiplier: 8, circleSteps: stepsUpTo(64) };
+const setup = (page: Page, variant: Variant, scene: object, sdf2d = sdf2dConfig) =>
+  page.evaluate(([v, sc, c]) => (window as unknown as W).bench.setup(v, sc, c), [
     variant,
     scene,
-    list('sdf2d-steps'),
+    sdf2d,
   ] as const);
 const runFrames = (page: Page, variant: Variant, n: number): Promise<number[]> =>
   page.evaluate(
@@ -143,9 +155,15 @@ async function timeInterleaved(
   return out;
 }
 
-async function coverageOf(page: Page, variant: Variant, objects: number, lights: number) {
+async function coverageOf(
+  page: Page,
+  variant: Variant,
+  objects: number,
+  lights: number,
+  sdf2d = sdf2dConfig,
+) {
   const scene = makeScene(objects, lights, true);
-  await setup(page, variant, scene);
+  await setup(page, variant, scene, sdf2d);
   const result = (await page.evaluate((sc) => (window as unknown as W).bench.coverage(sc), scene)) as {
     coverage: number;
     extra: number;
@@ -188,7 +206,8 @@ try {
   const page = await browser.newPage({ viewport: { width, height }, deviceScaleFactor: 1 });
   page.on('pageerror', (e) => console.error('page error:', e.message));
   page.on('console', (m) => m.type() === 'error' && console.error('console:', m.text()));
-  const query = `settings=${encodeURIComponent(String(flags['tiled-settings']))}`;
+  const alt = String(flags['tiled-alt']);
+  const query = `settings=${encodeURIComponent(String(flags['tiled-settings']))}${alt ? `&alt=${encodeURIComponent(alt)}` : ''}`;
   await page.goto(`${server.url}sdf-bench/?${query}`);
   await page.waitForFunction(() => (window as unknown as W).__ready === true);
   const objects = num('objects');
@@ -207,7 +226,39 @@ try {
     const naive = await timeInterleaved(page, ['naive'], thesis, Math.max(3, num('naive-frames')), 1);
     timed.set('naive', naive.get('naive')!);
   }
-  const fast: Variant[] = ['memoised', 'tiled', 'sdf2d'];
+  // (c) sdf-2d at its best: time every configuration alone, keep the fastest that drops nothing
+  // (coverage equal to one whose largest step exceeds the scene's circle count).
+  const gridFrames = Math.max(1, num('sdf2d-grid-frames'));
+  const grid = await fastestComplete(
+    configGrid(list('sdf2d-tiles'), list('sdf2d-caps')),
+    { tileMultiplier: 8, circleSteps: stepsUpTo(REFERENCE_CAP) },
+    async (config) => {
+      sdf2dConfig = config;
+      const t = await timeInterleaved(page, ['tiled', 'sdf2d'], thesis, gridFrames, 1);
+      return { ms: t.get('sdf2d')!.ms, tiledMs: t.get('tiled')!.ms };
+    },
+    (config) => coverageOf(page, 'sdf2d', objects, lights, config),
+    // Same renderer, same pixels unless a circle is dropped from a tile: a few pixels of slack.
+    1e-5,
+  );
+  for (const r of grid.results)
+    console.log(
+      `sdf-2d ${r.label.padEnd(26)} coverage ${(100 * r.coverage).toFixed(3).padStart(7)} %  ${
+        r.ratio === null
+          ? 'drops objects: not timed'
+          : `${r.ms!.toFixed(0)} ms vs three-sdf2d ${r.tiledMs!.toFixed(0)} ms in the same rounds: ${r.ratio.toFixed(2)}×`
+      }`,
+    );
+  sdf2dConfig = grid.chosen.config;
+  console.log(
+    `sdf-2d fastest complete: ${configLabel(sdf2dConfig)} (reference coverage ${(100 * grid.referenceCoverage).toFixed(3)} %)`,
+  );
+  const fast: Variant[] = [
+    ...(flags['no-memoised'] ? [] : (['memoised'] as const)),
+    'tiled',
+    ...(alt ? (['tiledAlt'] as const) : []),
+    'sdf2d',
+  ];
   for (const [v, t] of await timeInterleaved(page, fast, thesis, Math.max(10, num('frames')), num('warmup')))
     timed.set(v, t);
   for (const [variant, t] of timed) {
@@ -221,21 +272,26 @@ try {
   // (a separate page load: the read-backs themselves cost a little).
   await page.goto(`${server.url}sdf-bench/?profile&${query}`);
   await page.waitForFunction(() => (window as unknown as W).__ready === true);
-  await setup(page, 'tiled', thesis);
-  await runFrames(page, 'tiled', num('warmup'));
-  const distanceSplit: number[] = [];
-  const lightsSplit: number[] = [];
-  for (let i = 0; i < 5; i++) {
-    await runFrames(page, 'tiled', 1);
-    const s = await page.evaluate(() => (window as unknown as W).bench.stats());
-    distanceSplit.push(s['distanceMs']!);
-    lightsSplit.push(s['lightsMs']!);
-  }
-  const split = { distanceMs: median(distanceSplit), lightsMs: median(lightsSplit) };
-  console.log(
-    `tiled split: distance pass ${split.distanceMs.toFixed(1)} ms, light + shading ${split.lightsMs.toFixed(1)} ms`,
-  );
-  await page.evaluate(() => (window as unknown as W).bench.teardown());
+  const splitOf = async (variant: 'tiled' | 'tiledAlt') => {
+    await setup(page, variant, thesis);
+    await runFrames(page, variant, num('warmup'));
+    const distanceSplit: number[] = [];
+    const lightsSplit: number[] = [];
+    for (let i = 0; i < 5; i++) {
+      await runFrames(page, variant, 1);
+      const s = await page.evaluate(() => (window as unknown as W).bench.stats());
+      distanceSplit.push(s['distanceMs']!);
+      lightsSplit.push(s['lightsMs']!);
+    }
+    const result = { distanceMs: median(distanceSplit), lightsMs: median(lightsSplit) };
+    console.log(
+      `${variant} split: distance pass ${result.distanceMs.toFixed(1)} ms, light + shading ${result.lightsMs.toFixed(1)} ms`,
+    );
+    await page.evaluate(() => (window as unknown as W).bench.teardown());
+    return result;
+  };
+  const split = await splitOf('tiled');
+  const altSplit = alt ? await splitOf('tiledAlt') : null;
   writeFileSync(
     resolve(results, 'tiled-vs-sdf2d.png'),
     sideBySide(await capture(page, 'tiled'), await capture(page, 'sdf2d')),
@@ -263,6 +319,9 @@ try {
     console.log(
       `| ${r.variant} | ${r.ms.toFixed(2)} | ${(100 * r.coverage).toFixed(3)} % | ${(100 * r.extra).toFixed(3)} % |`,
     );
+  for (const v of ['tiled', 'tiledAlt'] as const)
+    if (ms(v) && ms('sdf2d'))
+      console.log(`(c) sdf-2d (${configLabel(sdf2dConfig)}) ÷ ${v}: ${(ms('sdf2d')! / ms(v)!).toFixed(2)}×`);
   const summary = {
     width,
     height,
@@ -276,9 +335,26 @@ try {
     sdf2dMs: ms('sdf2d'),
     naiveOverTiled: ms('naive') && ms('tiled') ? ms('naive')! / ms('tiled')! : null,
     sdf2dOverTiled: ms('sdf2d') && ms('tiled') ? ms('sdf2d')! / ms('tiled')! : null,
+    sdf2dConfig: { ...sdf2dConfig, label: configLabel(sdf2dConfig) },
+    sdf2dGrid: grid.results.map(({ label, ms, tiledMs, ratio, coverage, complete }) => ({
+      label,
+      ms,
+      tiledMs,
+      ratio,
+      coverage,
+      complete,
+    })),
     coverage: Object.fromEntries(rows.map((r) => [r.variant, r.coverage])),
     tiledStats: rows.find((r) => r.variant === 'tiled')?.stats ?? null,
     tiledSplit: split,
+    ...(alt
+      ? {
+          tiledAlt: JSON.parse(alt) as unknown,
+          tiledAltMs: ms('tiledAlt'),
+          tiledAltSplit: altSplit,
+          sdf2dOverTiledAlt: ms('sdf2d') && ms('tiledAlt') ? ms('sdf2d')! / ms('tiledAlt')! : null,
+        }
+      : {}),
     sweep,
   };
   writeFileSync(resolve(results, 'render.json'), JSON.stringify(summary, null, 2));

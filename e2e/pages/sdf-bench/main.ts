@@ -36,11 +36,17 @@ function makeCanvas(scene: BenchScene): HTMLCanvasElement {
   return canvas;
 }
 
-function tiledOverrides(): Partial<SdfSettings> {
-  const given: unknown = JSON.parse(new URLSearchParams(location.search).get('settings') ?? '{}');
+function settingsParam(name: 'settings' | 'alt'): Partial<SdfSettings> {
+  const given: unknown = JSON.parse(new URLSearchParams(location.search).get(name) ?? '{}');
   if (typeof given !== 'object' || given === null || Array.isArray(given))
-    throw new Error('?settings must be a JSON object');
+    throw new Error(`?${name} must be a JSON object`);
   return given as Partial<SdfSettings>;
+}
+
+function tiledOverrides(variant: Variant): Partial<SdfSettings> {
+  if (variant === 'tiled') return settingsParam('settings');
+  if (variant === 'tiledAlt') return { ...settingsParam('settings'), ...settingsParam('alt') };
+  return {};
 }
 
 async function setupThree(variant: Variant, scene: BenchScene): Promise<Active> {
@@ -63,20 +69,21 @@ async function setupThree(variant: Variant, scene: BenchScene): Promise<Active> 
       stats: () => ({}),
     };
   }
+  const tiled = variant === 'tiled' || variant === 'tiledAlt';
   const sdf = new SdfRenderer(renderer, {
     width: scene.width,
     height: scene.height,
     settings: {
-      tileMultiplier: variant === 'tiled' ? 8 : 1,
+      tileMultiplier: tiled ? 8 : 1,
       // (b) is the memoised field without tiles: one tile, never split (only chunked when over-full).
-      maxTileSplits: variant === 'tiled' ? 2 : 0,
+      maxTileSplits: tiled ? 2 : 0,
       distanceScale: scene.distanceScale,
       lightsScale: 1,
       shadowTraceCount: scene.shadowTraceCount,
       backgroundColor: new THREE.Color(...backgroundColor(scene.coverage)),
       ...(scene.coverage ? { ambientLight: new THREE.Color(1, 1, 1), lightPenetrationRatio: 1 } : {}),
       // Experiments (render.ts --tiled-settings): ?settings={"shadowScale":0.35} overrides the tiled variant's.
-      ...(variant === 'tiled' ? tiledOverrides() : {}),
+      ...tiledOverrides(variant),
     },
   });
   sdf.setViewArea(new THREE.Vector2(0, 0), new THREE.Vector2(scene.width, scene.height));
@@ -120,11 +127,17 @@ async function setupThree(variant: Variant, scene: BenchScene): Promise<Active> 
   };
 }
 
-async function setupSdf2d(scene: BenchScene, circleSteps: number[]): Promise<Active> {
+/** sdf-2d's tiling: tiles per side, and the circle counts it compiles a shader for per tile. */
+export interface Sdf2dConfig {
+  tileMultiplier: number;
+  circleSteps: number[];
+}
+
+async function setupSdf2d(scene: BenchScene, config: Sdf2dConfig): Promise<Active> {
   const canvas = makeCanvas(scene);
   const Circle2d = CircleFactory(objectColor(scene.coverage));
-  // With its default steps sdf-2d silently drops circles beyond 16 per tile; raise them.
-  Circle2d.descriptor.shaderCombinationSteps = circleSteps;
+  // sdf-2d silently drops circles beyond its largest step in a tile (coverage shows it).
+  Circle2d.descriptor.shaderCombinationSteps = config.circleSteps;
   const renderer = await compile(canvas, [Circle2d.descriptor, Sdf2dCircleLight.descriptor], {
     shadowTraceCount: scene.shadowTraceCount,
     backgroundColor: [...backgroundColor(scene.coverage), 1],
@@ -134,7 +147,7 @@ async function setupSdf2d(scene: BenchScene, circleSteps: number[]): Promise<Act
     distanceRenderScale: scene.distanceScale,
     lightsRenderScale: 1,
     motionBlur: 0,
-    tileMultiplier: 8,
+    tileMultiplier: config.tileMultiplier,
     enableHighDpiRendering: false,
     ...(scene.coverage ? { ambientLight: [1, 1, 1] } : {}),
   });
@@ -159,9 +172,9 @@ async function setupSdf2d(scene: BenchScene, circleSteps: number[]): Promise<Act
 }
 
 /** Sets a variant up (replacing an earlier one of the same kind) and makes it the active one. */
-async function setup(variant: Variant, scene: BenchScene, circleSteps: number[]) {
+async function setup(variant: Variant, scene: BenchScene, sdf2d: Sdf2dConfig) {
   teardown(variant);
-  active = variant === 'sdf2d' ? await setupSdf2d(scene, circleSteps) : await setupThree(variant, scene);
+  active = variant === 'sdf2d' ? await setupSdf2d(scene, sdf2d) : await setupThree(variant, scene);
   actives.set(variant, active);
   // sdf-2d sizes itself from a ResizeObserver; give it a frame.
   await new Promise((r) => requestAnimationFrame(() => r(null)));

@@ -12,7 +12,8 @@ export interface BenchScene {
   coverage: boolean;
 }
 
-export type Variant = 'naive' | 'memoised' | 'tiled' | 'sdf2d';
+/** `tiledAlt`: the tiled renderer with `?alt=` settings on top (before/after experiments in one run). */
+export type Variant = 'naive' | 'memoised' | 'tiled' | 'tiledAlt' | 'sdf2d';
 
 /** sdf-2d scales light intensities by this to world units (see its light serialisation). */
 export const SDF2D_INTENSITY_TO_WORLD = 1500;
