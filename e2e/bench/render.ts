@@ -7,6 +7,7 @@ import { parseArgs } from 'node:util';
 import { chromium, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { sweepChart } from './chart.ts';
+import { lightBenchmarks } from './lights.ts';
 import { configGrid, configLabel, fastestComplete, type Sdf2dConfig, stepsUpTo } from './sdf2d-configs.ts';
 import { serveStatic } from './serve.ts';
 
@@ -38,6 +39,14 @@ const { values: flags } = parseArgs({
     'tiled-settings': { type: 'string', default: '{}' },
     // JSON on top of those for a second tiled variant timed in the same rounds ("before/after").
     'tiled-alt': { type: 'string', default: '' },
+    // Many-lights benchmarks (bench/lights.ts): their own page size, frames and sweep.
+    'lights-width': { type: 'string', default: '1920' },
+    'lights-height': { type: 'string', default: '1080' },
+    'lights-frames': { type: 'string', default: '5' },
+    'lights-sweep': { type: 'string', default: '1,4,16,64,256,1024,4096' },
+    'lights-sweep-frames': { type: 'string', default: '3' },
+    'no-lights': { type: 'boolean', default: false },
+    'only-lights': { type: 'boolean', default: false },
   },
 });
 const num = (k: keyof typeof flags) => Number(flags[k]);
@@ -203,6 +212,25 @@ const browser = await chromium.launch({
   ],
 });
 try {
+  const lightResults = flags['no-lights']
+    ? null
+    : await lightBenchmarks(browser, server.url, {
+        width: num('lights-width'),
+        height: num('lights-height'),
+        frames: num('lights-frames'),
+        sweepFrames: num('lights-sweep-frames'),
+        sweep: list('lights-sweep'),
+        sdf2dSweep: list('lights-sweep').filter((n) => n <= 16),
+        seed: num('seed'),
+        sdf2d: sdf2dConfig,
+      });
+  if (flags['only-lights']) {
+    writeFileSync(resolve(results, 'lights.json'), JSON.stringify(lightResults, null, 2));
+    console.log(JSON.stringify({ lights: lightResults }));
+    await browser.close();
+    await server.close();
+    process.exit(0);
+  }
   const page = await browser.newPage({ viewport: { width, height }, deviceScaleFactor: 1 });
   page.on('pageerror', (e) => console.error('page error:', e.message));
   page.on('console', (m) => m.type() === 'error' && console.error('console:', m.text()));
@@ -356,6 +384,7 @@ try {
         }
       : {}),
     sweep,
+    manyLights: lightResults,
   };
   writeFileSync(resolve(results, 'render.json'), JSON.stringify(summary, null, 2));
   console.log(JSON.stringify(summary));
