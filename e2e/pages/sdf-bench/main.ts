@@ -74,9 +74,9 @@ async function setupThree(variant: Variant, scene: BenchScene): Promise<Active> 
     width: scene.width,
     height: scene.height,
     settings: {
-      tileMultiplier: tiled ? 8 : 1,
-      // (b) is the memoised field without tiles: one tile, never split (only chunked when over-full).
-      maxTileSplits: tiled ? 2 : 0,
+      // (c) tiles at the library's defaults; (b) is the memoised field without tiles: one tile,
+      // never split (only chunked when over-full).
+      ...(tiled ? {} : { tileMultiplier: 1, maxTileSplits: 0 }),
       distanceScale: scene.distanceScale,
       lightsScale: 1,
       shadowTraceCount: scene.shadowTraceCount,

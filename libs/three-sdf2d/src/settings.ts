@@ -52,9 +52,13 @@ export interface SdfSettings {
    * @defaultValue 0
    */
   fieldClampDistance: number;
-  /** Maximum quad-tree splits of a crowded or over-full tile (then it is drawn in chunks). @defaultValue 2 */
+  /** Maximum quad-tree splits of a crowded or over-full tile (then it is drawn in chunks). @defaultValue 3 */
   maxTileSplits: number;
-  /** Tiles with more objects than this are split (adaptive tiles, up to `maxTileSplits`). @defaultValue 16 */
+  /**
+   * Tiles with more objects than this are split (adaptive tiles, up to `maxTileSplits`). 8 (with 3
+   * splits) draws the thesis scene's field in 0.39× the time of 16 (with 2): e2e/README.md.
+   * @defaultValue 8
+   */
   tileSplitThreshold: number;
   /**
    * Per-tile light lists: each tile of the light pass (the `tileMultiplier` grid, split where
@@ -147,8 +151,8 @@ export function defaultSettings(): SdfSettings {
     secondShadows: true,
     dithering: true,
     fieldClampDistance: 0,
-    maxTileSplits: 2,
-    tileSplitThreshold: 16,
+    maxTileSplits: 3,
+    tileSplitThreshold: 8,
     lightBinning: true,
     lightTileSplitThreshold: 16,
     maxLightTileSplits: 3,
