@@ -23,8 +23,8 @@ export interface InboxContext {
  * budget (input to the simulation, view size to the session, bounded by the fair view; frame-rate
  * reports to the metrics). Over-budget valid messages are counted in
  * `decla_throttled_messages_total` and never strike; the newest is applied when the budget refills
- * (`session.limits.flush`, each tick). Returns why an invalid message was refused (a strike), else null. Never
- * throws.
+ * (`session.limits.flush`, each tick). Returns why an invalid message was refused (a strike), else
+ * null. Never throws.
  */
 export function receive(
   ctx: InboxContext,
