@@ -3,10 +3,11 @@
 // beside sdf-2d's (which has no per-tile light lists and stops at 16). Frames of the compared
 // scenes are interleaved so a changing machine load hits both alike.
 import type { Browser, Page } from '@playwright/test';
+import type { Sdf2dConfig } from './sdf2d-configs.ts';
 
 /** The part of e2e/pages/sdf-bench's window API used here. */
 interface BenchApi {
-  setup(variant: string, scene: object, circleSteps: number[]): Promise<boolean>;
+  setup(variant: string, scene: object, sdf2d: Sdf2dConfig): Promise<boolean>;
   use(variant: string): void;
   run(frames: number): number[];
   teardown(variant?: string): void;
@@ -23,7 +24,8 @@ export interface LightBenchOptions {
   /** sdf-2d's points of the sweep (it has a light cap of 16 per frame). */
   sdf2dSweep: number[];
   seed: number;
-  sdf2dSteps: number[];
+  /** sdf-2d's tiling (bench/sdf2d-configs.ts). */
+  sdf2d: Sdf2dConfig;
 }
 
 export interface LightBenchRow {
@@ -82,14 +84,14 @@ async function interleaved(
   page: Page,
   cases: { key: string; variant: string; scene: object }[],
   frames: number,
-  steps: number[],
+  sdf2d: Sdf2dConfig,
 ) {
   // Each case gets its own page variant slot: the page keys actives by variant name.
   for (const c of cases)
     await page.evaluate(([v, sc, st]) => (window as unknown as W).bench.setup(v, sc, st), [
       c.variant,
       c.scene,
-      steps,
+      sdf2d,
     ] as const);
   const run = (v: string, n: number) =>
     page.evaluate(
@@ -133,7 +135,7 @@ async function ratio(
       { key: 'few', variant: 'tiled:few', scene: fewScene },
     ],
     o.frames,
-    o.sdf2dSteps,
+    o.sdf2d,
   );
   const row = (lights: number, key: string): LightBenchRow => {
     const r = result.get(key)!;
@@ -175,7 +177,7 @@ async function benchmarks(page: Page, o: LightBenchOptions) {
     const cases = [{ key: 'tiled', variant: 'tiled', scene: scene(o.width, o.height, 1000, n, 50, o.seed) }];
     if (o.sdf2dSweep.includes(n))
       cases.push({ key: 'sdf2d', variant: 'sdf2d', scene: scene(o.width, o.height, 1000, n, 0, o.seed) });
-    for (const [key, r] of await interleaved(page, cases, o.sweepFrames, o.sdf2dSteps)) {
+    for (const [key, r] of await interleaved(page, cases, o.sweepFrames, o.sdf2d)) {
       sweep.push({ lights: n, variant: key, ms: r.ms, maxLightsPerTile: r.stats['maxLightsPerTile'] ?? 0 });
       console.log(`light sweep ${String(n).padStart(5)} ${key.padEnd(6)} ${r.ms.toFixed(1)} ms`);
     }
