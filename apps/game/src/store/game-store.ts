@@ -131,15 +131,12 @@ export const INITIAL_SELF: SelfInfo = {
 let popupKey = 0;
 let killKey = 0;
 
-/** Creates the client store; `main.tsx` makes one, tests make their own. */
-export function createGameStore(): GameStore {
-  return createStore<GameStoreState & GameStoreActions>()((set, get) => ({
-    screen: 'lobby',
-    name: loadName(),
-    lobbyMessage: null,
-    connection: 'idle',
-    roomName: '',
-    settings: loadSettings(),
+/** The per-game part of the state, as it is before joining and after leaving a room. */
+function freshGame(): Pick<
+  GameStoreState,
+  'self' | 'round' | 'players' | 'popups' | 'killFeed' | 'net' | 'scoreboardOpen' | 'roomName'
+> {
+  return {
     self: INITIAL_SELF,
     round: INITIAL_ROUND,
     players: {},
@@ -147,6 +144,19 @@ export function createGameStore(): GameStore {
     killFeed: [],
     net: { ping: 0, serverLoad: 0 },
     scoreboardOpen: false,
+    roomName: '',
+  };
+}
+
+/** Creates the client store; `main.tsx` makes one, tests make their own. */
+export function createGameStore(): GameStore {
+  return createStore<GameStoreState & GameStoreActions>()((set, get) => ({
+    screen: 'lobby',
+    name: loadName(),
+    lobbyMessage: null,
+    connection: 'idle',
+    settings: loadSettings(),
+    ...freshGame(),
     setName(name) {
       saveName(name);
       set({ name });
@@ -197,16 +207,7 @@ export function createGameStore(): GameStore {
       set({ scoreboardOpen: open ?? !get().scoreboardOpen });
     },
     resetGame() {
-      set({
-        self: INITIAL_SELF,
-        round: INITIAL_ROUND,
-        players: {},
-        popups: [],
-        killFeed: [],
-        net: { ping: 0, serverLoad: 0 },
-        scoreboardOpen: false,
-        roomName: '',
-      });
+      set(freshGame());
     },
   }));
 }
