@@ -1,14 +1,11 @@
+import { Rng } from '@decla-red/game-core';
+
 /** Seeded junk for the robustness tests, so a failure replays. */
 
-/** Deterministic pseudo-random generator (mulberry32) so a failure can be replayed. */
+/** Deterministic pseudo-random numbers (game-core's seeded mulberry32) so a failure can be replayed. */
 export function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let x = Math.imul(a ^ (a >>> 15), 1 | a);
-    x = (x + Math.imul(x ^ (x >>> 7), 61 | x)) ^ x;
-    return ((x ^ (x >>> 14)) >>> 0) / 4294967296;
-  };
+  const prng = new Rng(seed);
+  return () => prng.next();
 }
 
 /** A random message payload: numbers out of range, NaN, long strings, nested junk, bytes. */

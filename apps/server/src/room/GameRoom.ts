@@ -266,7 +266,7 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
 
   /** Bytes sent so far to each connected client (patches + messages), for tools and the benchmark. */
   sentBytesPerClient(): number[] {
-    return [...this.sessions.values()].filter((s) => s.connected).map((s) => s.sent.patch + s.sent.message);
+    return [...this.sentBytesBySession().values()];
   }
 
   /** Bytes sent so far to each connected client by session id (per-client percentiles in tools). */
