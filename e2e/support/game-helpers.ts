@@ -47,9 +47,12 @@ export async function openLobby(page: Page, server: RunningServer, name: string,
   await page.goto(server.url(`/${query}`));
 }
 
-/** Quick-plays from the landing page and waits until the game drew frames with the own character. */
-export async function quickPlay(page: Page): Promise<void> {
-  await page.getByRole('button', { name: 'Quick play' }).click();
+/**
+ * Quick-plays from the landing page (or presses another lobby button, e.g. "Create private room")
+ * and waits until the game drew frames with the own character.
+ */
+export async function quickPlay(page: Page, button = 'Quick play'): Promise<void> {
+  await page.getByRole('button', { name: button }).click();
   await page.waitForFunction(
     () => {
       const hook = (

@@ -3,7 +3,17 @@ import { expect, test } from '../support/fixtures.js';
 import { gameState, openLobby, quickPlay, secondPlayer } from '../support/game-helpers.js';
 
 test.use({
-  gameServerArgs: ['--bot-count', '6', '--seed', '7', '--score-limit', '100000'],
+  // Two pages render on one shared software GPU here: a seat may take longer than 5 s to be used.
+  gameServerArgs: [
+    '--bot-count',
+    '6',
+    '--seed',
+    '7',
+    '--score-limit',
+    '100000',
+    '--seat-reservation-seconds',
+    '20',
+  ],
   viewport: { width: 640, height: 400 },
 });
 
@@ -106,5 +116,38 @@ test('an invite link brings a friend into the same room; an unknown code is refu
   expect(await joinedRoom(friend.page)).toMatch(/^lobby: Could not join/);
   await friend.page.getByRole('button', { name: "Join your friend's room" }).click();
   expect(await joinedRoom(friend.page)).toBe(code);
+  await friend.context.close();
+});
+
+test('a private room stays out of the lobby and a friend joins it by the invite link', async ({
+  page,
+  browser,
+  gameServer,
+}) => {
+  test.setTimeout(240_000);
+  await openLobby(page, gameServer, 'Host', '?still');
+  await quickPlay(page, 'Create private room');
+  await page.getByRole('button', { name: 'Settings' }).click();
+  await expect(page.getByTestId('private-room')).toBeVisible();
+  const code = (await page.getByTestId('room-code').textContent()) ?? '';
+  expect(code).toMatch(/^[A-Za-z0-9_-]{4,32}$/);
+  await page.screenshot({ path: test.info().outputPath('private-room-settings.png') });
+
+  const friend = await secondPlayer(browser, gameServer, 'Friend');
+  await friend.page.goto(gameServer.url('/?still'));
+  // The public room is listed; the private one is in no listing.
+  await expect(friend.page.locator('.room-card').first()).toBeVisible({ timeout: 30_000 });
+  await expect(friend.page.locator(`.room-card[data-room-id="${code}"]`)).toHaveCount(0);
+  await friend.page.screenshot({ path: test.info().outputPath('lobby-private-button.png') });
+  const listed = (await (await fetch(gameServer.url('/rooms'))).json()) as { roomId: string }[];
+  expect(listed.length).toBeGreaterThan(0);
+  expect(listed.map((r) => r.roomId)).not.toContain(code);
+  // The invite link is the way in.
+  await friend.page.goto(gameServer.url(`/?still&room=${code}`));
+  await friend.page.getByRole('button', { name: "Join your friend's room" }).click();
+  expect(await joinedRoom(friend.page)).toBe(code);
+  await expect
+    .poll(async () => Object.values((await gameState(page)).players).map((p) => p.name), { timeout: 20_000 })
+    .toContain('Friend');
   await friend.context.close();
 });

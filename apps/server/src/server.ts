@@ -105,7 +105,10 @@ export function createGameServer(options: GameServerOptions = {}): GameServer {
     },
   });
   const seatSeconds = ops.seatReservationSeconds;
-  const GameRoomHere = limitedGameRoom(new RoomLimit(ops.maxRooms), seatSeconds);
+  const GameRoomHere = limitedGameRoom(
+    new RoomLimit(ops.maxRooms, Math.min(ops.maxPrivateRooms, ops.maxRooms)),
+    seatSeconds,
+  );
   local.track(server.define(ROOM_NAME, GameRoomHere, room).enableRealtimeListing());
   server.define(
     'lobby',
@@ -116,6 +119,7 @@ export function createGameServer(options: GameServerOptions = {}): GameServer {
   const unguard = guardMatchmaking({
     unavailable: problem,
     clientOptionKeys: { [ROOM_NAME]: ['playerName'], lobby: [] },
+    privateRooms: ops.maxPrivateRooms > 0 ? [ROOM_NAME] : [],
     logger,
   });
   // After an outage: write our listings back, retrying a few times if Redis is still flaky.

@@ -7,17 +7,26 @@ import { clientAddress } from '../src/http/socket-limit.js';
 describe('operating flags', () => {
   it('defaults to the limits of a small public server', () => {
     expect(parseServerConfig([], {}).ops).toEqual(DEFAULT_OPS_CONFIG);
-    expect(DEFAULT_OPS_CONFIG).toMatchObject({ drainSeconds: 10, maxRooms: 16, maxSocketsPerIp: 8 });
+    expect(DEFAULT_OPS_CONFIG).toMatchObject({
+      drainSeconds: 10,
+      maxRooms: 16,
+      maxPrivateRooms: 8,
+      maxSocketsPerIp: 8,
+    });
+    expect(() => parseServerConfig(['--max-private-rooms=300'], {})).toThrow(
+      /--max-private-rooms \(MAX_PRIVATE_ROOMS\) must be between 0 and 256/,
+    );
     expect(usage()).toMatch(/--max-sockets-per-ip\s+MAX_SOCKETS_PER_IP/);
   });
 
   it('reads flags and environment, flags first, with --trust-proxy as a switch', () => {
     const config = parseServerConfig(
       ['--max-rooms', '4', '--trust-proxy', '--log-level=debug', '--drain-seconds', '2.5'],
-      { MAX_ROOMS: '9', MAX_STREAMS: '3', METRICS_TOKEN: 'sixteen-chars-ok', LOG_FORMAT: 'pretty' },
+      { MAX_ROOMS: '9', MAX_PRIVATE_ROOMS: '0', MAX_STREAMS: '3', METRICS_TOKEN: 'sixteen-chars-ok', LOG_FORMAT: 'pretty' },
     );
     expect(config.ops).toMatchObject({
       maxRooms: 4,
+      maxPrivateRooms: 0,
       trustProxy: true,
       logLevel: 'debug',
       drainSeconds: 2.5,

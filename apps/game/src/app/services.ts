@@ -11,6 +11,8 @@ export interface Services {
   session: GameSession | null;
   /** Joins a room by id, or quick-plays with null; resolves when joined (errors land in the store). */
   join(roomId: string | null): Promise<void>;
+  /** Opens a private room (unlisted; friends join by its code or invite link) and joins it. */
+  createPrivate(): Promise<void>;
   leave(): void;
 }
 
@@ -22,27 +24,30 @@ export function createServices(pageUrl: string, envServerUrl: string | undefined
     sound,
     serverUrl: resolveServerUrl(pageUrl, envServerUrl),
     session: null,
-    async join(roomId) {
-      if (services.session || store.getState().connection === 'connecting') return;
-      try {
-        services.session = await GameSession.join(services.serverUrl, store.getState().name, roomId, store);
-        // The game screen mounts only once the session exists (its render loop needs it).
-        store.getState().patch({ screen: 'game' });
-        const unsubscribe = store.subscribe((state) => {
-          if (state.screen === 'lobby' && services.session) {
-            services.session = null;
-            unsubscribe();
-          }
-        });
-      } catch {
-        services.session = null;
-      }
-    },
+    join: (roomId) => enter(roomId, false),
+    createPrivate: () => enter(null, true),
     leave() {
       services.session?.leave();
       services.session = null;
     },
   };
+  async function enter(roomId: string | null, openPrivate: boolean): Promise<void> {
+    if (services.session || store.getState().connection === 'connecting') return;
+    try {
+      const { name } = store.getState();
+      services.session = await GameSession.join(services.serverUrl, name, roomId, store, openPrivate);
+      // The game screen mounts only once the session exists (its render loop needs it).
+      store.getState().patch({ screen: 'game', privateRoom: openPrivate });
+      const unsubscribe = store.subscribe((state) => {
+        if (state.screen === 'lobby' && services.session) {
+          services.session = null;
+          unsubscribe();
+        }
+      });
+    } catch {
+      services.session = null;
+    }
+  }
   const applySound = () => {
     const { sound: on, music } = store.getState().settings;
     sound.configure(on, music);

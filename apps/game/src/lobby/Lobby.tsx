@@ -30,6 +30,11 @@ export function Lobby() {
     void services.join(roomId);
   };
   const quickPlay = () => join(bestRoom(rooms ?? [])?.roomId ?? null);
+  const createPrivate = () => {
+    services.sound.unlock();
+    services.sound.click();
+    void services.createPrivate();
+  };
   const onFirstFrame = useCallback(() => {
     (window as unknown as { __ready?: boolean }).__ready = true;
   }, []);
@@ -76,6 +81,9 @@ export function Lobby() {
             Join
           </button>
         </form>
+        <button type="button" className="private-room" disabled={!canJoin} onClick={createPrivate}>
+          Create private room
+        </button>
         {message && (
           <p className="lobby-message" role="status">
             {message}

@@ -126,17 +126,22 @@ export class GameSession {
     store.getState().patch({ connection: 'connected' });
   }
 
-  /** Joins a room (by id) or the best one (`null`: join or create) and switches to the game. */
+  /**
+   * Joins a room (by id) or the best one (`null`: join or create; with `openPrivate`, a new private
+   * room) and switches to the game.
+   */
   static async join(
     serverUrl: string,
     name: string,
     roomId: string | null,
     store: GameStore,
+    openPrivate = false,
   ): Promise<GameSession> {
     store.getState().patch({ connection: 'connecting', lobbyMessage: null });
     try {
       const client = new Client(serverUrl);
-      const options: JoinOptions = { playerName: name };
+      // `private` + joinOrCreate: the server opens a hidden room for this player (friends use its code).
+      const options: JoinOptions = openPrivate ? { playerName: name, private: true } : { playerName: name };
       const room = roomId
         ? await client.joinById<GameState>(roomId, options, GameState)
         : await client.joinOrCreate<GameState>(ROOM_NAME, options, GameState);

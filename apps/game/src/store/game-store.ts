@@ -90,6 +90,8 @@ export interface GameStoreState {
   net: NetInfo;
   /** The scoreboard is held open (Tab) or toggled (button on phones). */
   scoreboardOpen: boolean;
+  /** This player opened the room as a private one (unlisted; friends join by its code). */
+  privateRoom: boolean;
 }
 
 export interface GameStoreActions {
@@ -134,7 +136,7 @@ let killKey = 0;
 /** The per-game part of the state, as it is before joining and after leaving a room. */
 function freshGame(): Pick<
   GameStoreState,
-  'self' | 'round' | 'players' | 'popups' | 'killFeed' | 'net' | 'scoreboardOpen' | 'roomName'
+  'self' | 'round' | 'players' | 'popups' | 'killFeed' | 'net' | 'scoreboardOpen' | 'roomName' | 'privateRoom'
 > {
   return {
     self: INITIAL_SELF,
@@ -145,6 +147,7 @@ function freshGame(): Pick<
     net: { ping: 0, serverLoad: 0 },
     scoreboardOpen: false,
     roomName: '',
+    privateRoom: false,
   };
 }
 

@@ -16,6 +16,11 @@ export interface OpsConfig {
   drainSeconds: number;
   /** Game rooms this process hosts at most; joins that would need another one are refused. */
   maxRooms: number;
+  /**
+   * Of those, private rooms (opened by a player with `joinOrCreate` + `private: true`) at most, so
+   * public play always keeps rooms; 0 turns private rooms off.
+   */
+  maxPrivateRooms: number;
   /** Concurrent WebSocket connections from one IP address. */
   maxSocketsPerIp: number;
   /** Read the client address from X-Forwarded-For (only behind a proxy you run). */
@@ -34,6 +39,7 @@ export const DEFAULT_OPS_CONFIG: Readonly<OpsConfig> = {
   logFormat: null,
   drainSeconds: 10,
   maxRooms: 16,
+  maxPrivateRooms: 8,
   maxSocketsPerIp: 8,
   trustProxy: false,
   seatReservationSeconds: 5,
@@ -65,6 +71,11 @@ export const OPS_FLAGS: Readonly<Record<string, OpsFlag>> = {
     kind: 'number',
     description: 'game rooms per process, 1–256 (default 16)',
   },
+  'max-private-rooms': {
+    env: 'MAX_PRIVATE_ROOMS',
+    kind: 'number',
+    description: 'of those, rooms players open privately, 0–256, 0 = off (default 8)',
+  },
   'max-sockets-per-ip': {
     env: 'MAX_SOCKETS_PER_IP',
     kind: 'number',
@@ -95,6 +106,7 @@ export const OPS_FLAGS: Readonly<Record<string, OpsFlag>> = {
 const NUMBER_RULES = {
   'drain-seconds': { key: 'drainSeconds', min: 0, max: 300, integer: false },
   'max-rooms': { key: 'maxRooms', min: 1, max: 256, integer: true },
+  'max-private-rooms': { key: 'maxPrivateRooms', min: 0, max: 256, integer: true },
   'max-sockets-per-ip': { key: 'maxSocketsPerIp', min: 1, max: 1000, integer: true },
   'seat-reservation-seconds': { key: 'seatReservationSeconds', min: 1, max: 60, integer: false },
   'max-streams': { key: 'maxStreams', min: 0, max: 10_000, integer: true },

@@ -12,6 +12,12 @@ export interface MatchmakingGuardOptions {
   allowedMethods?: readonly string[];
   /** Keys of the client's options the rooms may see, per room name; others are dropped. */
   clientOptionKeys?: Readonly<Record<string, readonly string[]>>;
+  /**
+   * Rooms a player may open privately: `joinOrCreate` with `private: true` creates a new room of
+   * that name (which reads `private` in `onCreate` and calls `setPrivate`, see room/room-limit.ts)
+   * instead of matching. Elsewhere `private` is dropped. @defaultValue none
+   */
+  privateRooms?: readonly string[];
   logger?: Logger;
 }
 
@@ -35,6 +41,7 @@ export function guardMatchmaking(options: MatchmakingGuardOptions = {}): () => v
   const allowed = new Set(options.allowedMethods ?? ['joinOrCreate', 'join', 'joinById', 'reconnect']);
   const log = (options.logger ?? serverLogger()).child({ component: 'matchmaking' });
   const unavailable = options.unavailable ?? (() => null);
+  const privateRooms = new Set(options.privateRooms ?? []);
 
   const refuse = (code: number, message: string, detail: object): never => {
     log.warn({ ...detail, code, reason: message }, 'matchmaking refused');
@@ -59,15 +66,26 @@ export function guardMatchmaking(options: MatchmakingGuardOptions = {}): () => v
     const before = unavailable();
     if (before) refuse(UNAVAILABLE, `matchmaking unavailable: ${before}; try again in a few seconds`, detail);
     const keys = options.clientOptionKeys?.[roomName];
+    const source = (
+      typeof clientOptions === 'object' && clientOptions !== null ? clientOptions : {}
+    ) as Record<string, unknown>;
+    const opensPrivate = method === 'joinOrCreate' && source.private === true && privateRooms.has(roomName);
+    // Asked for privacy where none is offered: say so rather than seat them in a public room.
+    if (method === 'joinOrCreate' && source.private === true && !opensPrivate) {
+      refuse(ErrorCode.MATCHMAKE_NO_HANDLER, 'private rooms are not offered on this server', detail);
+    }
     let forwarded: matchMaker.ClientOptions = clientOptions;
     if (keys && method !== 'reconnect') {
-      const source = (
-        typeof clientOptions === 'object' && clientOptions !== null ? clientOptions : {}
-      ) as Record<string, unknown>;
       forwarded = Object.fromEntries(keys.filter((key) => key in source).map((key) => [key, source[key]]));
     }
+    // `private` only ever reaches a room that this very call creates.
+    if (method !== 'reconnect') {
+      const { private: _dropped, ...rest } = forwarded as Record<string, unknown>;
+      forwarded = opensPrivate ? { ...rest, private: true } : rest;
+    }
     try {
-      return await original.call(this, method, roomName, forwarded, authContext);
+      if (opensPrivate) log.info(detail, 'private room requested');
+      return await original.call(this, opensPrivate ? 'create' : method, roomName, forwarded, authContext);
     } catch (error) {
       // A driver failure mid-call surfaces as ioredis' own words; say what it means instead.
       const after = unavailable();

@@ -62,6 +62,11 @@ export interface JoinOptions {
    * and more than 2 stacked combining marks are refused (`PlayerNameSchema`).
    */
   playerName: string;
+  /**
+   * With `joinOrCreate`: open a new private room (never listed, never matched; friends join it by
+   * its id, the room code) instead of joining the best public one. Servers without the rule ignore it.
+   */
+  private?: boolean | undefined;
 }
 
 /** Payload of {@link ClientMessage.input}. Movement and aim are directions in world axes. */

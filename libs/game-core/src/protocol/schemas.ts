@@ -55,7 +55,7 @@ function numberIn(min: number, max: number) {
 
 /** Join options: only `playerName` is read; other keys are dropped. */
 export const JoinOptionsSchema = z.object(
-  { playerName: PlayerNameSchema },
+  { playerName: PlayerNameSchema, private: z.optional(z.boolean({ error: 'must be a boolean' })) },
   { error: 'join options must be an object with a playerName' },
 ) satisfies z.ZodMiniType<JoinOptions>;
 
