@@ -1,4 +1,4 @@
-import type { ControlInput } from '../net/session.js';
+import type { ControlInput } from './control-input.js';
 import { readGamepad } from './gamepad.js';
 import { TouchJoystick } from './joystick.js';
 import { isGameKey, keyboardMove } from './keyboard.js';

@@ -11,10 +11,11 @@ import {
   type WelcomeMessage,
   type World,
 } from '@decla-red/game-core';
+import type { ControlInput } from '../controls/control-input.js';
 import type { GameStore } from '../store/game-store.js';
 import { emptyFrame, type FrameState } from '../world/frame.js';
+import { buildFrame } from '../world/frame-builder.js';
 import { CoreStepper } from './core-stepper.js';
-import { buildFrame } from './frame-builder.js';
 import { InputPacer, ViewDebouncer } from './pacing.js';
 import { Predictor } from './predictor.js';
 import { SnapshotBuffer } from './snapshot-buffer.js';
@@ -28,15 +29,6 @@ import {
   sameSelf,
 } from './state-reader.js';
 import { WorldModel } from './world-model.js';
-
-/** What the controls want this frame; aim is a world-space direction. */
-export interface ControlInput {
-  moveX: number;
-  moveY: number;
-  aimX: number;
-  aimY: number;
-  shoot: boolean;
-}
 
 /** What the lobby says after the room closed with `code`. */
 export function leaveMessage(code: number): string {

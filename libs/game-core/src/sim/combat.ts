@@ -15,8 +15,23 @@ import {
 } from '../rules/constants.js';
 import type { Character, CircleBody } from './character.js';
 import { refreshNearby, type TraceResult, traceCircle } from './collide.js';
+import type { SimEvent } from './events.js';
 import { Projectile } from './projectile.js';
-import type { Simulation } from './simulation.js';
+import type { World } from './world.js';
+
+/** What shooting and projectiles read and change (a `Simulation` is one); tests pass their own. */
+export interface CombatState {
+  readonly world: World;
+  readonly characters: readonly Character[];
+  readonly byId: ReadonlyMap<string, Character>;
+  readonly projectiles: Projectile[];
+  /** Scores by team index. */
+  readonly scores: [number, number];
+  readonly tick: number;
+  readonly options: { readonly respawnSeconds: number };
+  nextProjectileId: number;
+  emit(event: SimEvent): void;
+}
 
 const trace: TraceResult = { x: 0, y: 0, t: 0, hit: false, nx: 0, ny: 0 };
 /** A character's circles stay within this of its frame origin (head top at 115, plus spring stretch). */
@@ -26,7 +41,7 @@ const CHARACTER_REACH = 200;
  * Regenerates energy and fires when asked: a shot takes half the current energy (max 40) as its
  * strength and leaves the head along the aim at 2500 u/s.
  */
-export function stepShooting(sim: Simulation, ch: Character, dt: number): void {
+export function stepShooting(sim: CombatState, ch: Character, dt: number): void {
   ch.energy = Math.min(MAX_ENERGY, ch.energy + ENERGY_REGEN * dt);
   if (ch.shotCooldown > 0) ch.shotCooldown -= dt;
   if (!(ch.shoot || ch.shootOnce) || ch.shotCooldown > 0) return;
@@ -53,7 +68,7 @@ export function stepShooting(sim: Simulation, ch: Character, dt: number): void {
 }
 
 /** First living enemy of the projectile's team whose circles overlap it, or null. */
-function findTarget(sim: Simulation, p: Projectile): Character | null {
+function findTarget(sim: CombatState, p: Projectile): Character | null {
   for (const ch of sim.characters) {
     if (!ch.alive || ch.team === p.team) continue;
     if (Math.abs(ch.x - p.x) > CHARACTER_REACH || Math.abs(ch.y - p.y) > CHARACTER_REACH) continue;
@@ -72,7 +87,7 @@ function findTarget(sim: Simulation, p: Projectile): Character | null {
  * and starts the respawn timer.
  */
 export function damage(
-  sim: Simulation,
+  sim: CombatState,
   target: Character,
   amount: number,
   attackerId: string,
@@ -96,7 +111,7 @@ export function damage(
  * Moves every projectile: its strength fades 20/s, it bounces off planets (restitution 0.9, the
  * third contact removes it), passes through teammates and hits the first enemy it overlaps.
  */
-export function stepProjectiles(sim: Simulation, dt: number): void {
+export function stepProjectiles(sim: CombatState, dt: number): void {
   const list = sim.projectiles;
   for (const p of list) {
     p.strength -= PROJECTILE_FADE * dt;

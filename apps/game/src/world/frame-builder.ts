@@ -1,10 +1,10 @@
 import type { DirectionsMessage } from '@decla-red/game-core';
-import { FollowCamera } from '../world/camera.js';
-import { type CharacterFrame, type Circle, type FrameState, toWorld } from '../world/frame.js';
-import type { CoreStepper } from './core-stepper.js';
-import type { Predictor } from './predictor.js';
-import type { Sample, SnapshotBuffer } from './snapshot-buffer.js';
-import type { WorldModel } from './world-model.js';
+import type { CoreStepper } from '../net/core-stepper.js';
+import type { Predictor } from '../net/predictor.js';
+import type { Sample, SnapshotBuffer } from '../net/snapshot-buffer.js';
+import type { WorldModel } from '../net/world-model.js';
+import { FollowCamera } from './camera.js';
+import { type CharacterFrame, type Circle, type FrameState, toWorld } from './frame.js';
 
 /** The parts of a session a frame is built from. */
 export interface FrameSource {

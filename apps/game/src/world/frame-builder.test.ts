@@ -1,9 +1,9 @@
 import { describe, expect, it } from 'vitest';
-import { emptyFrame } from '../world/frame.js';
+import { SnapshotBuffer } from '../net/snapshot-buffer.js';
+import { STEP_KEYS } from '../net/state-reader.js';
+import { WorldModel } from '../net/world-model.js';
+import { emptyFrame } from './frame.js';
 import { buildFrame, type FrameSource } from './frame-builder.js';
-import { SnapshotBuffer } from './snapshot-buffer.js';
-import { STEP_KEYS } from './state-reader.js';
-import { WorldModel } from './world-model.js';
 
 function source(killerId: string | null, alive: boolean): FrameSource {
   const buffer = new SnapshotBuffer({ stepKeys: STEP_KEYS });
