@@ -22,7 +22,13 @@ describe('operating flags', () => {
   it('reads flags and environment, flags first, with --trust-proxy as a switch', () => {
     const config = parseServerConfig(
       ['--max-rooms', '4', '--trust-proxy', '--log-level=debug', '--drain-seconds', '2.5'],
-      { MAX_ROOMS: '9', MAX_PRIVATE_ROOMS: '0', MAX_STREAMS: '3', METRICS_TOKEN: 'sixteen-chars-ok', LOG_FORMAT: 'pretty' },
+      {
+        MAX_ROOMS: '9',
+        MAX_PRIVATE_ROOMS: '0',
+        MAX_STREAMS: '3',
+        METRICS_TOKEN: 'sixteen-chars-ok',
+        LOG_FORMAT: 'pretty',
+      },
     );
     expect(config.ops).toMatchObject({
       maxRooms: 4,
