@@ -22,6 +22,8 @@ export interface LoadLevel {
   bytesPerClientMax: number;
   /** Fraction of the bytes that were state patches (the rest: events, directions, welcome). */
   patchShare: number;
+  /** Bytes per client per second by frame kind: `patch`, `state`, or the message type. */
+  bytesPerClientByType: Record<string, number>;
   /** Wall time of one room's patch (sync, views, encoding, sending), median and p99. */
   patchMedianMs: number;
   patchP99Ms: number;
@@ -93,6 +95,34 @@ export class ClientFleet {
  * Runs one level: opens `rooms` rooms, connects `clientsPerRoom` clients to each, lets them play
  * for `warmupMs`, then measures for `windowMs`: event-loop delay, step timing, on-time steps, bytes.
  */
+/** Colyseus' frame codes: a message (`ROOM_DATA`), the full state and a patch. */
+const FRAME_MESSAGE = 13;
+const FRAME_STATE = new Map([
+  [14, 'state'],
+  [15, 'patch'],
+]);
+
+/**
+ * Adds every frame sent to `client` to `into` under its kind: `patch`, `state`, or the message type
+ * (msgpack fixstr right after the code), so the benchmark shows where the bytes go.
+ */
+function countByType(
+  client: { raw: (data: Uint8Array, ...rest: never[]) => void },
+  into: Map<string, number>,
+) {
+  const raw = client.raw.bind(client);
+  client.raw = (data, ...rest) => {
+    const code = (data[0] ?? 0) & 31;
+    let kind = FRAME_STATE.get(code) ?? `code ${code}`;
+    const head = data[1] ?? 0;
+    if (code === FRAME_MESSAGE && (head & 0xe0) === 0xa0) {
+      kind = new TextDecoder().decode(data.subarray(2, 2 + (head & 0x1f)));
+    }
+    into.set(kind, (into.get(kind) ?? 0) + data.byteLength);
+    raw(data, ...rest);
+  };
+}
+
 export async function runLevel(
   open: () => Promise<string>,
   fleet: ClientFleet,
@@ -121,6 +151,8 @@ export async function runLevel(
       return result;
     };
   }
+  const byType = new Map<string, number>();
+  for (const room of live) for (const client of room.clients) countByType(client, byType);
   const histogram = monitorEventLoopDelay({ resolution: 5 });
   for (const room of live) room.stepClock.drain();
   const ticksBefore = live.map((room) => room.sim.tick);
@@ -179,6 +211,9 @@ export async function runLevel(
     bytesPerClientP95: percentile(perClientRates, 95),
     bytesPerClientMax: percentile(perClientRates, 100),
     patchShare: bytes > 0 ? patchBytes / bytes : 0,
+    bytesPerClientByType: Object.fromEntries(
+      [...byType].map(([type, n]) => [type, clients > 0 ? Math.round(n / clients / elapsedS) : 0]),
+    ),
     patchMedianMs: percentile(patches, 50),
     patchP99Ms: percentile(patches, 99),
     cpuCores,

@@ -51,6 +51,8 @@ export function physicsMatrix(steps = 1500): StepResult[] {
     { ...base, bots: 64 },
     { ...base, projectiles: 100 },
     { ...base, projectiles: 400 },
+    // decla.red's production limit in its default scaled world (worldSizeFor(256)), all fighting.
+    { worldSize: 22627, players: 32, bots: 224, projectiles: 0 },
   ];
   return configs.map((config) => timeSteps(config, steps));
 }

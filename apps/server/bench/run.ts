@@ -8,14 +8,19 @@ import { ROOM_NAME } from '@decla-red/game-core';
 import { createLogger, setServerLogger } from '../src/lifecycle/logger.js';
 import { GameRoom } from '../src/room/GameRoom.js';
 import { createGameServer } from '../src/server.js';
+import { type BandwidthProfile, BEFORE_PROFILE, CURRENT_PROFILE, modelBandwidth } from './bandwidth.js';
 import { ClientFleet, type LoadLevel, runLevel } from './load.js';
 import { physicsMatrix } from './physics.js';
 import { table } from './stats.js';
 
 const BUDGET_MS = 5 * 60_000;
+/** Characters per room of the "room scale" rows (16: decla.red's default room, 256: its limit). */
+const SCALE_SIZES = [16, 64, 256] as const;
 const started = Date.now();
 const left = () => BUDGET_MS - (Date.now() - started);
 const quick = process.argv.includes('--quick');
+// `--scale`: only the room-scale rows (16, 64, 256 characters), for iterating on bandwidth.
+const scaleOnly = process.argv.includes('--scale');
 // `--priority`: on a shared machine, raise this process's (and the client fleet's) scheduling
 // priority for the bounded run so other load disturbs the event-loop figures less. Needs the
 // right to renice; reported in the output either way.
@@ -34,7 +39,8 @@ console.log(
   `decla.red server benchmark (bounded to 5 minutes; --quick for a short run); load average ${load1?.toFixed(1)}\n`,
 );
 console.log('physics step time, game-core bench scenario (humans wander and shoot; bots by rule table)');
-const physics = physicsMatrix(quick ? 400 : 1500);
+const physics = physicsMatrix(scaleOnly ? 400 : quick ? 400 : 1500);
+const physics256 = physics.find((r) => r.players + r.bots === 256);
 console.log(
   table(
     ['world', 'players', 'bots', 'kept proj.', 'live proj.', 'median ms', 'p99 ms'],
@@ -52,6 +58,40 @@ console.log(
 const headline = physics[0];
 if (!headline) throw new Error('no physics result');
 
+// Bandwidth model (bench/bandwidth.ts): both cadence profiles on the identical simulated game, so
+// the comparison holds however loaded the machine is.
+const modelSeconds = quick || scaleOnly ? 6 : 10;
+console.log(
+  `\nbandwidth model: ${modelSeconds} s of simulated play after 3 s warm-up; up to 32 clients wander and shoot, bots for the rest`,
+);
+const modelRows = SCALE_SIZES.flatMap((size) =>
+  [BEFORE_PROFILE, CURRENT_PROFILE].map((profile) =>
+    modelBandwidth(profile, size, Math.min(32, size), modelSeconds),
+  ),
+);
+const modelKinds = [...new Set(modelRows.flatMap((r) => Object.keys(r.byKind)))].sort();
+console.log(
+  table(
+    ['characters', 'profile', 'mean B/s', 'p95 B/s', 'max B/s', 'p95 ratio', ...modelKinds],
+    modelRows.map((r) => {
+      const before = modelRows.find(
+        (b) => b.characters === r.characters && b.profile === BEFORE_PROFILE.name,
+      );
+      return [
+        r.characters,
+        r.profile,
+        r.mean,
+        r.p95,
+        r.max,
+        before ? r.p95 / before.p95 : 1,
+        ...modelKinds.map((k) => r.byKind[k] ?? 0),
+      ];
+    }),
+  ),
+);
+const modelP95 = (size: number, profile: BandwidthProfile) =>
+  Math.round(modelRows.find((r) => r.characters === size && r.profile === profile.name)?.p95 ?? Number.NaN);
+
 // Joins and leaves of hundreds of bench clients are not what is measured: warnings only.
 setServerLogger(createLogger({ level: 'warn', format: 'json' }));
 // Hundreds of clients from one address and a room count past the public defaults: capacity, not limits.
@@ -66,7 +106,7 @@ game.server.define('bench-64', GameRoom, {
   name: 'bench-64',
 });
 // Rooms at decla.red's scale with the default (scaled) world: 32 measured clients, bots for the rest.
-for (const size of [64, 256]) {
+for (const size of SCALE_SIZES) {
   game.server.define(`bench-scale-${size}`, GameRoom, {
     seed: 1,
     playerLimit: size,
@@ -82,42 +122,49 @@ const openBench64 = async () => {
   return created.roomId;
 };
 
-console.log('\nbytes per client: one room, 32 connected bot clients + 32 server bots, default world');
-const bytesLevel = await runLevel(openBench64, fleet, url, 1, 32, quick ? 3000 : 8000);
-console.log(
-  table(
-    [
-      'clients',
-      'bytes/client/s',
-      'patch share',
-      'step med ms',
-      'step p99 ms',
-      'patch med ms',
-      'patch p99 ms',
-      'loop p99 ms',
-      'cpu cores',
-    ],
-    [
+let bytesLevel: LoadLevel | undefined;
+if (!scaleOnly) {
+  console.log('\nbytes per client: one room, 32 connected bot clients + 32 server bots, default world');
+  const level = await runLevel(openBench64, fleet, url, 1, 32, quick ? 3000 : 8000);
+  bytesLevel = level;
+  console.log(
+    table(
       [
-        bytesLevel.clients,
-        bytesLevel.bytesPerClientPerSec,
-        bytesLevel.patchShare,
-        bytesLevel.stepMedianMs,
-        bytesLevel.stepP99Ms,
-        bytesLevel.patchMedianMs,
-        bytesLevel.patchP99Ms,
-        bytesLevel.eventLoopP99Ms,
-        bytesLevel.cpuCores,
+        'clients',
+        'bytes/client/s',
+        'patch share',
+        'step med ms',
+        'step p99 ms',
+        'patch med ms',
+        'patch p99 ms',
+        'loop p99 ms',
+        'cpu cores',
       ],
-    ],
-  ),
-);
+      [
+        [
+          level.clients,
+          level.bytesPerClientPerSec,
+          level.patchShare,
+          level.stepMedianMs,
+          level.stepP99Ms,
+          level.patchMedianMs,
+          level.patchP99Ms,
+          level.eventLoopP99Ms,
+          level.cpuCores,
+        ],
+      ],
+    ),
+  );
+}
 
-console.log('\nroom scale: 32 connected bot clients + server bots up to the size, default (scaled) world');
+console.log(
+  '\nroom scale: up to 32 connected bot clients + server bots up to the size, default (scaled) world',
+);
 const scaleRows: { size: number; level: LoadLevel }[] = [];
-for (const size of [64, 256]) {
+for (const size of SCALE_SIZES) {
   const open = async () => (await matchMaker.handleCreateRoom(`bench-scale-${size}`, {})).roomId;
-  scaleRows.push({ size, level: await runLevel(open, fleet, url, 1, 32, quick ? 3000 : 8000, 4000) });
+  const clients = Math.min(32, size);
+  scaleRows.push({ size, level: await runLevel(open, fleet, url, 1, clients, quick ? 3000 : 8000, 4000) });
 }
 console.log(
   table(
@@ -134,11 +181,20 @@ console.log(
     ]),
   ),
 );
+// Where the bytes go: per client per second by frame kind (state patches, then each message type).
+const kinds = [...new Set(scaleRows.flatMap(({ level }) => Object.keys(level.bytesPerClientByType)))].sort();
+console.log(
+  table(
+    ['characters', ...kinds],
+    scaleRows.map(({ size, level }) => [size, ...kinds.map((k) => level.bytesPerClientByType[k] ?? 0)]),
+  ),
+);
 const scale = (size: number) => scaleRows.find((r) => r.size === size)?.level;
 
-console.log(`\nload test: rooms of 16 bot clients (${ROOM_NAME} defaults: 200 Hz physics, 20 Hz patches)`);
+if (!scaleOnly)
+  console.log(`\nload test: rooms of 16 bot clients (${ROOM_NAME} defaults: 200 Hz physics, 20 Hz patches)`);
 const levels: LoadLevel[] = [];
-const ladder = quick ? [2, 4] : [2, 4, 8, 12, 16, 20, 24, 28, 32];
+const ladder = scaleOnly ? [] : quick ? [2, 4] : [2, 4, 8, 12, 16, 20, 24, 28, 32];
 let sustainedRooms = 0;
 let failures = 0;
 for (const rooms of ladder) {
@@ -160,49 +216,58 @@ for (const rooms of ladder) {
     failures = 0;
   } else if (++failures >= 2) break;
 }
-console.log(
-  `\n${table(
-    [
-      'rooms',
-      'clients',
-      'failed',
-      'loop p99 ms',
-      'step med',
-      'step p99',
-      'patch med',
-      'patch p99',
-      'cpu',
-      'on time',
-      'dropped',
-      'B/client/s',
-      'ok',
-    ],
-    levels.map((l) => [
-      l.rooms,
-      l.clients,
-      l.failedJoins,
-      l.eventLoopP99Ms,
-      l.stepMedianMs,
-      l.stepP99Ms,
-      l.patchMedianMs,
-      l.patchP99Ms,
-      l.cpuCores,
-      l.worstStepRatio,
-      l.droppedSteps,
-      l.bytesPerClientPerSec,
-      l.sustained ? 'yes' : 'no',
-    ]),
-  )}`,
-);
+if (levels.length > 0)
+  console.log(
+    `\n${table(
+      [
+        'rooms',
+        'clients',
+        'failed',
+        'loop p99 ms',
+        'step med',
+        'step p99',
+        'patch med',
+        'patch p99',
+        'cpu',
+        'on time',
+        'dropped',
+        'B/client/s',
+        'ok',
+      ],
+      levels.map((l) => [
+        l.rooms,
+        l.clients,
+        l.failedJoins,
+        l.eventLoopP99Ms,
+        l.stepMedianMs,
+        l.stepP99Ms,
+        l.patchMedianMs,
+        l.patchP99Ms,
+        l.cpuCores,
+        l.worstStepRatio,
+        l.droppedSteps,
+        l.bytesPerClientPerSec,
+        l.sustained ? 'yes' : 'no',
+      ]),
+    )}`,
+  );
 
 await fleet.close();
 await game.close();
 const summary = {
   stepMedianMs: Number(headline.medianMs.toFixed(4)),
   stepP99Ms: Number(headline.p99Ms.toFixed(4)),
-  bytesPerClientPerSec: Math.round(bytesLevel.bytesPerClientPerSec),
+  bytesPerClientPerSec: bytesLevel ? Math.round(bytesLevel.bytesPerClientPerSec) : null,
+  bytesPerClientP95At16: Math.round(scale(16)?.bytesPerClientP95 ?? Number.NaN),
   bytesPerClientP95At64: Math.round(scale(64)?.bytesPerClientP95 ?? Number.NaN),
   bytesPerClientP95At256: Math.round(scale(256)?.bytesPerClientP95 ?? Number.NaN),
+  modelP95: Object.fromEntries(
+    SCALE_SIZES.map((size) => [
+      size,
+      { before: modelP95(size, BEFORE_PROFILE), now: modelP95(size, CURRENT_PROFILE) },
+    ]),
+  ),
+  physicsStepMedianMsAt256: Number((physics256?.medianMs ?? Number.NaN).toFixed(4)),
   stepMedianMsAt256: Number((scale(256)?.stepMedianMs ?? Number.NaN).toFixed(4)),
   sustainedRooms,
   testedRooms: levels.at(-1)?.rooms ?? 0,

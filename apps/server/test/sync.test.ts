@@ -9,13 +9,54 @@ import {
   ProjectileState,
   planetSdf,
   VELOCITY_UNIT,
+  VIEW_MARGIN,
 } from '@decla-red/game-core';
 import { describe, expect, it } from 'vitest';
+import { CADENCE, duePatchMessages, onAnyScreen } from '../src/room/cadence.js';
 import { degrees, directionsFor, eventsFor, inView } from '../src/room/fanout.js';
 import { metadataChanged, roomMetadata } from '../src/room/metadata.js';
 import { StateSync, writeCharacter, writeProjectile } from '../src/room/state-sync.js';
 
 describe('StateSync', () => {
+  it('writes characters on a screen every patch, the rest at the off-screen cadence', () => {
+    const sim = createSimulation({ seed: 3, botCount: 6 });
+    const state = new GameState();
+    const sync = new StateSync(state, sim);
+    sync.sync();
+    const [near, far] = sim.characters;
+    if (!near || !far) throw new Error('no characters');
+    const screen = { x: near.x, y: near.y, width: 1000, height: 800 };
+    expect(onAnyScreen([screen], near.x, near.y)).toBe(true);
+    expect(onAnyScreen([screen], near.x + 720, near.y)).toBe(false);
+    // Move the far one off every screen and nudge both; only the one on screen follows at once.
+    const moves = (c: typeof near, dx: number) => ((c as { x: number }).x += dx);
+    moves(far, near.x + 5000 - far.x);
+    sync.sync();
+    const farX = () => state.characters.get(far.id)?.x ?? Number.NaN;
+    const nearX = () => state.characters.get(near.id)?.x ?? Number.NaN;
+    const results: boolean[] = [];
+    for (let i = 0; i < CADENCE.offScreenCharacter * 2; i++) {
+      moves(near, 3);
+      moves(far, 3);
+      sync.sync([screen]);
+      expect(nearX()).toBeCloseTo(near.x, 2);
+      results.push(Math.abs(farX() - far.x) < 0.01);
+    }
+    // Off screen: written once per cadence period, so within a period it lags, then catches up.
+    expect(results.filter(Boolean)).toHaveLength(2);
+    expect(results).toContain(false);
+    // Without screens (joins, leaves) everything is written.
+    moves(far, 3);
+    sync.sync();
+    expect(farX()).toBeCloseTo(far.x, 2);
+  });
+
+  it('sends arrows and the minimap at their cadence', () => {
+    const due = Array.from({ length: 40 }, (_, i) => duePatchMessages(i, 20));
+    expect(due.filter((d) => d.directions)).toHaveLength(40 / CADENCE.directions);
+    expect(due.filter((d) => d.minimap)).toHaveLength(2);
+  });
+
   it('mirrors characters, planets, lamps and the round into the schema', () => {
     const sim = createSimulation({ seed: 3, botCount: 6 });
     const state = new GameState();
@@ -117,8 +158,9 @@ describe('fan-out', () => {
     ] as const;
     const kept = eventsFor(sim, events, rect, 'me').map((e) => e.type);
     expect(kept).toEqual(['shot', 'hit', 'kill', 'roundEnd']);
-    expect(inView(rect, 599, 0)).toBe(true);
-    expect(inView(rect, 601, 0)).toBe(false);
+    const edge = (rect.width * VIEW_MARGIN) / 2;
+    expect(inView(rect, edge - 1, 0)).toBe(true);
+    expect(inView(rect, edge + 1, 0)).toBe(false);
   });
 
   it('splits off-screen directions into allies and enemies in whole degrees', () => {

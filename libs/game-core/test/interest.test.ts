@@ -43,25 +43,25 @@ describe('fair view', () => {
 });
 
 describe('interest management', () => {
-  test('entities inside the view × 1.2 are sent; living characters outside get directions', () => {
+  test('entities inside the view × VIEW_MARGIN (1.1) are sent; living characters outside get directions', () => {
     const sim = createSimulation({ seed: 4 });
     const planets = [
       regularPlanet(0, 0, 0, 500, 16),
       regularPlanet(1, 3150, 0, 500, 16), // box from x = 2650: far outside
       regularPlanet(2, 2800, 5000, 500, 16),
-      // Box from x = 1400: outside a 2000-wide view (margin edge 1200), inside a 3000-wide one (1800).
+      // Box from x = 1400: outside a 2000-wide view (margin edge 1100), inside a 3000-wide one (1650).
       regularPlanet(3, 1900, 0, 500, 16),
     ];
     sim.setWorld(customWorld(planets));
     sim.addPlayer('near', 'near', TEAM_DECLA);
     sim.addPlayer('far', 'far', TEAM_RED);
     sim.addPlayer('dead', 'dead', TEAM_RED);
-    body(sim, 'near').placeAt(1100, 0, 0); // beyond the rect (±1000), inside the margin (±1200)
+    body(sim, 'near').placeAt(1050, 0, 0); // beyond the rect (±1000), inside the margin (±1100)
     body(sim, 'far').placeAt(0, -5000, 0);
     body(sim, 'dead').placeAt(8000, 0, 0);
     body(sim, 'dead').alive = false;
-    sim.projectiles.push(new Projectile(1, 'near', TEAM_DECLA, -1150, 0, 0, 0, 20, 10));
-    sim.projectiles.push(new Projectile(2, 'near', TEAM_DECLA, -1300, 0, 0, 0, 20, 10));
+    sim.projectiles.push(new Projectile(1, 'near', TEAM_DECLA, -1080, 0, 0, 0, 20, 10));
+    sim.projectiles.push(new Projectile(2, 'near', TEAM_DECLA, -1200, 0, 0, 0, 20, 10));
     const view = sim.viewFor({ x: 0, y: 0, width: 2000, height: 2000 });
     expect(view.planets.map((p) => p.id)).toEqual([0]);
     expect(view.characters.map((c) => c.id)).toEqual(['near']);

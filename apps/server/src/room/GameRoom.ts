@@ -22,6 +22,7 @@ import {
 } from '../config/room-options.js';
 import { gameMetrics } from '../http/metrics.js';
 import { serverLogger } from '../lifecycle/logger.js';
+import { duePatchMessages, phaseOf } from './cadence.js';
 import { compactEvent, directionsFor, eventsFor } from './fanout.js';
 import { FaultLog } from './faults.js';
 import { type InboxType, receive, strike } from './inbox.js';
@@ -33,13 +34,6 @@ import { Session } from './session.js';
 import { SimClock } from './sim-clock.js';
 import { StateSync } from './state-sync.js';
 import { visibleEntities } from './visibility.js';
-
-/** A stable offset in [0, periodMs) from the room id. */
-function phaseOf(roomId: string, periodMs: number): number {
-  let hash = 0;
-  for (let i = 0; i < roomId.length; i++) hash = (hash * 31 + roomId.charCodeAt(i)) >>> 0;
-  return hash % Math.max(1, Math.floor(periodMs));
-}
 
 /**
  * Close codes after which a dropped client gets no reconnection window: 4002 is how Colyseus and
@@ -235,15 +229,15 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
 
   /** Patch-rate work: mirror the simulation, move each view, fan out events and directions. */
   override onBeforePatch(): void {
-    this.sync.sync();
+    const screens: ViewRect[] = [];
+    for (const s of this.sessions.values()) if (s.connected) screens.push(this.viewRectOf(s));
+    this.sync.sync(screens);
     this.state.tickLoad = this.stepClock.loadPercent;
     const events = this.pending;
     this.pending = [];
-    // Arrows to far characters at 5 Hz; the client smooths them.
-    const sendDirections = this.patches % 4 === 0;
-    // Planet owners and allies for the minimap once a second.
-    const minimap = this.patches % Math.max(1, this.config.patchRate) === 0 ? minimapFor(this.sim) : null;
-    this.patches++;
+    // Arrows and minimap at their own rates (room/cadence.ts).
+    const due = duePatchMessages(this.patches++, this.config.patchRate);
+    const minimap = due.minimap ? minimapFor(this.sim) : null;
     for (const session of this.sessions.values()) {
       if (!session.connected) continue;
       const info = this.state.players.get(session.id);
@@ -254,7 +248,7 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
       const { rect, offscreen } = this.updateInterest(session);
       const mine = eventsFor(this.sim, events, rect, session.id).map(compactEvent);
       if (mine.length > 0) session.client.send(ServerMessage.events, mine);
-      if (sendDirections) {
+      if (due.directions) {
         const team = this.sim.character(session.id)?.team ?? 0;
         session.client.send(ServerMessage.directions, directionsFor(offscreen, team));
       }

@@ -8,9 +8,9 @@ import {
 } from '@decla-red/game-core';
 
 /** Whether a point lies inside `rect` grown by the view margin (what `viewFor` sends). */
-export function inView(rect: ViewRect, x: number, y: number): boolean {
-  const hw = (rect.width * VIEW_MARGIN) / 2;
-  const hh = (rect.height * VIEW_MARGIN) / 2;
+export function inView(rect: ViewRect, x: number, y: number, margin = VIEW_MARGIN): boolean {
+  const hw = (rect.width * margin) / 2;
+  const hh = (rect.height * margin) / 2;
   return Math.abs(x - rect.x) <= hw && Math.abs(y - rect.y) <= hh;
 }
 
@@ -32,7 +32,13 @@ function eventPosition(sim: Simulation, event: SimEvent): { x: number; y: number
  * The events one client should hear about: global ones, positional ones inside its view, and every
  * event about its own character (so you always learn that you were hit or respawned far away).
  */
-export function eventsFor(sim: Simulation, events: readonly SimEvent[], rect: ViewRect, selfId: string) {
+export function eventsFor(
+  sim: Simulation,
+  events: readonly SimEvent[],
+  rect: ViewRect,
+  selfId: string,
+  margin = VIEW_MARGIN,
+) {
   const out: SimEvent[] = [];
   for (const event of events) {
     const at = eventPosition(sim, event);
@@ -40,7 +46,7 @@ export function eventsFor(sim: Simulation, events: readonly SimEvent[], rect: Vi
       (event.type === 'hit' && (event.targetId === selfId || event.shooterId === selfId)) ||
       (event.type === 'respawn' && event.id === selfId) ||
       (event.type === 'shot' && event.shooterId === selfId);
-    if (at === null || aboutSelf || inView(rect, at.x, at.y)) out.push(event);
+    if (at === null || aboutSelf || inView(rect, at.x, at.y, margin)) out.push(event);
   }
   return out;
 }

@@ -16,12 +16,12 @@ export interface MinimapSource {
  * characters only (the enemy stays hidden beyond your view). Built once per team, sent to each
  * of its clients.
  */
-export function minimapFor(sim: MinimapSource): [MinimapMessage, MinimapMessage] {
+export function minimapFor(sim: MinimapSource, unit = MINIMAP_UNIT): [MinimapMessage, MinimapMessage] {
   const owners = sim.world.planets.map((p) => p.owner);
   const allies: [number[], number[]] = [[], []];
   for (const c of sim.characters) {
     if (!c.alive) continue;
-    allies[c.team].push(Math.round(c.x / MINIMAP_UNIT), Math.round(c.y / MINIMAP_UNIT));
+    allies[c.team].push(Math.round(c.x / unit), Math.round(c.y / unit));
   }
   return [
     { owners, allies: allies[0] },

@@ -12,7 +12,9 @@ import {
   type ProjectileView,
   type Simulation,
   VELOCITY_UNIT,
+  type ViewRect,
 } from '@decla-red/game-core';
+import { CADENCE, type Cadence, onAnyScreen } from './cadence.js';
 
 const clampInt = (value: number, min: number, max: number) => Math.max(min, Math.min(max, Math.round(value)));
 
@@ -64,8 +66,8 @@ export function writeProjectile(target: ProjectileState, p: ProjectileView, refr
   target.strength = clampInt(p.strength, 0, 255);
 }
 
-/** Projectile positions are refreshed every this many patches (5 Hz at 20 Hz patches). */
-export const PROJECTILE_REFRESH_PATCHES = 4;
+/** Projectile positions are refreshed every this many patches by default (2 Hz at 20 Hz patches). */
+export const PROJECTILE_REFRESH_PATCHES = CADENCE.projectileRefresh;
 
 /**
  * Mirrors a {@link Simulation} into a {@link GameState}: creates, updates and deletes map entries
@@ -79,14 +81,21 @@ export class StateSync {
   constructor(
     readonly state: GameState,
     readonly sim: Simulation,
+    /** Update rates (the benchmark compares others). @defaultValue {@link CADENCE} */
+    readonly cadence: Cadence = CADENCE,
   ) {}
 
-  /** Brings every field up to date; returns true when a new world replaced the planets and lamps. */
-  sync(): boolean {
+  /**
+   * Brings every field up to date; returns true when a new world replaced the planets and lamps.
+   * With `screens` (the clients' view rectangles, at patch time), characters on none of them are
+   * written only every {@link CADENCE.offScreenCharacter} syncs (see room/cadence.ts); without,
+   * every character is written (joins, leaves, tests).
+   */
+  sync(screens?: readonly ViewRect[]): boolean {
     this.syncs++;
     const rebuilt = this.syncWorld();
     this.syncRound();
-    this.syncCharacters();
+    this.syncCharacters(screens);
     this.syncProjectiles();
     return rebuilt;
   }
@@ -139,9 +148,10 @@ export class StateSync {
     round.scoreRed = Math.floor(red ?? 0);
   }
 
-  private syncCharacters(): void {
+  private syncCharacters(screens: readonly ViewRect[] | undefined): void {
     const { state } = this;
     const seen = new Set<string>();
+    const farDue = this.syncs % this.cadence.offScreenCharacter === 0;
     for (const c of this.sim.characters) {
       seen.add(c.id);
       let entry = state.characters.get(c.id);
@@ -149,8 +159,10 @@ export class StateSync {
         entry = new CharacterState();
         entry.id = c.id;
         state.characters.set(c.id, entry);
+        writeCharacter(entry, c);
+      } else if (!screens || farDue || onAnyScreen(screens, c.x, c.y)) {
+        writeCharacter(entry, c);
       }
-      writeCharacter(entry, c);
       let info = state.players.get(c.id);
       if (!info) {
         info = new PlayerInfo();
@@ -174,7 +186,7 @@ export class StateSync {
   private syncProjectiles(): void {
     const { state } = this;
     const seen = new Set<string>();
-    const refresh = this.syncs % PROJECTILE_REFRESH_PATCHES === 0;
+    const refresh = this.syncs % this.cadence.projectileRefresh === 0;
     for (const p of this.sim.projectiles) {
       const id = String(p.id);
       seen.add(id);

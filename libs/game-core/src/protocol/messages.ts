@@ -131,8 +131,12 @@ export interface DirectionsMessage {
   enemies: number[];
 }
 
-/** World units per step of {@link MinimapMessage.allies}' coordinates. */
-export const MINIMAP_UNIT = 10;
+/**
+ * World units per step of {@link MinimapMessage.allies}' coordinates: far below a minimap pixel
+ * (a phone's minimap shows ~400 units per pixel at 256 players), and small enough numbers that
+ * msgpack sends most in 1–2 bytes.
+ */
+export const MINIMAP_UNIT = 100;
 
 /**
  * Payload of {@link ServerMessage.minimap}. The client generates the round's planets from the

@@ -162,16 +162,20 @@ export const INPUT_HZ = 40;
 export const FAIR_VIEW_AREA = 1920 * 1080 * 4;
 /** Ours: the fair view's aspect ratio is clamped to [1/3, 3] so no window shape sees much further. */
 export const FAIR_VIEW_MAX_ASPECT = 3;
-/** Objects intersecting the view grown by this factor are sent to the client. */
-export const VIEW_MARGIN = 1.2;
+/**
+ * Objects intersecting the view grown by this factor are sent to the client (plus a character's
+ * 200-unit reach): enough for a walking character to have been received ~0.5 s before it shows.
+ */
+export const VIEW_MARGIN = 1.1;
 /**
  * Ours, for 256-player rooms: a client's interest holds at most this many characters and
  * projectiles (the nearest to its view centre) and arrows to the nearest this-many off-screen
- * characters per team, so a crowded battle cannot blow up one client's bandwidth. Rooms of
- * decla.red's 32 characters never reach the character cap.
+ * characters per team, so a crowded battle cannot blow up one client's bandwidth: a moving
+ * character costs ~31 bytes a patch, so 24 of them are ~15 KB/s at 20 Hz (the server's
+ * `bench:server` bandwidth model). A view of decla.red's 32-character rooms rarely holds that many.
  */
-export const VIEW_MAX_CHARACTERS = 48;
+export const VIEW_MAX_CHARACTERS = 24;
 export const VIEW_MAX_PROJECTILES = 96;
-export const VIEW_MAX_DIRECTIONS_PER_TEAM = 24;
+export const VIEW_MAX_DIRECTIONS_PER_TEAM = 16;
 /** decla.red client: snap instead of blending when the prediction error exceeds this. */
 export const SNAP_DISTANCE = 200;

@@ -77,13 +77,31 @@ export function clampViewArea(rect: ViewRect): ViewRect {
   return { x: rect.x, y: rect.y, width: Math.min(w, fair.width), height: Math.min(h, fair.height) };
 }
 
+/** How far one view reaches and how much it holds of each kind (the nearest to its centre win). */
+export interface ViewCaps {
+  /** The view rectangle grows by this factor ({@link VIEW_MARGIN}). */
+  readonly margin: number;
+  readonly characters: number;
+  readonly projectiles: number;
+  /** Off-screen characters per team (edge arrows). */
+  readonly directionsPerTeam: number;
+}
+
+/** The rules' caps: {@link VIEW_MARGIN}, {@link VIEW_MAX_CHARACTERS}, {@link VIEW_MAX_PROJECTILES}, {@link VIEW_MAX_DIRECTIONS_PER_TEAM}. */
+export const VIEW_CAPS: ViewCaps = {
+  margin: VIEW_MARGIN,
+  characters: VIEW_MAX_CHARACTERS,
+  projectiles: VIEW_MAX_PROJECTILES,
+  directionsPerTeam: VIEW_MAX_DIRECTIONS_PER_TEAM,
+};
+
 /**
- * Entities intersecting `rect` grown × 1.2 (planets through the spatial index, lamps with their
- * light reach), plus directions to living characters outside it.
+ * Entities intersecting `rect` grown × {@link VIEW_MARGIN} (planets through the spatial index, lamps
+ * with their light reach), plus directions to living characters outside it; at most `caps` of each.
  */
-export function viewFor(sim: Simulation, rect: ViewRect): InterestView {
-  const hw = (rect.width * VIEW_MARGIN) / 2;
-  const hh = (rect.height * VIEW_MARGIN) / 2;
+export function viewFor(sim: Simulation, rect: ViewRect, caps: ViewCaps = VIEW_CAPS): InterestView {
+  const hw = (rect.width * caps.margin) / 2;
+  const hh = (rect.height * caps.margin) / 2;
   const minX = rect.x - hw;
   const maxX = rect.x + hw;
   const minY = rect.y - hh;
@@ -118,9 +136,9 @@ export function viewFor(sim: Simulation, rect: ViewRect): InterestView {
   return {
     planets,
     lamps,
-    characters: nearest(characters, rect, VIEW_MAX_CHARACTERS),
-    projectiles: nearest(projectiles, rect, VIEW_MAX_PROJECTILES),
-    offscreen: nearestPerTeam(offscreen, VIEW_MAX_DIRECTIONS_PER_TEAM),
+    characters: nearest(characters, rect, caps.characters),
+    projectiles: nearest(projectiles, rect, caps.projectiles),
+    offscreen: nearestPerTeam(offscreen, caps.directionsPerTeam),
   };
 }
 

@@ -15,7 +15,7 @@ import { stepProjectiles, stepShooting } from './combat.js';
 import { awardPlanetPoints, stepConquest } from './conquest.js';
 import { separateCharacters } from './contacts.js';
 import type { SimEvent } from './events.js';
-import { type InterestView, type ViewRect, viewFor } from './interest.js';
+import { type InterestView, type ViewCaps, type ViewRect, viewFor } from './interest.js';
 import { stepCharacter } from './physics.js';
 import { Rng } from './prng.js';
 import type { Projectile, ProjectileView } from './projectile.js';
@@ -174,8 +174,8 @@ export class Simulation {
   }
 
   /** What a client with the given view rectangle should receive (see {@link viewFor}). */
-  viewFor(rect: ViewRect): InterestView {
-    return viewFor(this, rect);
+  viewFor(rect: ViewRect, caps?: ViewCaps): InterestView {
+    return viewFor(this, rect, caps);
   }
 
   /**

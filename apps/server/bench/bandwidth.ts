@@ -1,0 +1,196 @@
+/**
+ * Deterministic bandwidth model: the room's own sync, interest and fan-out code on a simulated
+ * clock, with Colyseus' real encoder (one shared `encode`, one `encodeView` per client, as
+ * SchemaSerializer does) and msgpack for messages. No sockets and no wall clock, so two cadence
+ * profiles run on the identical game and compare byte for byte whatever else loads the machine.
+ */
+import { createRequire } from 'node:module';
+import { Encoder } from '@colyseus/schema';
+import {
+  clampViewArea,
+  createSimulation,
+  GameState,
+  MINIMAP_UNIT,
+  Rng,
+  SelfState,
+  type SimEvent,
+  type Simulation,
+  VIEW_CAPS,
+  type ViewCaps,
+  type ViewRect,
+  viewFocus,
+} from '@decla-red/game-core';
+import { worldSizeFor } from '../src/config/room-options.js';
+import { CADENCE, type Cadence, duePatchMessages } from '../src/room/cadence.js';
+import { compactEvent, directionsFor, eventsFor } from '../src/room/fanout.js';
+import { ClientInterest } from '../src/room/interest.js';
+import { minimapFor } from '../src/room/minimap.js';
+import { StateSync } from '../src/room/state-sync.js';
+import { visibleEntities } from '../src/room/visibility.js';
+import { percentile } from './stats.js';
+
+// msgpackr is what Colyseus packs messages with; take the copy @colyseus/core resolves.
+const coreRequire = createRequire(createRequire(import.meta.url).resolve('@colyseus/core'));
+const { Packr } = coreRequire('msgpackr') as {
+  Packr: new (options: object) => { pack(value: unknown): Uint8Array };
+};
+const packr = new Packr({ useRecords: false });
+/** A message frame: the ROOM_DATA code, the packed type and the packed payload. */
+const messageBytes = (type: string, payload: unknown) =>
+  1 + packr.pack(type).byteLength + packr.pack(payload).byteLength;
+
+/** One way of spending bytes: update rates and view caps. */
+export interface BandwidthProfile {
+  readonly name: string;
+  readonly cadence: Cadence;
+  readonly caps: ViewCaps;
+  /** World units per minimap coordinate step. */
+  readonly minimapUnit: number;
+}
+
+/** What the room sends now (room/cadence.ts, game-core's view caps). */
+export const CURRENT_PROFILE: BandwidthProfile = {
+  name: 'now',
+  cadence: CADENCE,
+  caps: VIEW_CAPS,
+  minimapUnit: MINIMAP_UNIT,
+};
+
+/**
+ * The rates before the bandwidth work: view margin 1.2 with 48 characters, arrows at 5 Hz to 24
+ * per team, projectile refresh at 5 Hz, every character every patch, minimap in 10-unit steps.
+ */
+export const BEFORE_PROFILE: BandwidthProfile = {
+  name: 'before',
+  cadence: { directions: 4, projectileRefresh: 4, offScreenCharacter: 1 },
+  caps: { margin: 1.2, characters: 48, projectiles: 96, directionsPerTeam: 24 },
+  minimapUnit: 10,
+};
+
+/** Per-client bytes per second of one profile in one room size. */
+export interface BandwidthResult {
+  readonly profile: string;
+  readonly characters: number;
+  readonly clients: number;
+  readonly mean: number;
+  readonly p95: number;
+  readonly max: number;
+  /** Mean per client per second by kind: `patch` and each message type. */
+  readonly byKind: Readonly<Record<string, number>>;
+}
+
+const PHYSICS_HZ = 200;
+const PATCH_HZ = 20;
+
+/** Humans that wander and shoot like the load test's bot clients (a new input every 100 ms). */
+function steer(sim: Simulation, ids: readonly string[], rng: Rng, headings: number[]): void {
+  ids.forEach((id, i) => {
+    const heading = (headings[i] ?? 0) + (rng.next() - 0.5) * 0.8;
+    headings[i] = heading;
+    sim.setInput(id, {
+      move: { x: Math.cos(heading), y: Math.sin(heading) },
+      aim: { x: Math.cos(heading + 1), y: Math.sin(heading + 1) },
+      shoot: rng.next() < 0.5,
+    });
+  });
+}
+
+/**
+ * Runs a room of `characters` (`clients` humans, bots for the rest, the default scaled world) for
+ * `seconds` of game time after `warmupSeconds`, and measures what each client would receive.
+ */
+export function modelBandwidth(
+  profile: BandwidthProfile,
+  characters: number,
+  clients: number,
+  seconds: number,
+  warmupSeconds = 3,
+  seed = 1,
+): BandwidthResult {
+  const sim = createSimulation({
+    seed,
+    worldSize: worldSizeFor(characters),
+    botCount: characters,
+    stepHz: PHYSICS_HZ,
+    scoreLimit: Number.POSITIVE_INFINITY,
+  });
+  const state = new GameState();
+  const sync = new StateSync(state, sim, profile.cadence);
+  const encoder = new Encoder(state);
+  const ids = Array.from({ length: clients }, (_, i) => `client-${i}`);
+  const interests = new Map<string, ClientInterest>();
+  for (const id of ids) {
+    sim.joinHuman(id, id);
+    state.self.set(id, new SelfState());
+    interests.set(id, new ClientInterest());
+  }
+  sync.sync();
+  const rng = new Rng(seed ^ 0x5eed);
+  const headings = ids.map(() => rng.next() * Math.PI * 2);
+  const sent = new Map(ids.map((id) => [id, 0]));
+  const byKind = new Map<string, number>();
+  const count = (id: string, kind: string, bytes: number, measuring: boolean) => {
+    if (!measuring) return;
+    sent.set(id, (sent.get(id) ?? 0) + bytes);
+    byKind.set(kind, (byKind.get(kind) ?? 0) + bytes);
+  };
+  const rectOf = (id: string, interest: ClientInterest): ViewRect => {
+    const focus = viewFocus(sim, id);
+    return clampViewArea({
+      x: focus?.x ?? 0,
+      y: focus?.y ?? 0,
+      width: interest.width,
+      height: interest.height,
+    });
+  };
+  const patches = Math.round((warmupSeconds + seconds) * PATCH_HZ);
+  const stepsPerPatch = PHYSICS_HZ / PATCH_HZ;
+  for (let patch = 0; patch < patches; patch++) {
+    const measuring = patch >= warmupSeconds * PATCH_HZ;
+    const events: SimEvent[] = [];
+    for (let s = 0; s < stepsPerPatch; s++) {
+      if (sim.tick % (PHYSICS_HZ / 10) === 0) steer(sim, ids, rng, headings);
+      for (const event of sim.step()) events.push(event);
+    }
+    const rects = new Map(ids.map((id) => [id, rectOf(id, interests.get(id) as ClientInterest)]));
+    sync.sync([...rects.values()]);
+    const due = duePatchMessages(patch, PATCH_HZ, profile.cadence);
+    const minimap = due.minimap ? minimapFor(sim, profile.minimapUnit) : null;
+    const offscreen = new Map<string, ReturnType<Simulation['viewFor']>['offscreen']>();
+    for (const id of ids) {
+      const interest = interests.get(id) as ClientInterest;
+      const seen = sim.viewFor(rects.get(id) as ViewRect, profile.caps);
+      interest.update(visibleEntities(state, seen, id));
+      offscreen.set(id, seen.offscreen);
+    }
+    // As SchemaSerializer.applyPatches: shared changes once, then each client's view on top.
+    const it = { offset: 1 };
+    encoder.encode(it);
+    const shared = it.offset;
+    for (const id of ids) {
+      const interest = interests.get(id) as ClientInterest;
+      count(id, 'patch', encoder.encodeView(interest.view, shared, it).byteLength, measuring);
+      const team = sim.character(id)?.team ?? 0;
+      const mine = eventsFor(sim, events, rects.get(id) as ViewRect, id, profile.caps.margin).map(
+        compactEvent,
+      );
+      if (mine.length > 0) count(id, 'events', messageBytes('events', mine), measuring);
+      if (due.directions) {
+        const message = directionsFor(offscreen.get(id) ?? [], team);
+        count(id, 'directions', messageBytes('directions', message), measuring);
+      }
+      if (minimap) count(id, 'minimap', messageBytes('minimap', minimap[team]), measuring);
+    }
+    encoder.discardChanges();
+  }
+  const rates = [...sent.values()].map((bytes) => bytes / seconds);
+  return {
+    profile: profile.name,
+    characters,
+    clients,
+    mean: rates.reduce((a, b) => a + b, 0) / Math.max(1, rates.length),
+    p95: percentile(rates, 95),
+    max: percentile(rates, 100),
+    byKind: Object.fromEntries([...byKind].map(([kind, bytes]) => [kind, bytes / seconds / clients])),
+  };
+}
