@@ -1,6 +1,6 @@
-import { INPUT_HZ, PATCH_HZ, PHYSICS_HZ } from '@decla-red/game-core';
+import { INPUT_HZ, type InputFrame, PATCH_HZ, PHYSICS_HZ } from '@decla-red/game-core';
 import { describe, expect, it } from 'vitest';
-import { INPUT_REPEAT_MS, InputPacer, VIEW_MAX_WAIT_MS, VIEW_SETTLE_MS, ViewDebouncer } from './pacing.js';
+import { InputPacer, VIEW_MAX_WAIT_MS, VIEW_SETTLE_MS, ViewDebouncer } from './pacing.js';
 import type { MoveInput } from './predictor.js';
 
 /** A mouse sweeping the aim: a different input every frame. */
@@ -12,20 +12,27 @@ const sweeping = (frame: number): MoveInput => ({
   shoot: frame % 30 < 5,
 });
 
-/** Runs the pacer over `seconds` of frames at `fps`; returns the send times and the last input sent. */
+/** Runs the pacer over `seconds` of frames at `fps`; returns the send times and every frame sent. */
 function run(fps: number, seconds: number, input: (frame: number) => MoveInput) {
   const pacer = new InputPacer();
   const sends: number[] = [];
-  let last: MoveInput | null = null;
+  const frames = new Map<number, InputFrame>();
+  let largest = 0;
   for (let frame = 0; frame < fps * seconds; frame++) {
     const now = 1000 + (frame * 1000) / fps;
     const due = pacer.offer(now, input(frame));
     if (due) {
       sends.push(now);
-      last = due;
+      largest = Math.max(largest, JSON.stringify(due).length);
+      for (const f of due.frames) {
+        const seen = frames.get(f.seq);
+        // A repeated frame is the same frame.
+        if (seen) expect(seen).toEqual(f);
+        frames.set(f.seq, f);
+      }
     }
   }
-  return { sends, last };
+  return { sends, frames, largest };
 }
 
 /** Most sends in any window of `ms`. */
@@ -48,54 +55,50 @@ describe('INPUT_HZ', () => {
 });
 
 describe('InputPacer', () => {
-  it.each([60, 144, 240, 360])('at %i fps sends at most INPUT_HZ inputs a second', (fps) => {
-    const { sends } = run(fps, 10, sweeping);
+  it.each([60, 144, 240, 360])('at %i fps sends one message per input step, INPUT_HZ a second', (fps) => {
+    const { sends, frames, largest } = run(fps, 10, sweeping);
     expect(sends.length / 10).toBeLessThanOrEqual(INPUT_HZ + 0.1);
+    expect(sends.length / 10).toBeGreaterThan(INPUT_HZ - 0.2);
     expect(peak(sends, 1000)).toBeLessThanOrEqual(INPUT_HZ + 1);
-    // Input that changes every frame goes out in (nearly) every slot.
-    expect(sends.length / 10).toBeGreaterThan(Math.min(fps, INPUT_HZ) * 0.9);
+    // One frame per step, numbered without gaps.
+    expect(frames.size).toBe(sends.length);
+    expect([...frames.keys()].every((seq, i) => seq === i)).toBe(true);
+    // Far below the server's 4 KB payload limit, even as JSON.
+    expect(largest).toBeLessThan(400);
   });
 
-  it('coalesces the changes within a slot into the newest one', () => {
-    const pacer = new InputPacer();
-    expect(pacer.offer(0, sweeping(0))).toEqual(sweeping(0));
-    // Four more frames of a 240 Hz display in the same 25 ms slot: held back.
-    for (let f = 1; f <= 4; f++) expect(pacer.offer((f * 1000) / 240, sweeping(f))).toBeNull();
-    // The next slot sends the frame's input, not a stale one.
-    expect(pacer.offer(25, sweeping(6))).toEqual(sweeping(6));
+  it('a 30 fps display still produces a frame for every input step', () => {
+    const { sends, frames } = run(30, 10, sweeping);
+    expect(sends.length / 10).toBeCloseTo(30, 0);
+    expect(frames.size / 10).toBeGreaterThan(INPUT_HZ - 0.2);
   });
 
-  it('sends a change that came last in a slot with the next slot, so the final state is never lost', () => {
-    const pacer = new InputPacer();
-    const still = { ...sweeping(0), shoot: false };
-    const fire = { ...still, shoot: true };
-    expect(pacer.offer(0, still)).toEqual(still);
-    expect(pacer.offer(10, fire)).toBeNull();
-    expect(pacer.offer(26, fire)).toEqual(fire);
-  });
-
-  it('sends nothing while the input holds, except a repeat every 200 ms', () => {
+  it('sends an unchanged input every step too: the server plays steps, not changes', () => {
     const hold = { moveX: 0, moveY: 0, aimX: 1, aimY: 0, shoot: false };
     const { sends } = run(144, 10, () => hold);
-    expect(sends.length).toBeGreaterThanOrEqual((10 * 1000) / (INPUT_REPEAT_MS + 25) - 1);
-    expect(sends.length).toBeLessThanOrEqual((10 * 1000) / INPUT_REPEAT_MS + 1);
+    expect(sends.length / 10).toBeGreaterThan(INPUT_HZ - 0.2);
   });
 
-  it('ignores changes below what the key rounds away (no send for jitter)', () => {
+  it("carries the newest three frames, oldest first, the newest being this step's input", () => {
     const pacer = new InputPacer();
-    const a = { moveX: 0.5, moveY: 0, aimX: 1, aimY: 0, shoot: false };
-    pacer.offer(0, a);
-    expect(pacer.offer(50, { ...a, aimX: 1.001 })).toBeNull();
-    expect(pacer.offer(75, { ...a, aimX: 0.9 })).not.toBeNull();
+    expect(pacer.offer(0, sweeping(0))?.frames.map((f) => f.seq)).toEqual([0]);
+    // Four more frames of a 240 Hz display in the same 25 ms step: held back.
+    for (let f = 1; f <= 4; f++) expect(pacer.offer((f * 1000) / 240, sweeping(f))).toBeNull();
+    expect(pacer.offer(25, sweeping(6))?.frames.map((f) => f.seq)).toEqual([0, 1]);
+    const third = pacer.offer(50, sweeping(12));
+    const fourth = pacer.offer(75, sweeping(18));
+    expect(third?.frames.map((f) => f.seq)).toEqual([0, 1, 2]);
+    expect(fourth?.frames.map((f) => f.seq)).toEqual([1, 2, 3]);
+    expect(fourth?.frames[2]).toEqual({ seq: 3, ...sweeping(18) });
   });
 
-  it('sends at once after a reset (reconnection)', () => {
+  it('after a reset (reconnection) sends at once and keeps counting', () => {
     const pacer = new InputPacer();
     const hold = sweeping(0);
     pacer.offer(0, hold);
-    expect(pacer.offer(30, hold)).toBeNull();
+    expect(pacer.offer(10, hold)).toBeNull();
     pacer.reset();
-    expect(pacer.offer(31, hold)).toEqual(hold);
+    expect(pacer.offer(11, hold)?.frames).toEqual([{ seq: 1, ...hold }]);
   });
 });
 

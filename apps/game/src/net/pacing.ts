@@ -1,70 +1,67 @@
-import { INPUT_HZ } from '@decla-red/game-core';
+import { INPUT_HZ, INPUT_REDUNDANCY, type InputFrame, type InputMessage } from '@decla-red/game-core';
 import type { MoveInput } from './predictor.js';
 
 /**
  * Send pacing of the game client, so what reaches the server does not depend on the display:
- * inputs at most {@link INPUT_HZ} a second (changes in between are coalesced into the next send),
- * `view` sizes once a resize has settled.
+ * one input frame per input step ({@link INPUT_HZ}, 40 a second), each message carrying the newest
+ * {@link INPUT_REDUNDANCY} frames; `view` sizes once a resize has settled.
  */
-
-/** Resend an unchanged input this often, so a lost or throttled one is repaired. */
-export const INPUT_REPEAT_MS = 200;
 
 /** Options of {@link InputPacer}. */
 export interface InputPacerOptions {
-  /** Most sends per second. @defaultValue {@link INPUT_HZ} (40) */
+  /** Input steps per second. @defaultValue {@link INPUT_HZ} (40) */
   rateHz?: number;
-  /** Resend an unchanged input after this long. @defaultValue {@link INPUT_REPEAT_MS} */
-  repeatMs?: number;
-}
-
-/** Rounds the fields as the key that decides whether an input changed (what the server can tell apart). */
-function keyOf(input: MoveInput): string {
-  return `${input.moveX.toFixed(2)},${input.moveY.toFixed(2)},${input.aimX.toFixed(2)},${input.aimY.toFixed(2)},${input.shoot}`;
 }
 
 /**
- * Decides, frame by frame, whether the newest input goes out. Time is cut into fixed slots of
- * 1000 / rate ms; at most one send per slot, so at 144 or 240 frames a second the client still
- * sends at most `rate` inputs, and the newest state of the slot is the one sent.
+ * Cuts time into input steps of 1000 / rate ms and produces one {@link InputFrame} per step, the
+ * input of the first display frame in it (the changes of a 144 or 240 Hz display within a step are
+ * coalesced). Steps a slow display skipped (30 fps) get frames of the same input, so the server
+ * plays every step. Each returned message repeats the two frames before the newest: one lost or
+ * throttled message costs nothing.
  *
  * @example
  * ```ts
  * const pacer = new InputPacer();
  * // every animation frame:
- * const due = pacer.offer(performance.now(), input);
- * if (due) room.send('input', { seq: ++seq, ...due });
+ * const message = pacer.offer(performance.now(), input);
+ * if (message) room.send('input', message);
  * ```
  */
 export class InputPacer {
-  private readonly slotMs: number;
-  private readonly repeatMs: number;
-  private lastSlot = Number.NEGATIVE_INFINITY;
-  private lastKey = '';
-  private lastSentAt = Number.NEGATIVE_INFINITY;
+  private readonly stepMs: number;
+  private lastStep = Number.NEGATIVE_INFINITY;
+  private nextSeq = 0;
+  private readonly recent: InputFrame[] = [];
 
   constructor(options: InputPacerOptions = {}) {
-    this.slotMs = 1000 / (options.rateHz ?? INPUT_HZ);
-    this.repeatMs = options.repeatMs ?? INPUT_REPEAT_MS;
+    this.stepMs = 1000 / (options.rateHz ?? INPUT_HZ);
   }
 
-  /** Offers the input of the frame at `now` (ms); returns it when it is to be sent now, else null. */
-  offer(now: number, input: MoveInput): MoveInput | null {
-    const slot = Math.floor(now / this.slotMs);
-    if (slot <= this.lastSlot) return null;
-    const key = keyOf(input);
-    if (key === this.lastKey && now - this.lastSentAt < this.repeatMs) return null;
-    this.lastSlot = slot;
-    this.lastKey = key;
-    this.lastSentAt = now;
-    return input;
+  /** Seq the next frame gets. */
+  get seq(): number {
+    return this.nextSeq;
   }
 
-  /** Forgets what was sent (after a reconnection the server knows nothing of it). */
+  /** Offers the input of the display frame at `now` (ms); returns the message due now, else null. */
+  offer(now: number, input: MoveInput): InputMessage | null {
+    const step = Math.floor(now / this.stepMs);
+    if (step <= this.lastStep) return null;
+    const count = Number.isFinite(this.lastStep) ? Math.min(INPUT_REDUNDANCY, step - this.lastStep) : 1;
+    this.lastStep = step;
+    const { moveX, moveY, aimX, aimY, shoot } = input;
+    for (let i = 0; i < count; i++) {
+      this.recent.push({ seq: this.nextSeq, moveX, moveY, aimX, aimY, shoot });
+      this.nextSeq = (this.nextSeq + 1) >>> 0;
+    }
+    if (this.recent.length > INPUT_REDUNDANCY) this.recent.splice(0, this.recent.length - INPUT_REDUNDANCY);
+    return { frames: this.recent.slice() };
+  }
+
+  /** Forgets the repeated frames (a new connection); the seq keeps counting, as the server's stream does. */
   reset(): void {
-    this.lastSlot = Number.NEGATIVE_INFINITY;
-    this.lastKey = '';
-    this.lastSentAt = Number.NEGATIVE_INFINITY;
+    this.lastStep = Number.NEGATIVE_INFINITY;
+    this.recent.length = 0;
   }
 }
 

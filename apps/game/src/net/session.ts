@@ -62,7 +62,6 @@ export class GameSession {
   private timers: ReturnType<typeof setInterval>[] = [];
   private readonly inputPacer = new InputPacer();
   private readonly viewDebouncer = new ViewDebouncer();
-  private seq = 0;
   private leaving = false;
   private lastAim = { x: 1, y: 0 };
   private pinged = false;
@@ -179,17 +178,14 @@ export class GameSession {
   }
 
   /**
-   * Advances prediction, sends input (at most 40 a second whatever the frame rate, changes in
-   * between coalesced; resent every 200 ms while unchanged), rebuilds {@link frame}.
+   * Advances prediction, sends input (one frame per 25 ms input step whatever the frame rate, each
+   * message repeating the two frames before; pacing.ts), rebuilds {@link frame}.
    */
   update(now: number, input: ControlInput, viewWidth: number, viewHeight: number): FrameState {
     if (Math.hypot(input.aimX, input.aimY) > 1e-6) this.lastAim = { x: input.aimX, y: input.aimY };
     const move = { moveX: input.moveX, moveY: input.moveY, aimX: this.lastAim.x, aimY: this.lastAim.y };
-    const due = this.inputPacer.offer(now, { ...move, shoot: input.shoot });
-    if (due) {
-      this.seq = (this.seq + 1) >>> 0;
-      this.room.send(ClientMessage.input, { seq: this.seq, ...due });
-    }
+    const message = this.inputPacer.offer(now, { ...move, shoot: input.shoot });
+    if (message) this.room.send(ClientMessage.input, message);
     this.predictor?.advance(now, { ...move, shoot: false });
     return buildFrame(this, now, viewWidth, viewHeight, this.directions, this.lastAim);
   }

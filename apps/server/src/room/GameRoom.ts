@@ -25,6 +25,7 @@ import { serverLogger } from '../lifecycle/logger.js';
 import { compactEvent, directionsFor, eventsFor } from './fanout.js';
 import { FaultLog } from './faults.js';
 import { type InboxType, receive, strike } from './inbox.js';
+import { applyInputSteps } from './input-steps.js';
 import { metadataChanged, type RoomMetadata, roomMetadata } from './metadata.js';
 import { minimapFor } from './minimap.js';
 import { MAX_MESSAGES_PER_SECOND } from './rate-limit.js';
@@ -111,6 +112,7 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     );
     this.maxMessagesPerSecond = MAX_MESSAGES_PER_SECOND;
     this.sim = createSimulation({ seed, worldSize, scoreLimit, botCount, stepHz: physicsRate });
+    applyInputSteps(this.sim, this.sessions);
     this.sync = new StateSync(this.state, this.sim);
     this.sync.sync();
     this.metrics.rooms.inc();
@@ -151,6 +153,7 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     session.connected = false;
     this.metrics.clients.dec();
     // Stand still while away; the character stays in the world and keeps team and score.
+    session.inputs.clear();
     this.sim.setInput(session.id, { move: { x: 0, y: 0 }, aim: { x: 0, y: 0 }, shoot: false });
     const player = this.state.players.get(session.id);
     if (player) player.connected = false;

@@ -20,7 +20,7 @@ export interface InboxContext {
 
 /**
  * Takes one client message: validates it by its declared schema, then applies it within its
- * budget (input to the simulation, view size to the session, bounded by the fair view; frame-rate
+ * budget (input frames to the session's input stream, view size to the session, bounded by the fair view; frame-rate
  * reports to the metrics). Over-budget valid messages are counted in
  * `decla_throttled_messages_total` and never strike; the newest is applied when the budget refills
  * (`session.limits.flush`, each tick). Returns why an invalid message was refused (a strike), else
@@ -76,9 +76,9 @@ function validated(
   if (type === 'input') {
     const input = validateWith(ClientMessageSchemas.input, message);
     if (!input.ok) return input.error;
-    const { moveX, moveY, aimX, aimY, shoot } = input.value;
-    return () =>
-      ctx.sim.setInput(session.id, { move: { x: moveX, y: moveY }, aim: { x: aimX, y: aimY }, shoot });
+    const { frames } = input.value;
+    // Applied at its input step (input-steps.ts); here it only joins the stream.
+    return () => void session.inputs.offer(frames);
   }
   if (type === 'view') {
     const view = validateWith(ClientMessageSchemas.view, message);

@@ -12,8 +12,8 @@ import { INPUT_HZ } from '@decla-red/game-core';
  */
 
 /**
- * Colyseus' hard per-client message cap (per second of the room clock). An honest client sends at
- * most {@link INPUT_HZ} inputs plus a debounced `view`; a third-party client sending input on every
+ * Colyseus' hard per-client message cap (per second of the room clock). An honest client sends
+ * {@link INPUT_HZ} inputs plus a debounced `view`; a third-party client sending input on every
  * frame of a 240 Hz display while dragging a window edge sends about 240 + 133 (`view` per frame)
  * ≈ 375 a second. 600 lets that through with 60 % to spare for timer bunching under load.
  */
@@ -76,7 +76,8 @@ export class StrikeMeter {
 
 /** Budgets of valid messages per type: sustained rate and burst. */
 export const MESSAGE_BUDGETS = {
-  // 1.5× what the game client sends: room for an eager client without letting it steer finer.
+  // 1.5× what the game client sends (one message per input step); a dropped one costs nothing, the
+  // next repeats its frames, and the room plays at most one frame per input step anyway.
   input: { perSecond: INPUT_HZ * 1.5, burst: 20 },
   // The game client debounces resizes; a few a second covers a window snapping between sizes.
   view: { perSecond: 4, burst: 8 },

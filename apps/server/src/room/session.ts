@@ -1,4 +1,5 @@
 import type { Client } from '@colyseus/core';
+import { InputStream } from '@decla-red/game-core';
 import { ClientInterest } from './interest.js';
 import { ClientLimits } from './rate-limit.js';
 
@@ -17,6 +18,8 @@ export class Session {
   readonly interest = new ClientInterest();
   /** Message budgets, deferred over-budget messages and strikes (see rate-limit.ts). */
   readonly limits = new ClientLimits();
+  /** Input frames waiting for their input step (input-steps.ts). */
+  readonly inputs = new InputStream();
   readonly sent: SentBytes = { patch: 0, message: 0 };
   connected = true;
   /** Round trip the client last reported (clientStats), ms; 0 until then. */

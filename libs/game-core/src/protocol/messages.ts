@@ -9,9 +9,12 @@ export const ROOM_NAME = 'decla.red';
 /** Messages a client sends. */
 export const ClientMessage = {
   /**
-   * Movement, aim and trigger. Send on change, at most `INPUT_HZ` (40) a second, coalescing the
-   * changes in between, and every 200 ms while unchanged. The server takes 60 a second (burst 20);
-   * more are dropped without penalty, the newest applied once the budget refills.
+   * Movement, aim and trigger as an input stream: one {@link InputFrame} per input step
+   * (`INPUT_HZ`, 40 a second, 25 ms = 5 physics steps), whatever the display's frame rate. Each
+   * message carries the newest {@link INPUT_REDUNDANCY} (3) frames, so a lost, late or throttled
+   * message changes nothing: the server de-duplicates by `seq` and applies each frame once, at its
+   * own input step. About 3 × 90 bytes, far below the server's 4 KB payload limit. The server takes
+   * 60 a second (burst 20); more are dropped without penalty (the next message repeats them).
    */
   input: 'input',
   /**
@@ -64,9 +67,12 @@ export interface JoinOptions {
   playerName: string;
 }
 
-/** Payload of {@link ClientMessage.input}. Movement and aim are directions in world axes. */
-export interface InputMessage {
-  /** Client's counter, echoed nowhere yet; lets a client drop stale acks later. Unsigned 32-bit. */
+/** Frames each {@link InputMessage} carries: the newest input step and the two before it. */
+export const INPUT_REDUNDANCY = 3;
+
+/** One input step of a player. Movement and aim are directions in world axes. */
+export interface InputFrame {
+  /** The client's input-step counter: +1 per step (25 ms), unsigned 32-bit, wrapping. */
   seq: number;
   /** Walk direction, each axis in [-1, 1] (world axes: +x right, +y up). */
   moveX: number;
@@ -74,8 +80,16 @@ export interface InputMessage {
   /** Aim direction (any length, normalised by the server; a zero vector keeps the last aim), ±1e6. */
   aimX: number;
   aimY: number;
-  /** True while the trigger is held. */
+  /** True while the trigger is held: the server fires whenever energy and the shot interval allow. */
   shoot: boolean;
+}
+
+/**
+ * Payload of {@link ClientMessage.input}: 1–{@link INPUT_REDUNDANCY} frames, oldest first. A lone
+ * {@link InputFrame} (the older payload) is read as a one-frame message.
+ */
+export interface InputMessage {
+  frames: InputFrame[];
 }
 
 /** Payload of {@link ClientMessage.view}: the client's visible world size. */

@@ -1,6 +1,13 @@
 import * as z from 'zod/mini';
 import { NAME_MAX_LENGTH } from '../rules/constants.js';
-import type { ClientStatsMessage, InputMessage, JoinOptions, ViewMessage } from './messages.js';
+import {
+  type ClientStatsMessage,
+  INPUT_REDUNDANCY,
+  type InputFrame,
+  type InputMessage,
+  type JoinOptions,
+  type ViewMessage,
+} from './messages.js';
 
 /*
  * Declared schemas (zod 4, the tree-shakable `zod/mini` build so the game client stays small) of
@@ -59,8 +66,8 @@ export const JoinOptionsSchema = z.object(
   { error: 'join options must be an object with a playerName' },
 ) satisfies z.ZodMiniType<JoinOptions>;
 
-/** {@link InputMessage}: extra keys are dropped, `seq` is floored. */
-export const InputMessageSchema = z.object(
+/** {@link InputFrame}: extra keys are dropped, `seq` is floored. */
+export const InputFrameSchema = z.object(
   {
     seq: numberIn(0, 0xffffffff).check(z.overwrite(Math.floor)),
     moveX: numberIn(-1, 1),
@@ -70,7 +77,45 @@ export const InputMessageSchema = z.object(
     shoot: z.boolean({ error: 'must be a boolean' }),
   },
   { error: 'input must be an object' },
-) satisfies z.ZodMiniType<InputMessage>;
+) satisfies z.ZodMiniType<InputFrame>;
+
+const InputFramesSchema = z.object(
+  {
+    frames: z
+      .array(InputFrameSchema, { error: 'must be an array of input frames' })
+      .check(
+        z.minLength(1, { error: `must hold 1–${INPUT_REDUNDANCY} frames` }),
+        z.maxLength(INPUT_REDUNDANCY, { error: `must hold 1–${INPUT_REDUNDANCY} frames` }),
+      ),
+  },
+  { error: 'input must be an object' },
+);
+
+/** Passes a nested parse's issues on (path and message kept) from inside a transform. */
+function relay(ctx: z.core.ParsePayload, issues: readonly z.core.$ZodIssue[], input: unknown): void {
+  for (const { message, path } of issues) ctx.issues.push({ code: 'custom', message, path, input });
+}
+
+/**
+ * {@link InputMessage}: 1–{@link INPUT_REDUNDANCY} frames; a lone frame (an object with `seq`
+ * and no `frames`) is read as a one-frame message.
+ */
+export const InputMessageSchema = z.pipe(
+  z.unknown(),
+  z.transform((value, ctx): InputMessage => {
+    const framed = typeof value === 'object' && value !== null && !Array.isArray(value) && 'frames' in value;
+    if (framed) {
+      const result = z.safeParse(InputFramesSchema, value);
+      if (result.success) return result.data;
+      relay(ctx, result.error.issues, value);
+      return z.NEVER;
+    }
+    const result = z.safeParse(InputFrameSchema, value);
+    if (result.success) return { frames: [result.data] };
+    relay(ctx, result.error.issues, value);
+    return z.NEVER;
+  }),
+) satisfies z.ZodMiniType<InputMessage, unknown>;
 
 /** {@link ViewMessage}: world units, 1–100 000 each. */
 export const ViewMessageSchema = z.object(

@@ -76,6 +76,11 @@ export class Simulation {
   /** Steps run so far. */
   tick = 0;
   nextProjectileId = 1;
+  /**
+   * Called at the start of every step with the tick about to run; the server applies queued input
+   * frames here, so each lands on its own input step however the elapsed time was chunked.
+   */
+  beforeStep: ((tick: number) => void) | null = null;
   /** Seconds per step. */
   readonly dt: number;
   private readonly stepNs: number;
@@ -213,6 +218,7 @@ export class Simulation {
   /** Runs exactly one fixed step and returns its events. */
   step(): SimEvent[] {
     this.events = [];
+    this.beforeStep?.(this.tick);
     const dt = this.dt;
     if (this.round.phase === 'ended') {
       this.round.endsIn -= dt;

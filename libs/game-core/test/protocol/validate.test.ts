@@ -127,8 +127,33 @@ describe('validateJoinOptions', () => {
 
 describe('validateInput', () => {
   it('accepts a well-formed input, drops extra keys and floors seq', () => {
-    expect(validateInput({ ...goodInput, junk: 'x' })).toEqual({ ok: true, value: goodInput });
-    expect(validateInput({ ...goodInput, seq: 7.9 })).toEqual({ ok: true, value: { ...goodInput, seq: 7 } });
+    expect(validateInput({ ...goodInput, junk: 'x' })).toEqual({ ok: true, value: { frames: [goodInput] } });
+    expect(validateInput({ ...goodInput, seq: 7.9 })).toEqual({
+      ok: true,
+      value: { frames: [{ ...goodInput, seq: 7 }] },
+    });
+  });
+
+  it('accepts 1–3 frames per message and names the bad frame', () => {
+    const frames = [goodInput, { ...goodInput, seq: 2 }, { ...goodInput, seq: 3 }];
+    expect(validateInput({ frames })).toEqual({ ok: true, value: { frames } });
+    expect(validateInput({ frames: frames.slice(0, 1), junk: 1 })).toEqual({
+      ok: true,
+      value: { frames: frames.slice(0, 1) },
+    });
+    expect(validateInput({ frames: [] })).toEqual({ ok: false, error: 'frames must hold 1–3 frames' });
+    expect(validateInput({ frames: [...frames, { ...goodInput, seq: 4 }] })).toEqual({
+      ok: false,
+      error: 'frames must hold 1–3 frames',
+    });
+    expect(validateInput({ frames: [goodInput, { ...goodInput, moveX: 2 }] })).toEqual({
+      ok: false,
+      error: 'frames.1.moveX must be within [-1, 1]',
+    });
+    expect(validateInput({ frames: 'x' })).toEqual({
+      ok: false,
+      error: 'frames must be an array of input frames',
+    });
   });
 
   it.each([
@@ -152,7 +177,14 @@ describe('validateInput', () => {
     const result = validateInput(message);
     expect(result.ok).toBe(true);
     if (result.ok)
-      expect(Object.keys(result.value).sort()).toEqual(['aimX', 'aimY', 'moveX', 'moveY', 'seq', 'shoot']);
+      expect(Object.keys(result.value.frames[0] ?? {}).sort()).toEqual([
+        'aimX',
+        'aimY',
+        'moveX',
+        'moveY',
+        'seq',
+        'shoot',
+      ]);
     expect(({} as Record<string, unknown>)['polluted']).toBeUndefined();
   });
 });
@@ -181,7 +213,7 @@ describe('schemas', () => {
       expect(schema['~standard'].vendor).toBe('zod');
     }
     const result = InputMessageSchema['~standard'].validate(goodInput);
-    expect(result).toEqual({ value: goodInput });
+    expect(result).toEqual({ value: { frames: [goodInput] } });
   });
 
   it('validateWith names the field, or the label at the top level', () => {
