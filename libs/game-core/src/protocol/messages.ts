@@ -65,6 +65,11 @@ export interface JoinOptions {
    * and more than 2 stacked combining marks are refused (`PlayerNameSchema`).
    */
   playerName: string;
+  /**
+   * With `joinOrCreate`: open a new private room (never listed, never matched; friends join it by
+   * its id, the room code) instead of joining the best public one. Servers without the rule ignore it.
+   */
+  private?: boolean | undefined;
 }
 
 /** Frames each {@link InputMessage} carries: the newest input step and the two before it. */
