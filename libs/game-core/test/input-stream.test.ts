@@ -57,6 +57,12 @@ describe('InputStream', () => {
     expect(stream.skipped).toBe(7);
   });
 
+  it('keeps the trigger of a skipped frame, with its view', () => {
+    const stream = new InputStream();
+    stream.offer([{ ...frame(0), shoot: true, viewTick: 40 }, frame(1), frame(2), frame(3)]);
+    expect(stream.next()).toEqual({ ...frame(1), shoot: true, viewTick: 40 });
+  });
+
   it('follows the uint32 wrap and a client that restarted its count', () => {
     expect(seqAfter(0, 0xffffffff)).toBe(true);
     expect(seqAfter(0xffffffff, 0)).toBe(false);

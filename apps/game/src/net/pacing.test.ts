@@ -92,6 +92,12 @@ describe('InputPacer', () => {
     expect(fourth?.frames[2]).toEqual({ seq: 3, ...sweeping(18) });
   });
 
+  it('stamps each frame with the server tick its screen showed, when known', () => {
+    const pacer = new InputPacer();
+    expect(pacer.offer(0, sweeping(0))?.frames[0]?.viewTick).toBeUndefined();
+    expect(pacer.offer(25, sweeping(1), 1234.56)?.frames[1]?.viewTick).toBe(1234.6);
+  });
+
   it('after a reset (reconnection) sends at once and keeps counting', () => {
     const pacer = new InputPacer();
     const hold = sweeping(0);

@@ -43,15 +43,20 @@ export class InputPacer {
     return this.nextSeq;
   }
 
-  /** Offers the input of the display frame at `now` (ms); returns the message due now, else null. */
-  offer(now: number, input: MoveInput): InputMessage | null {
+  /**
+   * Offers the input of the display frame at `now` (ms) and the server tick its screen shows
+   * (`viewTick`, for lag compensation; NaN: unknown); returns the message due now, else null.
+   */
+  offer(now: number, input: MoveInput, viewTick = Number.NaN): InputMessage | null {
     const step = Math.floor(now / this.stepMs);
     if (step <= this.lastStep) return null;
     const count = Number.isFinite(this.lastStep) ? Math.min(INPUT_REDUNDANCY, step - this.lastStep) : 1;
     this.lastStep = step;
     const { moveX, moveY, aimX, aimY, shoot } = input;
     for (let i = 0; i < count; i++) {
-      this.recent.push({ seq: this.nextSeq, moveX, moveY, aimX, aimY, shoot });
+      const frame: InputFrame = { seq: this.nextSeq, moveX, moveY, aimX, aimY, shoot };
+      if (viewTick >= 0) frame.viewTick = Math.round(viewTick * 10) / 10;
+      this.recent.push(frame);
       this.nextSeq = (this.nextSeq + 1) >>> 0;
     }
     if (this.recent.length > INPUT_REDUNDANCY) this.recent.splice(0, this.recent.length - INPUT_REDUNDANCY);

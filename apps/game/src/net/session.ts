@@ -189,7 +189,8 @@ export class GameSession {
   update(now: number, input: ControlInput, viewWidth: number, viewHeight: number): FrameState {
     if (Math.hypot(input.aimX, input.aimY) > 1e-6) this.lastAim = { x: input.aimX, y: input.aimY };
     const move = { moveX: input.moveX, moveY: input.moveY, aimX: this.lastAim.x, aimY: this.lastAim.y };
-    const message = this.inputPacer.offer(now, { ...move, shoot: input.shoot });
+    // The tick the remote characters are drawn at: the server tests our shots against that moment.
+    const message = this.inputPacer.offer(now, { ...move, shoot: input.shoot }, this.buffer.tickAt(now));
     if (message) this.room.send(ClientMessage.input, message);
     this.predictor?.advance(now, { ...move, shoot: false });
     return buildFrame(this, now, viewWidth, viewHeight, this.directions, this.lastAim);
@@ -207,7 +208,7 @@ export class GameSession {
     state.projectiles.forEach((p, id) => {
       remote.set(`p:${id}`, projectileSample(p));
     });
-    this.buffer.push(now, remote);
+    this.buffer.push(now, remote, state.tick);
     this.world.update(state.planets.values(), state.lamps.values());
 
     const round = state.round;

@@ -54,4 +54,18 @@ describe('SnapshotBuffer', () => {
     const out = buffer.sample(40, new Map());
     expect([...out.keys()]).toEqual(['b']);
   });
+
+  it('tells the server tick it draws, interpolated with the entities (for lag compensation)', () => {
+    const buffer = new SnapshotBuffer();
+    expect(buffer.tickAt(0)).toBeNaN();
+    buffer.push(0, one(0), 1000);
+    buffer.push(50, one(100), 1010);
+    buffer.push(100, one(200), 1020);
+    // Drawn 100 ms in the past: at 175 the entity is halfway from the 2nd patch to the 3rd.
+    expect(buffer.sample(175, new Map()).get('a')?.['x']).toBeCloseTo(150);
+    expect(buffer.tickAt(175)).toBeCloseTo(1015);
+    // Late patches: extrapolated as far as the entities (100 ms), then held.
+    expect(buffer.tickAt(250)).toBeCloseTo(1030);
+    expect(buffer.tickAt(1000)).toBeCloseTo(1040);
+  });
 });

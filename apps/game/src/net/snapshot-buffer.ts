@@ -12,6 +12,8 @@ export interface Snapshot {
   /** Smoothed local time (ms) the server produced it, in the receiver's clock. */
   readonly time: number;
   readonly entities: ReadonlyMap<string, Sample>;
+  /** Server tick of the state (`state.tick`), or NaN when unknown. */
+  readonly tick: number;
 }
 
 /** Options of {@link SnapshotBuffer}. */
@@ -80,7 +82,7 @@ export class SnapshotBuffer {
    * drifts toward arrival times by 10 % per patch, so network jitter does not reach the motion; it
    * never lies in the future of the arrival, and a long gap (pause, reconnect) resets it.
    */
-  push(receivedAt: number, entities: ReadonlyMap<string, Sample>): void {
+  push(receivedAt: number, entities: ReadonlyMap<string, Sample>, tick = Number.NaN): void {
     const last = this.latest;
     let time = receivedAt;
     if (last) {
@@ -90,7 +92,7 @@ export class SnapshotBuffer {
         Math.abs(drift) > this.intervalMs * 4 ? receivedAt : Math.min(receivedAt, expected + drift * 0.1);
       if (time <= last.time) time = last.time + 1;
     }
-    this.snapshots.push({ time, entities });
+    this.snapshots.push({ time, entities, tick });
     if (this.snapshots.length > this.capacity) this.snapshots.shift();
   }
 
@@ -126,6 +128,30 @@ export class SnapshotBuffer {
       out.set(id, sa ? this.blend(sa, sb, f) : sb);
     }
     return out;
+  }
+
+  /**
+   * Server tick shown at `now` (what {@link sample} draws), interpolated and extrapolated like the
+   * entities; NaN before a snapshot with a tick. Sent with the input for lag compensation.
+   */
+  tickAt(now: number): number {
+    const list = this.snapshots;
+    const n = list.length;
+    if (n === 0) return Number.NaN;
+    const t = now - this.delayMs;
+    const newest = list[n - 1] as Snapshot;
+    if (n === 1 || t >= newest.time) {
+      const older = n > 1 ? (list[n - 2] as Snapshot) : newest;
+      const span = newest.time - older.time;
+      const ahead = Math.min(Math.max(0, t - newest.time), this.maxExtrapolateMs);
+      return span > 0 ? newest.tick + ((newest.tick - older.tick) * ahead) / span : newest.tick;
+    }
+    let i = n - 2;
+    while (i > 0 && (list[i] as Snapshot).time > t) i--;
+    const a = list[i] as Snapshot;
+    const b = list[i + 1] as Snapshot;
+    const f = Math.min(1, Math.max(0, (t - a.time) / (b.time - a.time)));
+    return a.tick + (b.tick - a.tick) * f;
   }
 
   private blend(a: Sample, b: Sample, f: number): Sample {

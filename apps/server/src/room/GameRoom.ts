@@ -240,6 +240,7 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
   override onBeforePatch(): void {
     this.sync.sync();
     this.state.tickLoad = this.stepClock.loadPercent;
+    this.state.tick = this.sim.tick;
     const events = this.pending;
     this.pending = [];
     // Arrows to far characters at 5 Hz; the client smooths them.

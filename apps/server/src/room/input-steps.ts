@@ -5,7 +5,8 @@ import type { Session } from './session.js';
  * Hooks the sessions' input streams into the simulation: at the first physics step of every input
  * step (every 5 steps at 200 Hz), each connected player's next frame becomes its input. A player
  * whose frame has not arrived keeps its last input; frames that arrived together are played one
- * step each, as the client produced them.
+ * step each, as the client produced them. The frame's `viewTick` sets how far its shots rewind
+ * their targets (lag compensation, game-core's `PoseHistory`).
  */
 export function applyInputSteps(sim: Simulation, sessions: ReadonlyMap<string, Session>): void {
   const every = ticksPerInput(sim.options.stepHz);
@@ -19,6 +20,7 @@ export function applyInputSteps(sim: Simulation, sessions: ReadonlyMap<string, S
         move: { x: frame.moveX, y: frame.moveY },
         aim: { x: frame.aimX, y: frame.aimY },
         shoot: frame.shoot,
+        viewTick: frame.viewTick,
       });
     }
   };

@@ -87,6 +87,13 @@ export interface InputFrame {
   aimY: number;
   /** True while the trigger is held: the server fires whenever energy and the shot interval allow. */
   shoot: boolean;
+  /**
+   * Lag compensation: the server tick (`state.tick`, fractional) the player's screen showed the
+   * other characters at when this frame was produced (its interpolation time). Shots of this frame
+   * are tested against the targets as they were then, at most `MAX_REWIND_MS` (250 ms) ago.
+   * Omitted: no rewind.
+   */
+  viewTick?: number | undefined;
 }
 
 /**

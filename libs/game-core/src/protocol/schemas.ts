@@ -66,7 +66,7 @@ export const JoinOptionsSchema = z.object(
   { error: 'join options must be an object with a playerName' },
 ) satisfies z.ZodMiniType<JoinOptions>;
 
-/** {@link InputFrame}: extra keys are dropped, `seq` is floored. */
+/** {@link InputFrame}: extra keys are dropped, `seq` is floored, `viewTick` is optional. */
 export const InputFrameSchema = z.object(
   {
     seq: numberIn(0, 0xffffffff).check(z.overwrite(Math.floor)),
@@ -75,6 +75,7 @@ export const InputFrameSchema = z.object(
     aimX: numberIn(-1e6, 1e6),
     aimY: numberIn(-1e6, 1e6),
     shoot: z.boolean({ error: 'must be a boolean' }),
+    viewTick: z.optional(numberIn(0, 0xffffffff)),
   },
   { error: 'input must be an object' },
 ) satisfies z.ZodMiniType<InputFrame>;

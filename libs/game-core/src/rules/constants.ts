@@ -158,6 +158,12 @@ export const PATCH_HZ = 20;
  * the server's echo of it comes with the next patch or the one after.
  */
 export const INPUT_HZ = 40;
+/**
+ * Lag compensation: a shot is tested against its targets as the shooter saw them, at most this far
+ * in the past (ms). Beyond it (a round trip plus the 100 ms interpolation delay above ~150 ms) the
+ * shooter has to lead; a target that has been in cover longer than this is safe.
+ */
+export const MAX_REWIND_MS = 250;
 /** Every player sees 1920×1080×4 world units² whatever the aspect ratio. */
 export const FAIR_VIEW_AREA = 1920 * 1080 * 4;
 /** Ours: the fair view's aspect ratio is clamped to [1/3, 3] so no window shape sees much further. */

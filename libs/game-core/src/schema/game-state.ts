@@ -35,6 +35,11 @@ export class GameState extends Schema {
   @type(RoundStatus) round = new RoundStatus();
   /** Share of real time the room spends simulating, % over the last second (100: falling behind). */
   @type('uint8') tickLoad = 0;
+  /**
+   * Simulation tick this state shows (set at each patch). Clients interpolate it with the entities
+   * and send it back as `viewTick` with their input, for lag compensation.
+   */
+  @type('uint32') tick = 0;
   @type({ map: PlayerInfo }) players = new MapSchema<PlayerInfo>();
   @view() @type({ map: CharacterState }) characters = new MapSchema<CharacterState>();
   @view() @type({ map: ProjectileState }) projectiles = new MapSchema<ProjectileState>();

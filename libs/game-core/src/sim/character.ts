@@ -75,6 +75,11 @@ export interface PlayerInput {
   readonly aim: { readonly x: number; readonly y: number };
   /** Fire whenever the shot interval allows. */
   readonly shoot: boolean;
+  /**
+   * Server tick the player's screen showed when it gave this input (its interpolation time), for
+   * lag compensation; omitted: no rewind.
+   */
+  readonly viewTick?: number | undefined;
 }
 
 /** Mutable character state owned by the simulation. */
@@ -106,6 +111,8 @@ export class Character implements CharacterView {
   /** A single shot requested by a bot, fired at the next allowed step. */
   shootOnce = false;
   shotCooldown = 0;
+  /** Ticks this player's view lagged behind the server at its last input; its shots rewind that far. */
+  rewindTicks = 0;
   /** Nearby planets cached around (queryX, queryY); refreshed when the character leaves the box. */
   readonly nearby: Planet[] = [];
   queryX = Number.POSITIVE_INFINITY;

@@ -16,6 +16,7 @@ import {
 import type { Character, CircleBody } from './character.js';
 import { refreshNearby, type TraceResult, traceCircle } from './collide.js';
 import type { SimEvent } from './events.js';
+import type { PoseHistory } from './history.js';
 import { Projectile } from './projectile.js';
 import type { World } from './world.js';
 
@@ -29,6 +30,8 @@ export interface CombatState {
   readonly scores: [number, number];
   readonly tick: number;
   readonly options: { readonly respawnSeconds: number };
+  /** Past circle positions, for shots of lagging players (lag compensation). */
+  readonly history: PoseHistory;
   nextProjectileId: number;
   emit(event: SimEvent): void;
 }
@@ -63,21 +66,45 @@ export function stepShooting(sim: CombatState, ch: Character, dt: number): void 
     PROJECTILE_RADIUS,
     strength,
   );
+  p.rewind = ch.rewindTicks;
   sim.projectiles.push(p);
   sim.emit({ type: 'shot', tick: sim.tick, shooterId: ch.id, projectileId: p.id, x: p.x, y: p.y, strength });
 }
 
-/** First living enemy of the projectile's team whose circles overlap it, or null. */
+const past = new Float64Array(6);
+
+/** True when the projectile overlaps circle (x, y, r). */
+function overlaps(p: Projectile, x: number, y: number, r: number): boolean {
+  const dx = x - p.x;
+  const dy = y - p.y;
+  const rr = r + p.r;
+  return dx * dx + dy * dy < rr * rr;
+}
+
+/**
+ * First living enemy of the projectile's team whose circles overlap it, or null. A rewound
+ * projectile meets its targets where they were `rewind` ticks ago (as its shooter saw them; the
+ * positions this step produces count as tick + 1); one not alive then is not hit.
+ */
 function findTarget(sim: CombatState, p: Projectile): Character | null {
+  const then = sim.tick + 1 - p.rewind;
   for (const ch of sim.characters) {
     if (!ch.alive || ch.team === p.team) continue;
-    if (Math.abs(ch.x - p.x) > CHARACTER_REACH || Math.abs(ch.y - p.y) > CHARACTER_REACH) continue;
-    for (const c of ch.circles) {
-      const dx = c.x - p.x;
-      const dy = c.y - p.y;
-      const rr = c.r + p.r;
-      if (dx * dx + dy * dy < rr * rr) return ch;
+    const [head, left, right] = ch.circles;
+    if (p.rewind > 0) {
+      if (!sim.history.at(ch.id, then, past)) continue;
+      if (Math.abs((past[0] as number) - p.x) > CHARACTER_REACH) continue;
+      if (Math.abs((past[1] as number) - p.y) > CHARACTER_REACH) continue;
+      if (
+        overlaps(p, past[0] as number, past[1] as number, head.r) ||
+        overlaps(p, past[2] as number, past[3] as number, left.r) ||
+        overlaps(p, past[4] as number, past[5] as number, right.r)
+      )
+        return ch;
+      continue;
     }
+    if (Math.abs(ch.x - p.x) > CHARACTER_REACH || Math.abs(ch.y - p.y) > CHARACTER_REACH) continue;
+    for (const c of ch.circles) if (overlaps(p, c.x, c.y, c.r)) return ch;
   }
   return null;
 }

@@ -3,6 +3,7 @@ export * from './bots.js';
 export { Character, type CharacterView, CircleBody, type CircleView, type PlayerInput } from './character.js';
 export * from './conquest.js';
 export * from './events.js';
+export * from './history.js';
 export * from './input-stream.js';
 export * from './interest.js';
 export { gravityAt } from './physics.js';

@@ -77,15 +77,19 @@ export class InputStream {
 
   /**
    * The frame for this input step, or null when none arrived (the player's last input holds).
-   * Over the backlog the older frames are skipped.
+   * Over the backlog the older frames are skipped; a pulled trigger in one of them is kept (with
+   * its view), so a skip never loses a shot.
    */
   next(): InputFrame | null {
+    let trigger: InputFrame | null = null;
     while (this.pending.length > this.maxBacklog + 1) {
-      this.pending.shift();
+      const old = this.pending.shift() as InputFrame;
+      if (old.shoot && trigger === null) trigger = old;
       this.skipped++;
     }
-    const frame = this.pending.shift();
+    let frame = this.pending.shift();
     if (frame === undefined) return null;
+    if (trigger !== null && !frame.shoot) frame = { ...frame, shoot: true, viewTick: trigger.viewTick };
     this.lastSeq = frame.seq;
     return frame;
   }

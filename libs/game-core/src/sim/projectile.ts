@@ -20,6 +20,8 @@ export interface ProjectileView {
 export class Projectile implements ProjectileView {
   bounces = 0;
   alive = true;
+  /** Ticks into the past its targets are tested at (its shooter's view lag, lag compensation). */
+  rewind = 0;
   readonly nearby: Planet[] = [];
   queryX = Number.POSITIVE_INFINITY;
   queryY = Number.POSITIVE_INFINITY;

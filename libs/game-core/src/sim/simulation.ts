@@ -1,5 +1,6 @@
 import {
   END_CARD_SECONDS,
+  MAX_REWIND_MS,
   PHYSICS_HZ,
   POINT_INTERVAL,
   RESPAWN_SECONDS,
@@ -15,6 +16,7 @@ import { stepProjectiles, stepShooting } from './combat.js';
 import { awardPlanetPoints, stepConquest } from './conquest.js';
 import { separateCharacters } from './contacts.js';
 import type { SimEvent } from './events.js';
+import { PoseHistory } from './history.js';
 import { type InterestView, type ViewRect, viewFor } from './interest.js';
 import { stepCharacter } from './physics.js';
 import { Rng } from './prng.js';
@@ -83,6 +85,10 @@ export class Simulation {
   beforeStep: ((tick: number) => void) | null = null;
   /** Seconds per step. */
   readonly dt: number;
+  /** Most ticks a shot is rewound ({@link MAX_REWIND_MS}). */
+  readonly maxRewindTicks: number;
+  /** Where the characters were over the last {@link maxRewindTicks} (lag compensation). */
+  readonly history: PoseHistory;
   private readonly stepNs: number;
   private accumulatorNs = 0;
   private readonly pointSteps: number;
@@ -104,6 +110,8 @@ export class Simulation {
     this.rng = new Rng(this.options.seed);
     this.stepNs = Math.round(1e9 / this.options.stepHz);
     this.dt = this.stepNs / 1e9;
+    this.maxRewindTicks = Math.round((MAX_REWIND_MS / 1000) * this.options.stepHz);
+    this.history = new PoseHistory(this.maxRewindTicks + 2);
     this.pointSteps = Math.max(1, Math.round(POINT_INTERVAL / this.dt));
     const worldSeed = this.rng.nextUint32();
     this.world = generateWorld(worldSeed, this.options.worldSize);
@@ -162,10 +170,18 @@ export class Simulation {
     fillBots(this);
   }
 
-  /** Sets a player's input (kept until replaced). Unknown ids and bots are ignored. */
+  /**
+   * Sets a player's input (kept until replaced). Unknown ids and bots are ignored. With a
+   * `viewTick`, the player's shots are tested against targets as they were at that tick, at most
+   * {@link maxRewindTicks} ago.
+   */
   setInput(id: string, input: PlayerInput): void {
     const ch = this.byId.get(id);
-    if (ch !== undefined && !ch.isBot) ch.setInput(input);
+    if (ch === undefined || ch.isBot) return;
+    ch.setInput(input);
+    const view = input.viewTick;
+    const lag = view !== undefined && Number.isFinite(view) ? Math.round(this.tick - view) : 0;
+    ch.rewindTicks = Math.min(this.maxRewindTicks, Math.max(0, lag));
   }
 
   /** Read-only lookup. */
@@ -227,6 +243,7 @@ export class Simulation {
       this.stepPlaying(dt);
     }
     this.tick++;
+    this.history.record(this.tick, this.characters);
     return this.events;
   }
 

@@ -1,0 +1,219 @@
+import {
+  ANGLE_SCALE,
+  CIRCLE_OFFSET_UNIT,
+  createSimulation,
+  type InputFrame,
+  PROJECTILE_RADIUS,
+  PROJECTILE_SPEED,
+  Projectile,
+  Rng,
+  type SimEvent,
+} from '@decla-red/game-core';
+import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
+import { createGameRoom, join, place, startTestGame, type TestGame } from './helpers.js';
+
+let t: TestGame;
+
+beforeAll(async () => {
+  t = await startTestGame({ botCount: 0 });
+});
+afterEach(async () => t.colyseus.cleanup());
+afterAll(async () => t.game.close());
+
+/** A drawn circle: x, y, radius. */
+type Circle = [number, number, number];
+interface Patch {
+  at: number;
+  tick: number;
+  circles: Circle[];
+}
+
+/** The target 100 ms in the past, from the patches the fake network has delivered by `now`. */
+function view(patches: readonly Patch[], now: number): { tick: number; circles: Circle[] } | null {
+  const t = now - 100;
+  const ready = patches.filter((p) => p.at <= now);
+  if (ready.length === 0) return null;
+  let i = ready.length - 1;
+  while (i > 0 && (ready[i] as Patch).at > t) i--;
+  const a = ready[i] as Patch;
+  const b = ready[Math.min(i + 1, ready.length - 1)] as Patch;
+  const f = b === a ? 0 : Math.min(1, Math.max(0, (t - a.at) / (b.at - a.at)));
+  const mix = (x: number, y: number) => x + (y - x) * f;
+  return {
+    tick: mix(a.tick, b.tick),
+    circles: a.circles.map((c, k) => [
+      mix(c[0], b.circles[k]?.[0] ?? c[0]),
+      mix(c[1], b.circles[k]?.[1] ?? c[1]),
+      c[2],
+    ]),
+  };
+}
+
+describe('lag compensation through the room', () => {
+  it('at 150 ms RTT ± 40 ms, shots aimed at the interpolated target hit ≥ 90 % of the shown hits', async () => {
+    const room = await createGameRoom();
+    const shooter = await join(t, room, { playerName: 'shooter' });
+    const target = await join(t, room, { playerName: 'target' });
+    const sid = shooter.client.sessionId;
+    const tid = target.client.sessionId;
+    // Far out in empty space, 600 units apart; the target flies at random and never dies.
+    const home = { x: room.sim.world.size * 3, y: room.sim.world.size * 3 };
+    place(room.sim, sid, home.x, home.y);
+    place(room.sim, tid, home.x, home.y + 600);
+    const log: SimEvent[] = [];
+    const emit = room.sim.emit.bind(room.sim);
+    room.sim.emit = (e) => {
+      log.push(e);
+      emit(e);
+    };
+    const rng = new Rng(5);
+    const delay = () => 75 + (rng.next() * 2 - 1) * 40;
+    let change = 0;
+    const steer = setInterval(() => {
+      const tb = room.sim.byId.get(tid);
+      if (!tb) return;
+      tb.health = 100;
+      const now = performance.now();
+      if (now < change) return;
+      change = now + 300 + rng.next() * 600;
+      const far = Math.hypot(tb.x - home.x, tb.y - home.y - 600) > 350;
+      const a = far ? Math.atan2(home.y + 600 - tb.y, home.x - tb.x) : rng.next() * Math.PI * 2;
+      const speed = 0.4 + rng.next() * 0.5;
+      room.sim.setInput(tid, {
+        move: { x: Math.cos(a) * speed, y: Math.sin(a) * speed },
+        aim: { x: 1, y: 0 },
+        shoot: false,
+      });
+    }, 10);
+
+    // Downlink: each patch becomes visible after its delay, in order.
+    const patches: Patch[] = [];
+    let lastDown = 0;
+    shooter.client.onStateChange((state) => {
+      const c = state.characters.get(tid);
+      if (!c) return;
+      const angle = c.angle / ANGLE_SCALE;
+      const cos = Math.cos(angle);
+      const sin = Math.sin(angle);
+      const world = (lx: number, ly: number, r: number): Circle => {
+        const u = CIRCLE_OFFSET_UNIT;
+        return [c.x + lx * u * cos - ly * u * sin, c.y + lx * u * sin + ly * u * cos, r];
+      };
+      lastDown = Math.max(lastDown, performance.now() + delay());
+      patches.push({
+        at: lastDown,
+        tick: state.tick,
+        circles: [world(c.c0x, c.c0y, 50), world(c.c1x, c.c1y, 20), world(c.c2x, c.c2y, 20)],
+      });
+    });
+
+    // The shooter's screen: its own copy of each shot, flown by game-core through the same (empty) space.
+    const screen = createSimulation({ seed: 1, botCount: 0, scoreLimit: 1e9 });
+    const shots: { p: Projectile; shown: boolean }[] = [];
+    const recent: InputFrame[] = [];
+    let lastUp = 0;
+    let seq = 0;
+    let trigger: { aimX: number; aimY: number; tick: number } | null = null;
+    let aim = { x: 0, y: 1 };
+    let nextShot = performance.now() + 1500;
+    let lastScreen = performance.now();
+    const start = performance.now();
+    const seconds = 20;
+    await new Promise<void>((resolve) => {
+      const loop = setInterval(() => {
+        const now = performance.now();
+        const seen = view(patches, now);
+        const head = room.sim.byId.get(sid)?.head;
+        if (seen && head && now >= nextShot && now - start < seconds * 1000) {
+          nextShot = now + 450;
+          const before = view(patches, now - 50) ?? seen;
+          const [hx, hy] = seen.circles[0] as Circle;
+          const vx = (hx - (before.circles[0]?.[0] ?? hx)) / 0.05;
+          const vy = (hy - (before.circles[0]?.[1] ?? hy)) / 0.05;
+          let flight = Math.hypot(hx - head.x, hy - head.y) / PROJECTILE_SPEED;
+          for (let k = 0; k < 3; k++)
+            flight = Math.hypot(hx + vx * flight - head.x, hy + vy * flight - head.y) / PROJECTILE_SPEED;
+          const len = Math.hypot(hx + vx * flight - head.x, hy + vy * flight - head.y);
+          aim = { x: (hx + vx * flight - head.x) / len, y: (hy + vy * flight - head.y) / len };
+          trigger = { aimX: aim.x, aimY: aim.y, tick: seen.tick };
+          const gap = head.r + PROJECTILE_RADIUS + 1;
+          const p = new Projectile(
+            -1,
+            sid,
+            0,
+            head.x + aim.x * gap,
+            head.y + aim.y * gap,
+            aim.x * PROJECTILE_SPEED,
+            aim.y * PROJECTILE_SPEED,
+            PROJECTILE_RADIUS,
+            40,
+          );
+          screen.projectiles.push(p);
+          shots.push({ p, shown: false });
+        }
+        // Fly the screen's shots in 5 ms steps; a hit is an overlap with the target as drawn.
+        while (now - lastScreen >= 5) {
+          lastScreen += 5;
+          for (const p of screen.projectiles) {
+            p.x += p.vx * 0.005;
+            p.y += p.vy * 0.005;
+          }
+          const drawn = view(patches, lastScreen);
+          for (const s of shots) {
+            if (s.shown || !drawn || !head) continue;
+            if (Math.hypot(s.p.x - head.x, s.p.y - head.y) > 2000) continue;
+            if (drawn.circles.some(([cx, cy, r]) => Math.hypot(cx - s.p.x, cy - s.p.y) < r + s.p.r))
+              s.shown = true;
+          }
+        }
+        if (now - start > seconds * 1000 + 1500) {
+          clearInterval(loop);
+          resolve();
+        }
+      }, 2);
+      // One frame per 25 ms input step, the last 3 per message, each delayed in order.
+      const sender = setInterval(() => {
+        const now = performance.now();
+        const seen = view(patches, now);
+        const frame: InputFrame = {
+          seq: seq++,
+          moveX: 0,
+          moveY: 0,
+          aimX: aim.x,
+          aimY: aim.y,
+          shoot: trigger !== null,
+        };
+        const tick = trigger?.tick ?? seen?.tick;
+        if (tick !== undefined) frame.viewTick = tick;
+        trigger = null;
+        recent.push(frame);
+        if (recent.length > 3) recent.shift();
+        const message = { frames: recent.slice() };
+        lastUp = Math.max(lastUp, now + delay());
+        setTimeout(() => shooter.client.send('input', message), lastUp - now);
+        if (now - start > seconds * 1000 + 1000) clearInterval(sender);
+      }, 25);
+    });
+    clearInterval(steer);
+    const fired = log.filter(
+      (e): e is Extract<SimEvent, { type: 'shot' }> => e.type === 'shot' && e.shooterId === sid,
+    );
+    const hit = new Set(
+      log
+        .filter((e) => e.type === 'hit' && e.shooterId === sid)
+        .map((e) => (e as { projectileId: number }).projectileId),
+    );
+    const pairs = shots
+      .slice(0, fired.length)
+      .map((s, i) => ({ shown: s.shown, hit: hit.has(fired[i]?.projectileId ?? -1) }));
+    const shown = pairs.filter((p) => p.shown);
+    const agreed = shown.filter((p) => p.hit).length;
+    console.info(
+      `lag compensation through the room at 150 ms RTT ± 40 ms: ${agreed}/${shown.length} shown hits confirmed ` +
+        `(${((100 * agreed) / Math.max(1, shown.length)).toFixed(1)} %), ${fired.length}/${shots.length} shots fired`,
+    );
+    expect(fired.length).toBe(shots.length);
+    expect(shown.length).toBeGreaterThan(15);
+    expect(agreed / shown.length).toBeGreaterThanOrEqual(0.9);
+  }, 60_000);
+});

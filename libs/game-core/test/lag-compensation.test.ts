@@ -1,0 +1,232 @@
+import { describe, expect, it } from 'vitest';
+import { MAX_REWIND_MS, PHYSICS_HZ } from '../src/rules/constants.js';
+import type { SimEvent } from '../src/sim/events.js';
+import { PoseHistory } from '../src/sim/history.js';
+import { Rng } from '../src/sim/prng.js';
+import { createSimulation } from '../src/sim/simulation.js';
+import { body, customWorld, regularPlanet, standOn } from './helpers.js';
+import { type Circles, type LagScenario, runLagScenario, type ShotOutcome } from './lag-harness.js';
+
+const NETWORK = { oneWayMs: 75, jitterMs: 40 } as const;
+
+describe('PoseHistory', () => {
+  it('holds every living character for its capacity in ticks, and nothing older or dead', () => {
+    const sim = createSimulation({ seed: 2, botCount: 2 });
+    expect(sim.history.capacity * (1000 / PHYSICS_HZ)).toBeGreaterThanOrEqual(MAX_REWIND_MS);
+    const history = new PoseHistory(10);
+    const out = new Float64Array(6);
+    const heads: number[] = [];
+    for (let i = 0; i < 30; i++) {
+      sim.step();
+      history.record(sim.tick, sim.characters);
+      heads.push(sim.characters[0]?.head.x ?? 0);
+    }
+    const id = sim.characters[0]?.id ?? '';
+    expect(history.at(id, sim.tick - 9, out)).toBe(true);
+    expect(out[0]).toBe(heads.at(-10));
+    expect(history.at(id, sim.tick - 10, out)).toBe(false);
+    expect(history.at(id, sim.tick + 1, out)).toBe(false);
+    const dead = sim.byId.get(id);
+    if (dead) {
+      dead.alive = false;
+      dead.respawnIn = 5;
+    }
+    sim.step();
+    history.record(sim.tick, sim.characters);
+    expect(history.at(id, sim.tick, out)).toBe(false);
+  });
+});
+
+describe('rewound shots', () => {
+  /** A shooter and a target 250 units above it; 220 ms ago the target was there, now it is 90+ right. */
+  function duel() {
+    const sim = createSimulation({ seed: 4, botCount: 0, scoreLimit: 1e9 });
+    sim.setWorld(customWorld([regularPlanet(0, 50_000, 50_000, 500, 32)]));
+    sim.addPlayer('S', 'S', 0);
+    sim.addPlayer('T', 'T', 1);
+    body(sim, 'S').placeAt(0, 0, 0);
+    body(sim, 'T').placeAt(0, 250, 0);
+    sim.advance(100);
+    const seenAt = sim.tick;
+    // Still for the shot's flight in the shooter's view, then off to the right.
+    sim.advance(60);
+    sim.setInput('T', { move: { x: 1, y: 0 }, aim: { x: 1, y: 0 }, shoot: false });
+    sim.advance(160);
+    return { sim, seenAt };
+  }
+  const hitsOn = (events: readonly SimEvent[]) =>
+    events.filter((e) => e.type === 'hit' && e.targetId === 'T').length;
+
+  it('meet the target where the shooter saw it, not where it is now', () => {
+    const { sim, seenAt } = duel();
+    expect(body(sim, 'T').x).toBeGreaterThan(90);
+    // Aimed straight up, at where the target was 220 ms ago.
+    sim.setInput('S', { move: { x: 0, y: 0 }, aim: { x: 0, y: 1 }, shoot: true, viewTick: seenAt });
+    expect(body(sim, 'S').rewindTicks).toBe(sim.tick - seenAt);
+    expect(hitsOn(sim.advance(400))).toBe(1);
+  });
+
+  it('without a view tick the same shot misses (the target has moved on)', () => {
+    const { sim } = duel();
+    sim.setInput('S', { move: { x: 0, y: 0 }, aim: { x: 0, y: 1 }, shoot: true });
+    expect(hitsOn(sim.advance(400))).toBe(0);
+  });
+
+  it('rewind at most MAX_REWIND_MS, whatever the view tick claims', () => {
+    const { sim } = duel();
+    sim.setInput('S', { move: { x: 0, y: 0 }, aim: { x: 0, y: 1 }, shoot: true, viewTick: 0 });
+    expect(body(sim, 'S').rewindTicks).toBe(sim.maxRewindTicks);
+    expect(sim.maxRewindTicks).toBe((MAX_REWIND_MS / 1000) * PHYSICS_HZ);
+    // A view from the future is no rewind.
+    sim.setInput('S', { move: { x: 0, y: 0 }, aim: { x: 0, y: 1 }, shoot: true, viewTick: sim.tick + 100 });
+    expect(body(sim, 'S').rewindTicks).toBe(0);
+  });
+});
+
+/** Open space (the only planet far away), a target flying at random around 700 units ahead. */
+function openField(seed: number, compensate = true): LagScenario {
+  const rng = new Rng(seed * 7 + 1);
+  let change = 0;
+  let dir = { x: 0, y: 0 };
+  const shots: number[] = [];
+  for (let t = 1000; t < 25_000; t += 450) shots.push(t);
+  return {
+    world: customWorld([regularPlanet(0, 50_000, 50_000, 500, 32)]),
+    shooterAt: { x: 0, y: 0 },
+    targetAt: { x: 0, y: 700 },
+    targetMove: (ms, at) => {
+      if (ms >= change) {
+        const a = rng.next() * Math.PI * 2;
+        const speed = rng.next() < 0.2 ? 0 : 0.4 + rng.next() * 0.6;
+        // Back toward the middle when far out, so the duel stays at 300–1100 units.
+        const home = Math.hypot(at.x, at.y - 700) > 400 ? Math.atan2(700 - at.y, -at.x) : a;
+        dir = { x: Math.cos(home) * speed, y: Math.sin(home) * speed };
+        change = ms + 300 + rng.next() * 600;
+      }
+      return dir;
+    },
+    shots,
+    seed,
+    compensate,
+    ...NETWORK,
+  };
+}
+
+function agreement(outcomes: readonly ShotOutcome[]) {
+  const shown = outcomes.filter((o) => o.screenHit);
+  const agreed = shown.filter((o) => o.serverHit).length;
+  return { shots: outcomes.length, shown: shown.length, agreed, rate: agreed / Math.max(1, shown.length) };
+}
+
+describe('lag compensation at 150 ms round trip ± 40 ms jitter', () => {
+  it('hits ≥ 95 % of the shots whose screen showed a hit on an interpolated enemy', () => {
+    const outcomes = [1, 2, 3, 4].flatMap((seed) => runLagScenario(openField(seed)));
+    const open = agreement(outcomes);
+    const rewinds = outcomes.map((o) => o.rewind * (1000 / PHYSICS_HZ)).sort((a, b) => a - b);
+    console.info(
+      `lag compensation, open field: ${open.agreed}/${open.shown} shown hits confirmed ` +
+        `(${(open.rate * 100).toFixed(1)} %), ${open.shots} shots; rewind p50 ` +
+        `${rewinds[Math.floor(rewinds.length / 2)]} ms, p05 ${rewinds[Math.floor(rewinds.length * 0.05)]} p95 ${rewinds[Math.floor(rewinds.length * 0.95)]} max ${rewinds.at(-1)} ms`,
+    );
+    expect(open.shown).toBeGreaterThan(100);
+    expect(open.rate).toBeGreaterThanOrEqual(0.95);
+    expect(rewinds.at(-1)).toBeLessThanOrEqual(MAX_REWIND_MS);
+  });
+
+  it('would be caught if hits were decided where the target is now: far fewer shown hits confirmed', () => {
+    const outcomes = [1, 2].flatMap((seed) => runLagScenario(openField(seed, false)));
+    const off = agreement(outcomes);
+    console.info(`without compensation: ${off.agreed}/${off.shown} (${(off.rate * 100).toFixed(1)} %)`);
+    expect(off.rate).toBeLessThan(0.8);
+  });
+});
+
+/**
+ * Both stand on a planet of radius 600: the shooter on top, the target a little down the slope in
+ * view. The target then walks down and around, over the horizon (the planet itself is the cover),
+ * and stays there. The shooter keeps shooting at it as drawn.
+ */
+const COVER = { x: 0, y: 0, r: 600 };
+
+/** Distance from point (px, py) to the segment (ax, ay)–(bx, by). */
+function segmentDistance(px: number, py: number, ax: number, ay: number, bx: number, by: number): number {
+  const dx = bx - ax;
+  const dy = by - ay;
+  const f = Math.max(0, Math.min(1, ((px - ax) * dx + (py - ay) * dy) / (dx * dx + dy * dy)));
+  return Math.hypot(ax + dx * f - px, ay + dy * f - py);
+}
+
+function coverRun(seed: number, phase: number): LagScenario {
+  const shots: number[] = [];
+  for (let t = 1200 + phase; t < 4000; t += 160) shots.push(t);
+  const planet = regularPlanet(0, COVER.x, COVER.y, COVER.r, 64);
+  return {
+    world: customWorld([planet]),
+    shooterAt: { x: 0, y: 0 },
+    targetAt: { x: 0, y: 0 },
+    setup: (server) => {
+      standOn(body(server, 'S'), planet, Math.PI / 2);
+      standOn(body(server, 'T'), planet, (75 * Math.PI) / 180);
+    },
+    // Still until 1.6 s, then down the slope (clockwise) until well over the horizon.
+    targetMove: (ms, at) => {
+      const a = Math.atan2(at.y, at.x);
+      if (ms < 1600 || a < (20 * Math.PI) / 180) return { x: 0, y: 0 };
+      return { x: Math.sin(a), y: -Math.cos(a) };
+    },
+    // In cover: every line from the shooter's head to any part of the target (grown by the
+    // projectile's radius) crosses the planet, taken slightly smaller than its 64-gon.
+    hidden: (target: Circles, from) =>
+      target.every(([x, y, r]) => {
+        const d = Math.hypot(x - from.x, y - from.y);
+        const nx = (-(y - from.y) / d) * (r + 20);
+        const ny = ((x - from.x) / d) * (r + 20);
+        return [-1, 0, 1].every(
+          (k) => segmentDistance(COVER.x, COVER.y, from.x, from.y, x + nx * k, y + ny * k) < COVER.r * 0.98,
+        );
+      }),
+    shots,
+    seed,
+    durationMs: 5000,
+    ...NETWORK,
+  };
+}
+
+function coverFigures(oneWayMs: number) {
+  const outcomes: ShotOutcome[] = [];
+  for (let seed = 1; seed <= 16; seed++)
+    outcomes.push(...runLagScenario({ ...coverRun(seed, (seed * 10) % 160), oneWayMs }));
+  const longHidden = outcomes.filter((o) => o.hiddenMs > MAX_REWIND_MS);
+  const justHidden = outcomes.filter((o) => o.hiddenMs > 0 && o.hiddenMs <= MAX_REWIND_MS);
+  const figures = {
+    longHidden: longHidden.length,
+    longHiddenHits: longHidden.filter((o) => o.serverHit).length,
+    longHiddenShown: longHidden.filter((o) => o.screenHit).length,
+    justHidden: justHidden.length,
+    justHiddenHits: justHidden.filter((o) => o.serverHit).length,
+    open: agreement(outcomes.filter((o) => o.hiddenMs === 0)),
+  };
+  console.info(
+    `lag compensation, cover at ${oneWayMs * 2} ms RTT ± 40: ${figures.longHiddenHits}/${figures.longHidden} hits on ` +
+      `targets in cover > ${MAX_REWIND_MS} ms on the server (${figures.longHiddenShown} of them shown as hits on ` +
+      `the shooter's screen); in cover ≤ ${MAX_REWIND_MS} ms: ${figures.justHiddenHits}/${figures.justHidden} hit; ` +
+      `in the open: ${figures.open.agreed}/${figures.open.shown} shown hits confirmed`,
+  );
+  return figures;
+}
+
+describe('cover: dodging over the horizon of a planet', () => {
+  it('at 150 ms RTT ± 40 ms: no hit on a target in cover on the server longer than the bound', () => {
+    const f = coverFigures(75);
+    expect(f.longHidden).toBeGreaterThan(100);
+    expect(f.longHiddenHits).toBe(0);
+    expect(f.open.shown).toBeGreaterThan(50);
+    expect(f.open.rate).toBeGreaterThan(0.85);
+  });
+
+  it('at 400 ms RTT (beyond the bound) as well', () => {
+    const f = coverFigures(200);
+    expect(f.longHidden).toBeGreaterThan(100);
+    expect(f.longHiddenHits).toBe(0);
+  });
+});

@@ -1,0 +1,235 @@
+import type { InputFrame } from '../src/protocol/messages.js';
+import { PROJECTILE_RADIUS, PROJECTILE_SPEED, TEAM_DECLA, TEAM_RED } from '../src/rules/constants.js';
+import { stepProjectiles } from '../src/sim/combat.js';
+import { InputStream, ticksPerInput } from '../src/sim/input-stream.js';
+import { Rng } from '../src/sim/prng.js';
+import { Projectile } from '../src/sim/projectile.js';
+import { createSimulation, type Simulation } from '../src/sim/simulation.js';
+import type { World } from '../src/sim/world.js';
+import { body } from './helpers.js';
+
+/*
+ * A shooter and a target on a server simulation, the shooter's client behind a fake network
+ * (in-order delivery like a WebSocket, uniform jitter). The client draws the target 100 ms in the
+ * past from 20 Hz patches (stamps smoothed like the game's snapshot buffer), aims at it with lead,
+ * and flies its own copy of each shot with game-core's projectile code to decide whether its screen
+ * shows a hit. Its input stream (one frame per 25 ms, the last 3 per message, with `viewTick`)
+ * goes through the server's InputStream. Deterministic for a seed.
+ */
+
+/** Circles of the target as drawn: head, left foot, right foot (x, y, r). */
+export type Circles = [number, number, number][];
+
+export interface LagScenario {
+  world: World;
+  shooterAt: { x: number; y: number };
+  targetAt: { x: number; y: number };
+  /** Target's walk direction at server time `ms`. */
+  targetMove: (ms: number, target: { x: number; y: number }) => { x: number; y: number };
+  /** Client times (ms) the shooter pulls the trigger. */
+  shots: readonly number[];
+  oneWayMs: number;
+  jitterMs: number;
+  seed: number;
+  /** Places the characters differently (e.g. on a planet) after the default placement. */
+  setup?: (server: Simulation) => void;
+  /** Whether the target is in cover from the shooter (head at `from`); reported per shot. */
+  hidden?: (target: Circles, from: { x: number; y: number }) => boolean;
+  /** Send `viewTick` (lag compensation on). @defaultValue true */
+  compensate?: boolean;
+  durationMs?: number;
+}
+
+export interface ShotOutcome {
+  /** Client time the trigger was pulled. */
+  at: number;
+  screenHit: boolean;
+  serverHit: boolean;
+  /** Server tick the shot was fired at, and its rewind in ticks. */
+  firedTick: number;
+  rewind: number;
+  /** How long the target had been in cover on the server when the shot was fired (ms; 0: visible). */
+  hiddenMs: number;
+}
+
+interface Patch {
+  stamp: number;
+  tick: number;
+  circles: Circles;
+}
+
+const INTERP_MS = 100;
+const PATCH_MS = 50;
+
+function circlesOf(sim: Simulation, id: string): Circles {
+  return body(sim, id).circles.map((c) => [c.x, c.y, c.r]);
+}
+
+/** The target as drawn at client time `now`: interpolated `INTERP_MS` in the past. */
+function view(patches: readonly Patch[], now: number): { tick: number; circles: Circles } | null {
+  const t = now - INTERP_MS;
+  if (patches.length === 0) return null;
+  let i = patches.length - 1;
+  while (i > 0 && (patches[i] as Patch).stamp > t) i--;
+  const a = patches[i] as Patch;
+  const b = patches[Math.min(i + 1, patches.length - 1)] as Patch;
+  const f = b === a ? 0 : Math.min(1, Math.max(0, (t - a.stamp) / (b.stamp - a.stamp)));
+  const mix = (x: number, y: number) => x + (y - x) * f;
+  return {
+    tick: mix(a.tick, b.tick),
+    circles: a.circles.map((c, k) => {
+      const d = b.circles[k] as [number, number, number];
+      return [mix(c[0], d[0]), mix(c[1], d[1]), c[2]];
+    }),
+  };
+}
+
+/** Runs the scenario; one outcome per shot the server fired. */
+export function runLagScenario(s: LagScenario): ShotOutcome[] {
+  const rng = new Rng(s.seed);
+  const delay = () => s.oneWayMs + (rng.next() * 2 - 1) * s.jitterMs;
+  const server = createSimulation({ seed: 1, botCount: 0, scoreLimit: 1e9 });
+  server.setWorld(s.world);
+  server.addPlayer('S', 'S', TEAM_DECLA);
+  server.addPlayer('T', 'T', TEAM_RED);
+  body(server, 'S').placeAt(s.shooterAt.x, s.shooterAt.y, 0);
+  body(server, 'T').placeAt(s.targetAt.x, s.targetAt.y, 0);
+  s.setup?.(server);
+  // The shooter's screen flies its shots through the same world (no characters there).
+  const screen = createSimulation({ seed: 1, botCount: 0, scoreLimit: 1e9 });
+  screen.setWorld(s.world);
+
+  const stream = new InputStream();
+  const every = ticksPerInput(server.options.stepHz);
+  server.beforeStep = (tick) => {
+    if (tick % every !== 0) return;
+    const f = stream.next();
+    if (f)
+      server.setInput('S', {
+        move: { x: 0, y: 0 },
+        aim: { x: f.aimX, y: f.aimY },
+        shoot: f.shoot,
+        viewTick: f.viewTick,
+      });
+  };
+  const up: { at: number; frames: InputFrame[] }[] = [];
+  const down: { at: number; tick: number; circles: Circles }[] = [];
+  const patches: Patch[] = [];
+  const recent: InputFrame[] = [];
+  const screenShots: { projectile: Projectile; shot: number }[] = [];
+  const outcomes: { at: number; screenHit: boolean }[] = [];
+  const fired: { projectileId: number; tick: number; rewind: number; hiddenMs: number }[] = [];
+  let hiddenSince = -1;
+  const hits = new Set<number>();
+  let lastUp = 0;
+  let lastDown = 0;
+  let seq = 0;
+  let nextShot = 0;
+  let trigger = false;
+  let triggerView = 0;
+  let aim = { x: 0, y: 1 };
+  const duration = s.durationMs ?? (s.shots.at(-1) ?? 0) + 2500;
+
+  for (let now = 0; now <= duration; now++) {
+    // Server: deliver inputs, move the target, step 1 ms, patch every 50 ms.
+    while (up.length > 0 && (up[0]?.at ?? 0) <= now) stream.offer(up.shift()?.frames ?? []);
+    const t = body(server, 'T');
+    const move = s.targetMove(now, t);
+    server.setInput('T', { move, aim: { x: 1, y: 0 }, shoot: false });
+    for (const e of server.advance(1)) {
+      if (e.type === 'shot' && e.shooterId === 'S') {
+        const p = server.projectiles.find((q) => q.id === e.projectileId);
+        const hiddenMs = hiddenSince < 0 ? 0 : (e.tick - hiddenSince) * (1000 / server.options.stepHz);
+        fired.push({ projectileId: e.projectileId, tick: e.tick, rewind: p?.rewind ?? 0, hiddenMs });
+      }
+      if (e.type === 'hit' && e.shooterId === 'S' && e.targetId === 'T') hits.add(e.projectileId);
+    }
+    // The target never dies: every hit is counted, none ends the scene.
+    t.health = 100;
+    const inCover = s.hidden?.(circlesOf(server, 'T'), body(server, 'S').head) ?? false;
+    if (!inCover) hiddenSince = -1;
+    else if (hiddenSince < 0) hiddenSince = server.tick;
+    if (now % PATCH_MS === 0) {
+      lastDown = Math.max(lastDown, now + delay());
+      down.push({ at: lastDown, tick: server.tick, circles: circlesOf(server, 'T') });
+    }
+    // Client: receive patches (stamps follow the 50 ms rhythm, drifting 10 % toward arrivals).
+    while (down.length > 0 && (down[0]?.at ?? 0) <= now) {
+      const d = down.shift() as (typeof down)[number];
+      const last = patches.at(-1);
+      let stamp = now;
+      if (last) {
+        const expected = last.stamp + PATCH_MS;
+        const drift = now - expected;
+        stamp = Math.abs(drift) > PATCH_MS * 4 ? now : Math.min(now, expected + drift * 0.1);
+      }
+      patches.push({ stamp, tick: d.tick, circles: d.circles });
+    }
+    const seen = view(patches, now);
+    // Trigger pulled: aim at the drawn target's head, leading it by its drawn velocity.
+    if (seen && nextShot < s.shots.length && now >= (s.shots[nextShot] ?? 0)) {
+      const before = view(patches, now - 50) ?? seen;
+      const head = body(server, 'S').head;
+      const [hx, hy] = seen.circles[0] as [number, number, number];
+      const vx = (hx - (before.circles[0]?.[0] ?? hx)) / 0.05;
+      const vy = (hy - (before.circles[0]?.[1] ?? hy)) / 0.05;
+      let flight = Math.hypot(hx - head.x, hy - head.y) / PROJECTILE_SPEED;
+      for (let k = 0; k < 3; k++)
+        flight = Math.hypot(hx + vx * flight - head.x, hy + vy * flight - head.y) / PROJECTILE_SPEED;
+      const ax = hx + vx * flight - head.x;
+      const ay = hy + vy * flight - head.y;
+      const len = Math.hypot(ax, ay);
+      aim = { x: ax / len, y: ay / len };
+      trigger = true;
+      triggerView = seen.tick;
+      const gap = head.r + PROJECTILE_RADIUS + 1;
+      const p = new Projectile(
+        -1,
+        'S',
+        TEAM_DECLA,
+        head.x + aim.x * gap,
+        head.y + aim.y * gap,
+        aim.x * PROJECTILE_SPEED,
+        aim.y * PROJECTILE_SPEED,
+        PROJECTILE_RADIUS,
+        40,
+      );
+      screen.projectiles.push(p);
+      screenShots.push({ projectile: p, shot: outcomes.length });
+      outcomes.push({ at: now, screenHit: false });
+      nextShot++;
+    }
+    // The screen's own shots fly on at the physics rate; a hit is an overlap with the target as drawn.
+    if (now % 5 === 0) stepProjectiles(screen, 0.005);
+    if (seen && now % 5 === 0) {
+      for (const { projectile: p, shot } of screenShots) {
+        if (!p.alive) continue;
+        for (const [cx, cy, r] of seen.circles) {
+          if (Math.hypot(cx - p.x, cy - p.y) < r + p.r) {
+            (outcomes[shot] as { screenHit: boolean }).screenHit = true;
+            p.alive = false;
+          }
+        }
+      }
+    }
+    // One input frame per 25 ms step; the trigger is held for the step it was pulled in.
+    if (now % 25 === 0) {
+      const frame: InputFrame = { seq: seq++, moveX: 0, moveY: 0, aimX: aim.x, aimY: aim.y, shoot: trigger };
+      // The view of the moment the trigger was pulled, else of now.
+      if ((s.compensate ?? true) && seen) frame.viewTick = trigger ? triggerView : seen.tick;
+      trigger = false;
+      recent.push(frame);
+      if (recent.length > 3) recent.shift();
+      lastUp = Math.max(lastUp, now + delay());
+      up.push({ at: lastUp, frames: recent.slice() });
+    }
+  }
+  return fired.slice(0, outcomes.length).map((f, i) => ({
+    at: outcomes[i]?.at ?? 0,
+    screenHit: outcomes[i]?.screenHit ?? false,
+    serverHit: hits.has(f.projectileId),
+    firedTick: f.tick,
+    rewind: f.rewind,
+    hiddenMs: f.hiddenMs,
+  }));
+}
