@@ -23,6 +23,7 @@ import {
 } from 'three-sdf2d';
 import { lightScenes } from './light-scenes.js';
 import { metaClusterCircles } from './meta-cluster.js';
+import { reliefScenes } from './relief-scenes.js';
 
 const V = (x: number, y: number) => new THREE.Vector2(x, y);
 const red = 0xff0000;
@@ -154,4 +155,5 @@ export const scenes: Record<string, () => Scene> = {
     return { drawables };
   },
   ...lightScenes,
+  ...reliefScenes,
 };

@@ -45,6 +45,7 @@ export {
   InvertedTunnel,
   invertedTunnelDescriptor,
 } from './drawables/segments.js';
+export { type Relief } from './drawables/relief.js';
 export { Shape, type ShapeColorOptions } from './drawables/shape.js';
 export * from './effects/index.js';
 export { defineLight, Light, type LightDescriptor, type LightDescriptorInput } from './lights/descriptor.js';

@@ -1,6 +1,7 @@
 import type { Color, Vector2 } from 'three';
 import type { ViewTransform } from './coordinates.js';
 import type { PropertyLayout } from './drawables/descriptor.js';
+import { reliefWidth } from './drawables/relief.js';
 import type { Shape } from './drawables/shape.js';
 
 type Values = Record<string, unknown>;
@@ -43,19 +44,26 @@ export function packProperties(
   }
 }
 
-/** Slot 0 of a shape: RGBA, or (paletteIndex, 0, 0, −1) for palette colours. */
-export function packShapeColor(shape: Shape, out: Float32Array, base: number): void {
+const byte = (v: number) => Math.round(Math.min(1, Math.max(0, v)) * 255);
+
+/**
+ * Slot 0 of a shape: (colour, opacity, relief width, reserved). The colour is RGB as one 24-bit
+ * integer (r + 256 g + 65536 b, exact in float32; the field stores 8 bits per channel anyway) and
+ * the opacity, or (paletteIndex, −1) for palette colours. Returns whether the shape has a relief.
+ */
+export function packShapeColor(shape: Shape, out: Float32Array, base: number): boolean {
   if (shape.paletteIndex >= 0) {
     out[base] = shape.paletteIndex;
-    out[base + 1] = 0;
-    out[base + 2] = 0;
-    out[base + 3] = -1;
+    out[base + 1] = -1;
   } else {
-    out[base] = shape.color.r;
-    out[base + 1] = shape.color.g;
-    out[base + 2] = shape.color.b;
-    out[base + 3] = shape.opacity;
+    const c = shape.color;
+    out[base] = byte(c.r) + 256 * byte(c.g) + 65536 * byte(c.b);
+    out[base + 1] = Math.min(1, Math.max(0, shape.opacity));
   }
+  const width = reliefWidth(shape.relief, shape.descriptor.innerRadius(shape));
+  out[base + 2] = width;
+  out[base + 3] = 0;
+  return width !== 0;
 }
 
 /** Distance from a point to an axis-aligned rectangle (0 inside). */

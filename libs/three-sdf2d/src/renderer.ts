@@ -94,6 +94,8 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
   private readonly extraTypes: ShapeDescriptor[];
   private disposed = false;
   private readonly fieldSize = new Vector2();
+  /** Some visible shape had a relief in the last distance pass. */
+  private reliefVisible = false;
   /** How the field and light sums are stored (resolved from the `fieldEncoding` option). */
   readonly fieldEncoding: FieldEncoding;
 
@@ -248,6 +250,7 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
         field: {
           color: field.color,
           distance: field.distance,
+          relief: this.reliefVisible ? field.relief : null,
           used: field.used,
           size: this.fieldSize,
           decodeScale: this.distance.decodeScale,
@@ -297,6 +300,7 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     for (const name of frame.textureNames()) frame.setTexture(name, this.textureFor(name));
     const plan = this.planner.plan(this.shapes, this.view, this.settings, this.field.used.x);
     this.distance.render(this.renderer, plan, this.field);
+    this.reliefVisible = plan.relief;
     const stats = Object.assign(this.stats, plan.stats);
     stats.chunkedTiles = this.distance.chunkedTiles;
     stats.distanceWidth = this.field.used.x;

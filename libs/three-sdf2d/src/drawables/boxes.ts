@@ -19,6 +19,7 @@ float sdf(vec2 p, vec2 center, vec2 size, float rotation) { return sdfBox(p, cen
   lowerBound: (s, p) => p.distanceTo(s.center) - 0.5 * Math.hypot(s.size.x, s.size.y),
   // The inscribed disc lies inside the box (rounded corners do not reach it).
   upperBound: (s, p) => p.distanceTo(s.center) - 0.5 * Math.min(Math.abs(s.size.x), Math.abs(s.size.y)),
+  innerRadius: (s) => 0.5 * Math.min(Math.abs(s.size.x), Math.abs(s.size.y)),
 });
 
 /** A rectangle of full `size`, rotated counter-clockwise by `rotation` radians around `center`. */
@@ -46,6 +47,7 @@ float sdf(vec2 p, vec2 center, vec2 size, float rotation, float r) {
   lowerBound: (s, p) => p.distanceTo(s.center) - 0.5 * Math.hypot(s.size.x, s.size.y),
   // The inscribed disc lies inside the box (rounded corners do not reach it).
   upperBound: (s, p) => p.distanceTo(s.center) - 0.5 * Math.min(Math.abs(s.size.x), Math.abs(s.size.y)),
+  innerRadius: (s) => 0.5 * Math.min(Math.abs(s.size.x), Math.abs(s.size.y)),
 });
 
 /** A rotated rectangle with rounded corners of `cornerRadius`. */

@@ -14,6 +14,7 @@ export const circleDescriptor = defineShape<Circle>({
   glsl: circleGlsl,
   lowerBound: discDistance,
   upperBound: discDistance,
+  innerRadius: (s) => s.radius,
   steps: [0, 1, 2, 4, 8, 16, 32, 64],
 });
 
@@ -57,6 +58,7 @@ export const metaCircleDescriptor = defineShape<MetaCircle>({
   lowerBound: (s, p) => p.distanceTo(s.center) - s.radius - META_CIRCLE_SMOOTHING * 8,
   // The smooth union is never above any member's own distance.
   upperBound: discDistance,
+  innerRadius: (s) => s.radius,
 });
 
 /** A circle that melts into nearby MetaCircles (smooth union). */
@@ -87,6 +89,7 @@ export const hexagonDescriptor = defineShape<Hexagon>({
   lowerBound: (s, p) => p.distanceTo(s.center) - s.radius,
   // The inscribed disc (radius = apothem) lies inside the hexagon.
   upperBound: (s, p) => p.distanceTo(s.center) - s.radius * 0.866025404,
+  innerRadius: (s) => s.radius * 0.866025404,
 });
 
 /** A regular hexagon with flat top and bottom; `radius` is centre to corner. */

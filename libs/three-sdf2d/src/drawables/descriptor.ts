@@ -41,6 +41,11 @@ export interface ShapeDescriptorInput<S> {
    * nearest anywhere in them, which matters in crowded scenes. Ignored for inverted types.
    */
   readonly upperBound?: (shape: S, p: Vector2) => number;
+  /**
+   * Optional radius of the largest disc inside the shape (the depth of its deepest point): the
+   * height a `'dome'` relief rises to. Without it a dome rises over the field's clamp distance.
+   */
+  readonly innerRadius?: (shape: S) => number;
   /** @defaultValue `'union'` */
   readonly combine?: CombineMode;
   /** Names of `settings.textures` entries the GLSL samples as `uniform sampler2D <name>`. */
@@ -66,6 +71,8 @@ export interface ShapeDescriptor<S = unknown> {
   lowerBound(shape: S, p: Vector2): number;
   /** CPU upper bound; `Infinity` when the type gives none. */
   upperBound(shape: S, p: Vector2): number;
+  /** Inner radius for a dome relief; −1 when the type gives none. */
+  innerRadius(shape: S): number;
 }
 
 /** Where a property sits in an object's packed vec4 data. */
@@ -138,6 +145,7 @@ export function defineShape<S>(input: ShapeDescriptorInput<S>): ShapeDescriptor<
     glsl: input.glsl,
     lowerBound: input.lowerBound,
     upperBound: input.upperBound ?? (() => Number.POSITIVE_INFINITY),
+    innerRadius: input.innerRadius ?? (() => -1),
     combine: input.combine ?? 'union',
     textures: input.textures ?? [],
     steps: input.steps ?? [0, 1, 2, 4, 8, 16, 32],

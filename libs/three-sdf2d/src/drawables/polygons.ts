@@ -31,6 +31,31 @@ export function boundingCircleDistance(vertices: readonly Vector2[], p: Vector2)
   return Math.hypot(p.x - cx, p.y - cy) - r;
 }
 
+/**
+ * Depth of the vertices' centroid below the outline (a lower estimate of the inner radius, exact
+ * for regular polygons), or −1 when the centroid lies outside (some concave polygons).
+ */
+export function centroidDepth(vertices: readonly Vector2[]): number {
+  let cx = 0;
+  let cy = 0;
+  for (const v of vertices) {
+    cx += v.x / vertices.length;
+    cy += v.y / vertices.length;
+  }
+  let nearest = Number.POSITIVE_INFINITY;
+  let inside = false;
+  for (let i = 0, j = vertices.length - 1; i < vertices.length; j = i, i++) {
+    const a = vertices[i]!;
+    const b = vertices[j]!;
+    const ex = b.x - a.x;
+    const ey = b.y - a.y;
+    const t = Math.min(1, Math.max(0, ((cx - a.x) * ex + (cy - a.y) * ey) / Math.max(ex * ex + ey * ey, 1e-12)));
+    nearest = Math.min(nearest, Math.hypot(cx - a.x - ex * t, cy - a.y - ey * t));
+    if (a.y > cy !== b.y > cy && cx < a.x + ((cy - a.y) / (b.y - a.y)) * ex) inside = !inside;
+  }
+  return inside ? nearest : -1;
+}
+
 const polygons = new Map<number, ShapeDescriptor<Polygon>>();
 const noisyPolygons = new Map<number, ShapeDescriptor<NoisyPolygon>>();
 
@@ -43,6 +68,7 @@ export function polygonDescriptor(n: number): ShapeDescriptor<Polygon> {
       properties: { vertices: { kind: 'position', count: n } },
       glsl: `${polygonGlsl(n)}\nfloat sdf(vec2 p, vec2 v[${n}]) { return sdfPolygon(p, v); }`,
       lowerBound: (s, p) => boundingCircleDistance(s.vertices, p),
+      innerRadius: (s) => centroidDepth(s.vertices),
       steps: [0, 1, 2, 4, 8, 16],
     });
     polygons.set(n, d);
@@ -69,6 +95,7 @@ float sdf(vec2 p, vec2 v[${n}], vec2 offset, float amplitude, float scale) {
   return sdfPolygon(p, v) + amplitude * (2.0 * n - 1.0);
 }`,
       lowerBound: (s, p) => boundingCircleDistance(s.vertices, p) - Math.abs(s.noiseAmplitude),
+      innerRadius: (s) => centroidDepth(s.vertices),
       steps: [0, 1, 2, 4, 8, 16],
     });
     noisyPolygons.set(n, d);

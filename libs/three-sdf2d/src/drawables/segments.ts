@@ -16,6 +16,7 @@ export const capsuleDescriptor = defineShape<Capsule>({
   // Exact, so both bounds.
   lowerBound: capsuleDistance,
   upperBound: capsuleDistance,
+  innerRadius: (s) => s.radius,
 });
 
 /** A segment with round caps (a stadium). */
@@ -61,6 +62,7 @@ float sdf(vec2 p, vec2 a, vec2 b, float ra, float rb) { return sdfTapered(p, a, 
   lowerBound: taperedBound,
   // Both end discs lie inside the droplet.
   upperBound: (s, p) => Math.min(p.distanceTo(s.from) - s.fromRadius, p.distanceTo(s.to) - s.toRadius),
+  innerRadius: (s) => Math.max(s.fromRadius, s.toRadius),
 });
 
 /** A tapered capsule from a circle of `fromRadius` at `from` to one of `toRadius` at `to`. */

@@ -1,5 +1,6 @@
 import { Color, type ColorRepresentation, type Vector2 } from 'three';
 import type { ShapeDescriptor } from './descriptor.js';
+import type { Relief } from './relief.js';
 
 /** Colour options shared by every shape. */
 export interface ShapeColorOptions {
@@ -9,6 +10,8 @@ export interface ShapeColorOptions {
   opacity?: number;
   /** Palette entry to use instead of `color`; −1 means "use `color`". @defaultValue −1 */
   paletteIndex?: number;
+  /** 2.5D shading from the field: `'none'`, `'dome'` or `{ kind: 'bevel', width }`. @defaultValue `'none'` */
+  relief?: Relief;
 }
 
 /**
@@ -25,11 +28,17 @@ export abstract class Shape {
   paletteIndex: number;
   /** Hidden shapes are skipped on the CPU. */
   visible = true;
+  /**
+   * Height profile the lights shade (see {@link Relief}): lights then use N·L inside the shape
+   * (rim light, highlights). `'none'` is sdf-2d's flat look.
+   */
+  relief: Relief;
 
   constructor(options: ShapeColorOptions = {}) {
     this.color = new Color(options.color ?? 0xffffff);
     this.opacity = options.opacity ?? 1;
     this.paletteIndex = options.paletteIndex ?? -1;
+    this.relief = options.relief ?? 'none';
   }
 
   /** A lower bound of the distance from world point `p` to this shape (never above the truth). */

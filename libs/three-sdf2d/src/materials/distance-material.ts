@@ -21,6 +21,8 @@ export class DistanceFrameUniforms {
   readonly u_paletteSize = { value: 256 };
   readonly u_solid = { value: 0 };
   readonly u_solidColor = { value: new Vector4(1, 1, 1, 1) };
+  /** −1 in an inverted world (solid where the field is positive): relief depth is measured into solid. */
+  readonly u_reliefSign = { value: 1 };
   private readonly textures = new Map<string, IUniform<Texture | null>>();
 
   /** Field clamp distance D in world units (also the depth range of chunk draws). */
@@ -112,6 +114,7 @@ export class DistanceMaterial extends RawShaderMaterial {
       u_paletteSize: frame.u_paletteSize,
       u_solid: frame.u_solid,
       u_solidColor: frame.u_solidColor,
+      u_reliefSign: frame.u_reliefSign,
     };
     const slots = counts.map((count, t): TypeSlot | undefined => {
       const type = types[t]!;

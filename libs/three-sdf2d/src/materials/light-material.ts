@@ -8,6 +8,8 @@ import { fullScreenVertexShader } from '../shaders/lights-glsl.js';
 export interface FieldTextures {
   readonly color: Texture;
   readonly distance: Texture;
+  /** The relief attachment, or null when no visible shape has a relief (relief shading off). */
+  readonly relief: Texture | null;
   /** Texels in use and the texture's full size (it only grows). */
   readonly used: Vector2;
   readonly size: Vector2;

@@ -1,5 +1,8 @@
 import { type Color, GLSL3, NormalBlending, RawShaderMaterial, type Texture, Vector2, Vector3 } from 'three';
+import type { LightDescriptor } from '../lights/descriptor.js';
+import type { LightBuffer } from '../lights/light-buffer.js';
 import { fullScreenVertexShader, shadingFragmentShader } from '../shaders/lights-glsl.js';
+import { reliefChunk } from '../shaders/relief-glsl.js';
 import type { FieldTextures } from './light-material.js';
 
 /** The light pass's two sums and the part of their target in use. */
@@ -46,14 +49,29 @@ export class ShadingMaterial extends RawShaderMaterial {
     u_ground: { value: new Vector3() },
     u_fieldTexel: { value: new Vector2(1, 1) },
     u_fieldClamp: { value: 1 },
+    u_reliefField: { value: null as Texture | null },
+    u_reliefTexelUv: { value: new Vector2(1, 1) },
+    u_reliefTexelWorld: { value: new Vector2(1, 1) },
+    u_viewSize: { value: new Vector2(1, 1) },
+    u_lightData: { value: null as Texture | null },
+    u_lightList: { value: null as Texture | null },
+    u_lightTiles: { value: null as Texture | null },
+    u_lightGrid: { value: 1 },
   };
 
-  constructor({ byteField = false }: { readonly byteField?: boolean } = {}) {
+  constructor({
+    byteField = false,
+    types = [],
+  }: {
+    readonly byteField?: boolean;
+    /** Light types in light-data order: relief shading evaluates them per pixel. */
+    readonly types?: readonly LightDescriptor[];
+  } = {}) {
     super({
       name: 'three-sdf2d.shading',
       glslVersion: GLSL3,
       vertexShader: fullScreenVertexShader,
-      fragmentShader: shadingFragmentShader(byteField),
+      fragmentShader: shadingFragmentShader(byteField, reliefChunk(types)),
       depthTest: false,
       depthWrite: false,
       transparent: true,
@@ -72,6 +90,27 @@ export class ShadingMaterial extends RawShaderMaterial {
     u.u_inverted.value = f.inverted ? -1 : 1;
     u.u_fieldTexel.value.set(1 / f.size.x, 1 / f.size.y);
     u.u_fieldClamp.value = f.clampDistance;
+    u.u_reliefField.value = f.relief;
+    u.u_reliefTexelUv.value.set(1 / f.size.x, 1 / f.size.y);
+    u.u_reliefTexelWorld.value.set(f.viewSize.x / f.used.x, f.viewSize.y / f.used.y);
+    u.u_viewSize.value.copy(f.viewSize);
+    // A define, so scenes without relief shapes pay nothing; it flips (and recompiles) with them.
+    this.toggle('RELIEF', f.relief !== null);
+  }
+
+  /** The frame's light data and per-tile lists (relief shading reads them). */
+  setLights(buffer: LightBuffer): void {
+    this.u.u_lightData.value = buffer.data;
+    this.u.u_lightList.value = buffer.list;
+    this.u.u_lightTiles.value = buffer.tiles;
+    this.u.u_lightGrid.value = buffer.tiling.grid;
+  }
+
+  private toggle(define: string, on: boolean): void {
+    if (on === define in this.defines) return;
+    if (on) this.defines[define] = '';
+    else delete this.defines[define];
+    this.needsUpdate = true;
   }
 
   setLightSums(l: LightSums): void {
@@ -92,11 +131,7 @@ export class ShadingMaterial extends RawShaderMaterial {
     u.u_penetration.value = look.lightPenetrationRatio;
     const h = look.hemisphereLight;
     // A define, so the gradient reads cost nothing when off; flipping it recompiles once.
-    if ((h !== null) !== 'HEMISPHERE' in this.defines) {
-      if (h) this.defines['HEMISPHERE'] = '';
-      else delete this.defines['HEMISPHERE'];
-      this.needsUpdate = true;
-    }
+    this.toggle('HEMISPHERE', h !== null);
     if (h) {
       u.u_sky.value.set(h.sky.r, h.sky.g, h.sky.b);
       u.u_ground.value.set(h.ground.r, h.ground.g, h.ground.b);

@@ -48,6 +48,7 @@ export class DistancePass {
     frame.fieldScale = 1024 / (area.x1 - area.x0);
     frame.setViewArea(area.x0, area.y0, area.x1, area.y1);
     frame.setSolidColor(plan.solidColor);
+    frame.u_reliefSign.value = plan.worldInverted ? -1 : 1;
 
     const types = programs.types;
     const steps = types.map((t) => programs.stepsOf(t));

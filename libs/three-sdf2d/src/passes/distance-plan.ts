@@ -31,6 +31,10 @@ export interface DistancePlan {
   readonly hasInverted: boolean;
   /** Colour of solid tiles: the first inverted shape's, else the first shape's (packed). */
   readonly solidColor: Float32Array;
+  /** Some visible shape has a relief (the shading then reads the relief field). */
+  readonly relief: boolean;
+  /** `settings.isWorldInverted`: solid is where the field is positive. */
+  readonly worldInverted: boolean;
   readonly leaves: readonly PlannedTile[];
   readonly stats: DistancePlanStats;
 }
@@ -63,6 +67,7 @@ export class DistancePlanner {
     }
     while (this.byType.length < types.length) this.byType.push([]);
     let hasInverted = false;
+    let relief = false;
     let wall: Shape | undefined;
     types.forEach((type, t) => {
       const list = this.byType[t]!;
@@ -72,7 +77,7 @@ export class DistancePlanner {
         this.packed[t] = new Float32Array(Math.max(list.length, 16) * stride * 2);
       const out = this.packed[t]!;
       for (let i = 0; i < list.length; i++) {
-        packShapeColor(list[i]!, out, i * stride);
+        if (packShapeColor(list[i]!, out, i * stride)) relief = true;
         packProperties(type.layout, list[i]!, view, out, i * stride);
       }
       if (list.length === 0) return;
@@ -124,6 +129,8 @@ export class DistancePlanner {
       inverted,
       hasInverted,
       solidColor: this.solidColor,
+      relief,
+      worldInverted: settings.isWorldInverted,
       leaves,
       stats: {
         shapes: this.byType.reduce((a, l) => a + l.length, 0),

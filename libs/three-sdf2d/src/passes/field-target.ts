@@ -25,9 +25,10 @@ export function resolveFieldEncoding(
 }
 
 /**
- * The memoised field the distance pass writes and the light pass reads: colour (RGBA8) and
- * distance (R16F, or companded R8 without float targets), linearly filtered. It only grows; a
- * resolution scale changes the part in use, so scales are cheap to change every frame.
+ * The memoised field the distance pass writes and the light pass reads: colour (RGBA8), distance
+ * (R16F, or companded R8 without float targets) and the nearest shape's relief (RGBA16F or RGBA8:
+ * sag below its top, has-relief weight), linearly filtered. It only grows; a resolution scale
+ * changes the part in use, so scales are cheap to change every frame.
  */
 export class FieldTarget {
   readonly target: WebGLRenderTarget;
@@ -39,7 +40,7 @@ export class FieldTarget {
     readonly byteField: boolean,
   ) {
     this.target = new WebGLRenderTarget(1, 1, {
-      count: 2,
+      count: 3,
       depthBuffer: true,
       minFilter: LinearFilter,
       magFilter: LinearFilter,
@@ -50,6 +51,9 @@ export class FieldTarget {
     distance.format = RedFormat;
     distance.name = 'three-sdf2d.distance';
     this.target.textures[0]!.name = 'three-sdf2d.color';
+    const relief = this.target.textures[2]!;
+    relief.type = byteField ? UnsignedByteType : HalfFloatType;
+    relief.name = 'three-sdf2d.relief';
   }
 
   get color() {
@@ -58,6 +62,10 @@ export class FieldTarget {
 
   get distance() {
     return this.target.textures[1]!;
+  }
+
+  get relief() {
+    return this.target.textures[2]!;
   }
 
   /** Grows the target if needed and uses `width × height` of it. */

@@ -76,7 +76,7 @@ export class LightsPass {
     const storage = byteField ? UnsignedByteType : HalfFloatType;
     this.lights = new LightBuffer(types);
     this.lightMaterial = new LightMaterial({ types, byteField });
-    this.shading = new ShadingMaterial({ byteField });
+    this.shading = new ShadingMaterial({ byteField, types });
     this.lightTarget = new WebGLRenderTarget(1, 1, {
       count: 2,
       depthBuffer: false,
@@ -115,6 +115,7 @@ export class LightsPass {
     this.setShadowTrace(s.shadowTraceCount, s.secondShadows);
     light.setField(frame.field);
     light.setLights(this.lights);
+    this.shading.setLights(this.lights);
     this.shading.setField(frame.field);
     this.shading.setLook(s);
 

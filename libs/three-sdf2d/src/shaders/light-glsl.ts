@@ -8,7 +8,7 @@ import { shadowChunk } from './shadow-glsl.js';
 const components = ['x', 'y', 'z', 'w'];
 
 /** Reads of one light's properties from the texels `L1`, `L2`… fetched after its header. */
-function texelArguments(layout: ReadonlyArray<PropertyLayout>): { declarations: string; args: string[] } {
+export function texelArguments(layout: ReadonlyArray<PropertyLayout>): { declarations: string; args: string[] } {
   const read = (offset: number, width: number) =>
     `L${1 + Math.floor(offset / 4)}.${components.slice(offset % 4, (offset % 4) + width).join('')}`;
   const lines: string[] = [];
@@ -24,7 +24,7 @@ function texelArguments(layout: ReadonlyArray<PropertyLayout>): { declarations: 
   return { declarations: lines.join('\n      '), args };
 }
 
-const centerOf = (type: LightDescriptor, args: string[]) =>
+export const centerOf = (type: LightDescriptor, args: string[]) =>
   args[type.layout.findIndex((p) => p.name === 'center')]!;
 
 /** One branch of the radiance dispatch (the light's texels L1… are fetched already). */
@@ -52,6 +52,24 @@ function shadowBranch(type: LightDescriptor, index: number): string {
     }`;
 }
 
+/** Light data reads and the reach window, shared by the light pass and relief shading. */
+export const lightDataChunk = /* glsl */ `
+vec4 lightTexel(int k) { return texelFetch(u_lightData, ivec2(k % ${LIGHT_TEXTURE_WIDTH}, k / ${LIGHT_TEXTURE_WIDTH}), 0); }
+// Window at the reach: 1: 1 − smoothstep(0.8 R, R, d) (falloff tail below an 8-bit step); 2:
+// three.js's range window (1 − (d / R)⁴)²; 0: none.
+float lightWindow(float d, float reach, int kind) {
+  if (kind == 1) return 1.0 - smoothstep(0.8 * reach, reach, d);
+  if (kind == 2) { float x = d / reach; x *= x; float w = clamp(1.0 - x * x, 0.0, 1.0); return w * w; }
+  return 1.0;
+}
+`;
+
+/** The light types' GLSL, renamed per type (radiance, shadow target, spread). */
+export const lightSnippets = (types: readonly LightDescriptor[]) =>
+  types
+    .map((t) => renameSnippet(`${t.glsl}\n${t.shadowTarget ?? ''}\n${t.shadowSpread ?? ''}`, 'light', t.name))
+    .join('\n');
+
 /**
  * Light pass, run at reduced resolution (the traces are most of a frame's cost and soft light is
  * smooth). Each texel reads its tile's run of the light list (CPU-binned: only lights that reach
@@ -62,9 +80,7 @@ function shadowBranch(type: LightDescriptor, index: number): string {
  */
 export function lightFragmentShader(types: readonly LightDescriptor[], byteField: boolean): string {
   const stride = lightStride(types);
-  const snippets = types
-    .map((t) => renameSnippet(`${t.glsl}\n${t.shadowTarget ?? ''}\n${t.shadowSpread ?? ''}`, 'light', t.name))
-    .join('\n');
+  const snippets = lightSnippets(types);
   return /* glsl */ `
 precision highp float;
 precision highp int;
@@ -89,14 +105,7 @@ float field(vec2 p) {
   return sdfDecodeField(texture(u_distanceField, uv).r);
 }
 ${shadowChunk}
-vec4 lightTexel(int k) { return texelFetch(u_lightData, ivec2(k % ${LIGHT_TEXTURE_WIDTH}, k / ${LIGHT_TEXTURE_WIDTH}), 0); }
-// Window at the reach: 1: 1 − smoothstep(0.8 R, R, d) (falloff tail below an 8-bit step); 2:
-// three.js's range window (1 − (d / R)⁴)²; 0: none.
-float lightWindow(float d, float reach, int kind) {
-  if (kind == 1) return 1.0 - smoothstep(0.8 * reach, reach, d);
-  if (kind == 2) { float x = d / reach; x *= x; float w = clamp(1.0 - x * x, 0.0, 1.0); return w * w; }
-  return 1.0;
-}
+${lightDataChunk}
 ${snippets}
 
 /** Weak lights (per channel) are not worth a shadow trace. */

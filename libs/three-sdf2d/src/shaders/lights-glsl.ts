@@ -17,10 +17,12 @@ void main() {
  */
 export function storageChunk(byteField: boolean): string {
   return byteField
-    ? `float sdfDecodeField(float raw) { float t = 2.0 * raw - 1.0; return u_inverted * u_fieldUnscale * t / max(1.0 - abs(t), 1e-3); }
+    ? `float sdfDecodeMagnitude(float raw) { float t = 2.0 * raw - 1.0; return u_fieldUnscale * t / max(1.0 - abs(t), 1e-3); }
+float sdfDecodeField(float raw) { return u_inverted * sdfDecodeMagnitude(raw); }
 vec4 sdfEncodeLight(vec3 x) { return vec4(sqrt(x / (1.0 + x)), 1.0); }
 vec3 sdfDecodeLight(vec4 e) { vec3 y = e.rgb * e.rgb; return y / max(1.0 - y, 1e-3); }`
-    : `float sdfDecodeField(float raw) { return u_inverted * u_fieldUnscale * raw; }
+    : `float sdfDecodeMagnitude(float raw) { return u_fieldUnscale * raw; }
+float sdfDecodeField(float raw) { return u_inverted * sdfDecodeMagnitude(raw); }
 vec4 sdfEncodeLight(vec3 x) { return vec4(x, 1.0); }
 vec3 sdfDecodeLight(vec4 e) { return e.rgb; }`;
 }
@@ -28,9 +30,10 @@ vec3 sdfDecodeLight(vec4 e) { return e.rgb; }`;
 /**
  * Shading pass at lighting resolution: background and objects lit by ambient light and the light
  * pass's sums (upsampled bilinearly), light penetration inside objects, antialiased edges, output
- * encoding and dithering. Its cost does not depend on the number of lights.
+ * encoding and dithering. Its cost does not depend on the number of lights, except inside shapes
+ * with a relief (`relief`: the chunk of relief-glsl.ts, compiled under RELIEF).
  */
-export const shadingFragmentShader = (byteField = false) => /* glsl */ `
+export const shadingFragmentShader = (byteField = false, relief = '') => /* glsl */ `
 precision highp float;
 in vec2 vUv;
 uniform sampler2D u_colorField;
@@ -59,6 +62,7 @@ uniform bool u_dither;
 out vec4 outColor;
 ${outputChunk}
 ${storageChunk(byteField)}
+${relief}
 
 void main() {
   vec2 fieldUv = min(vUv * u_fieldUvScale, u_fieldUvClamp);
@@ -71,6 +75,17 @@ void main() {
   float coverage = clamp(0.5 - d / u_pixelSize, 0.0, 1.0);
   vec3 outside = u_background * (u_ambient + shadowed);
   vec3 insideAmbient = u_ambient;
+  vec3 reliefNormal = vec3(0.0, 0.0, 1.0);
+  float reliefWeight = 0.0;
+#ifdef RELIEF
+  // Inside a relief shape its N·L shading replaces the flat light sum (weight: 1 for relief shapes,
+  // blended across the border with a flat neighbour).
+  reliefWeight = texture(u_reliefField, fieldUv).g;
+  if (reliefWeight > 0.0 && coverage * objectColor.a > 0.0) {
+    reliefNormal = sdfReliefNormal(fieldUv);
+    unshadowed = mix(unshadowed, sdfReliefLight((vUv - 0.5) * u_viewSize, reliefNormal), reliefWeight);
+  }
+#endif
 #ifdef HEMISPHERE
   // Hemisphere ambient inside objects: sky above, ground below, by the field's outward normal
   // (its gradient). The field is clamped, so the normal fades to the mean toward the clamp depth
@@ -82,6 +97,7 @@ void main() {
     sdfDecodeField(texture(u_distanceField, min(fieldUv + f, u_fieldUvClamp)).r) - sdfDecodeField(texture(u_distanceField, max(fieldUv - f, vec2(0.0))).r));
   float up = dot(g, g) > 1e-12 ? normalize(g).y : 0.0;
   up *= 1.0 - smoothstep(0.0, 0.9 * u_fieldClamp, -d);
+  up = mix(up, reliefNormal.y, reliefWeight); // a relief's own normal, where it has one
   insideAmbient = mix(u_ground, u_sky, 0.5 + 0.5 * up);
 #endif
   vec3 inside = objectColor.rgb * (insideAmbient + unshadowed) * u_penetration;

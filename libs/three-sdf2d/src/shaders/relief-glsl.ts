@@ -1,0 +1,92 @@
+import type { LightDescriptor } from '../lights/descriptor.js';
+import { LIGHT_TEXTURE_WIDTH, lightStride } from '../lights/texture-layout.js';
+import { centerOf, lightDataChunk, lightSnippets, texelArguments } from './light-glsl.js';
+
+/** One branch of the relief dispatch: radiance, centre and the point the light comes from. */
+function reliefBranch(type: LightDescriptor, index: number): string {
+  const { declarations, args } = texelArguments(type.layout);
+  const list = args.join(', ');
+  const center = centerOf(type, args);
+  const from = type.shadowTarget ? `light_${type.name}ShadowTarget(q, ${list})` : center;
+  return `if (type == ${index}) {
+      ${declarations}
+      radiance = light_${type.name}(q, ${list});
+      center = ${center};
+      from = ${from};
+    }`;
+}
+
+/**
+ * Relief shading, compiled into the shading pass under `#define RELIEF` (only while some visible
+ * shape has a relief, so scenes without one pay nothing). Inside such a shape the flat light sum is
+ * replaced by Σ radiance × N·L at full shading resolution, over the pixel's tile of the light list.
+ *
+ * - N comes from the relief field: the sag s = W − z below the shape's top, N ∝ (∇s, 1) by central
+ *   differences of the filtered field.
+ * - L points to where each light shines from (its centre, or its shadow target: the nearest point
+ *   of a line light, far against a directional light's direction), raised 45° above the plane.
+ *   The factor is normalised so a level surface (N = ẑ) gets exactly the flat radiance:
+ *   max(0, N·L) / (ẑ·L) = max(0, n.z + n.xy · l̂). A dome's rim facing a light is lit as the flat
+ *   shape was, its slopes toward the light up to √2 brighter, the far side dark.
+ * Shadows inside shapes stay as sdf-2d has them (light penetration: unshadowed).
+ */
+export function reliefChunk(types: readonly LightDescriptor[]): string {
+  const stride = lightStride(types);
+  return /* glsl */ `
+#ifdef RELIEF
+precision highp int;
+precision highp sampler2D;
+uniform sampler2D u_reliefField; // sag (encoded like the field's magnitude), has-relief weight
+uniform vec2 u_reliefTexelUv; // one field texel in uv
+uniform vec2 u_reliefTexelWorld; // one field texel in world units
+uniform vec2 u_viewSize;
+uniform sampler2D u_lightData;
+uniform sampler2D u_lightList;
+uniform sampler2D u_lightTiles;
+uniform float u_lightGrid;
+${lightDataChunk}
+${lightSnippets(types)}
+
+float sdfSag(vec2 uv) {
+  return sdfDecodeMagnitude(texture(u_reliefField, clamp(uv, vec2(0.0), u_fieldUvClamp)).r);
+}
+
+/** Unit surface normal of the relief at field uv (view space, z toward the viewer). */
+vec3 sdfReliefNormal(vec2 uv) {
+  vec2 e = vec2(u_reliefTexelUv.x, 0.0);
+  vec2 f = vec2(0.0, u_reliefTexelUv.y);
+  vec2 g = vec2((sdfSag(uv + e) - sdfSag(uv - e)) / u_reliefTexelWorld.x,
+    (sdfSag(uv + f) - sdfSag(uv - f)) / u_reliefTexelWorld.y) * 0.5;
+  return normalize(vec3(g, 1.0));
+}
+
+/** Σ radiance × normalised N·L of the lights that reach view-space point q. */
+vec3 sdfReliefLight(vec2 q, vec3 n) {
+  ivec2 cell = clamp(ivec2(floor((q / u_viewSize + 0.5) * u_lightGrid)), ivec2(0), ivec2(int(u_lightGrid) - 1));
+  vec2 run = texelFetch(u_lightTiles, cell, 0).rg;
+  int offset = int(run.x);
+  int count = int(run.y);
+  vec3 sum = vec3(0.0);
+  for (int i = 0; i < count; i++) {
+    int k = offset + i;
+    int index = int(texelFetch(u_lightList, ivec2(k % ${LIGHT_TEXTURE_WIDTH}, k / ${LIGHT_TEXTURE_WIDTH}), 0).r);
+    int base = index * ${stride};
+    vec4 header = lightTexel(base); // type, fade, reach, flags
+    int type = int(header.x);
+    int flags = int(header.w);
+    ${Array.from({ length: stride - 1 }, (_, k) => `vec4 L${k + 1} = lightTexel(base + ${k + 1});`).join(' ')}
+    vec3 radiance = vec3(0.0);
+    vec2 center = vec2(0.0);
+    vec2 from = vec2(0.0);
+    ${types.map((t, i) => reliefBranch(t, i)).join(' else ')}
+    radiance *= header.y * lightWindow(distance(q, center), header.z, (flags >> 1) & 3);
+    vec2 toward = from - q;
+    float len = length(toward);
+    vec2 l = len > 1e-4 ? toward / len : vec2(0.0);
+    sum += radiance * max(0.0, n.z + dot(n.xy, l));
+  }
+  return sum;
+}
+#endif
+`;
+}
