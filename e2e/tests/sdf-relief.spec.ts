@@ -1,6 +1,13 @@
 import { writeFileSync } from 'node:fs';
 import { expect, test, waitForReady } from '../support/fixtures.js';
-import { brightness, compareImages, renderScene, type SceneImage, scenePng, world } from '../support/sdf-scenes.js';
+import {
+  brightness,
+  compareImages,
+  renderScene,
+  type SceneImage,
+  scenePng,
+  world,
+} from '../support/sdf-scenes.js';
 
 // Relief: 2.5D shading from the field. A white disc (r 60, centre (160, 100)) lit from the left.
 
@@ -82,9 +89,7 @@ test('bevel: flat top shaded like none, the edge band shaded by its slope', asyn
   expect(mean(bevel, 160, 145)).toBeLessThan(mean(bevel, 96, 100));
 });
 
-test('hemisphere ambient follows the relief normal: sky above the middle, ground below', async ({
-  page,
-}) => {
+test('hemisphere ambient follows the relief normal: sky above the middle, ground below', async ({ page }) => {
   const image = await renderScene(page, 'dome-hemisphere');
   // 30 units above/below the centre, deeper than the field clamp: the plain field gradient gives
   // only the mean there, the dome's normal still tilts up (blue) or down (red).

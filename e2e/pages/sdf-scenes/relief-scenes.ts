@@ -22,7 +22,10 @@ interface Scene {
   settings?: Partial<SdfSettings>;
 }
 
-const look: Partial<SdfSettings> = { ambientLight: new THREE.Color(0.02, 0.02, 0.02), lightPenetrationRatio: 1 };
+const look: Partial<SdfSettings> = {
+  ambientLight: new THREE.Color(0.02, 0.02, 0.02),
+  lightPenetrationRatio: 1,
+};
 
 /** Lights left of the shape (x ≈ 40–60, y 100), one of each type, all shining toward +x. */
 const lightsFromTheLeft: Record<string, () => Light> = {
@@ -37,7 +40,10 @@ const lightsFromTheLeft: Record<string, () => Light> = {
 function disc(relief: Relief, light: string, extra: Drawable[] = []): Scene {
   const make = lightsFromTheLeft[light];
   if (!make) throw new Error(`unknown light ${light}`);
-  return { drawables: [new Circle(V(160, 100), 60, { color: 0xffffff, relief }), make(), ...extra], settings: look };
+  return {
+    drawables: [new Circle(V(160, 100), 60, { color: 0xffffff, relief }), make(), ...extra],
+    settings: look,
+  };
 }
 
 export const reliefScenes: Record<string, () => Scene> = {};

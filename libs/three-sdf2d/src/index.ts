@@ -37,6 +37,7 @@ export {
   Polygon,
   polygonDescriptor,
 } from './drawables/polygons.js';
+export type { Relief } from './drawables/relief.js';
 export {
   Capsule,
   capsuleDescriptor,
@@ -45,7 +46,6 @@ export {
   InvertedTunnel,
   invertedTunnelDescriptor,
 } from './drawables/segments.js';
-export { type Relief } from './drawables/relief.js';
 export { Shape, type ShapeColorOptions } from './drawables/shape.js';
 export * from './effects/index.js';
 export { defineLight, Light, type LightDescriptor, type LightDescriptorInput } from './lights/descriptor.js';

@@ -1,8 +1,8 @@
 import { Vector2 } from 'three';
 import { describe, expect, it } from 'vitest';
-import { Capsule, Circle, Hexagon, Polygon, RotatedRectangle } from '../src/index.js';
 import { centroidDepth } from '../src/drawables/polygons.js';
 import { RELIEF_CLAMP_DOME, reliefWidth } from '../src/drawables/relief.js';
+import { Capsule, Circle, Hexagon, Polygon, RotatedRectangle } from '../src/index.js';
 
 describe('relief', () => {
   it('is none by default and maps to the profile width the distance pass receives', () => {
@@ -15,14 +15,17 @@ describe('relief', () => {
   });
 
   it('rejects malformed reliefs with a clear error', () => {
-    expect(() => reliefWidth({ kind: 'bevel', width: 0 }, 1)).toThrow(/bevel width must be a positive number/);
+    expect(() => reliefWidth({ kind: 'bevel', width: 0 }, 1)).toThrow(
+      /bevel width must be a positive number/,
+    );
     expect(() => reliefWidth({ kind: 'bevel', width: Number.NaN }, 1)).toThrow(/positive/);
     expect(() => reliefWidth({ kind: 'dome', size: -2 }, 1)).toThrow(/dome size/);
     expect(() => reliefWidth('flat' as never, 1)).toThrow(/unknown relief "flat"/);
   });
 
   it('knows the inner radius of the built-in shapes (a dome rises to it)', () => {
-    const inner = (s: { descriptor: { innerRadius(s: never): number } }) => s.descriptor.innerRadius(s as never);
+    const inner = (s: { descriptor: { innerRadius(s: never): number } }) =>
+      s.descriptor.innerRadius(s as never);
     expect(inner(new Circle(new Vector2(), 9))).toBe(9);
     expect(inner(new Hexagon(new Vector2(), 10))).toBeCloseTo(8.66, 2);
     expect(inner(new RotatedRectangle(new Vector2(), new Vector2(30, 10)))).toBe(5);

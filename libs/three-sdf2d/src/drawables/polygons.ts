@@ -49,7 +49,10 @@ export function centroidDepth(vertices: readonly Vector2[]): number {
     const b = vertices[j]!;
     const ex = b.x - a.x;
     const ey = b.y - a.y;
-    const t = Math.min(1, Math.max(0, ((cx - a.x) * ex + (cy - a.y) * ey) / Math.max(ex * ex + ey * ey, 1e-12)));
+    const t = Math.min(
+      1,
+      Math.max(0, ((cx - a.x) * ex + (cy - a.y) * ey) / Math.max(ex * ex + ey * ey, 1e-12)),
+    );
     nearest = Math.min(nearest, Math.hypot(cx - a.x - ex * t, cy - a.y - ey * t));
     if (a.y > cy !== b.y > cy && cx < a.x + ((cy - a.y) / (b.y - a.y)) * ex) inside = !inside;
   }

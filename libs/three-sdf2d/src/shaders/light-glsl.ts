@@ -8,7 +8,10 @@ import { shadowChunk } from './shadow-glsl.js';
 const components = ['x', 'y', 'z', 'w'];
 
 /** Reads of one light's properties from the texels `L1`, `L2`… fetched after its header. */
-export function texelArguments(layout: ReadonlyArray<PropertyLayout>): { declarations: string; args: string[] } {
+export function texelArguments(layout: ReadonlyArray<PropertyLayout>): {
+  declarations: string;
+  args: string[];
+} {
   const read = (offset: number, width: number) =>
     `L${1 + Math.floor(offset / 4)}.${components.slice(offset % 4, (offset % 4) + width).join('')}`;
   const lines: string[] = [];
