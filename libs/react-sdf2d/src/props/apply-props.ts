@@ -1,4 +1,5 @@
 import { Color, type ColorRepresentation, Vector2, type Vector2Like } from 'three';
+import type { Relief } from 'three-sdf2d';
 
 /** A 2D point or vector as a prop: a three `Vector2`, any `{ x, y }`, or a `[x, y]` tuple. */
 export type Vector2Input = Vector2Like | readonly [x: number, y: number];
@@ -12,7 +13,9 @@ export type FieldInput<T> = T extends Vector2
       ? readonly Vector2Input[]
       : T extends number | boolean | string
         ? T
-        : never;
+        : T extends Relief
+          ? T
+          : never;
 
 /** Writable data fields of a drawable (methods, `descriptor` and unsupported types left out). */
 export type DrawableFieldKeys<T> = {
@@ -81,7 +84,7 @@ export function applyField(target: object, key: string, value: unknown): boolean
 
 /**
  * Whether two prop values are equal by value: tuples and vertex lists element-wise, `{ x, y }` by
- * component, the rest with `Object.is`. Inline `center={[0, 0]}` is a new array at every render.
+ * component, `{ kind, … }` option objects field by field, the rest with `Object.is`. Inline `center={[0, 0]}` is a new array at every render.
  */
 export function samePropValue(a: unknown, b: unknown): boolean {
   if (Object.is(a, b)) return true;
@@ -89,7 +92,16 @@ export function samePropValue(a: unknown, b: unknown): boolean {
     return a.length === b.length && a.every((item, i) => samePropValue(item, b[i]));
   }
   if (isXY(a) && isXY(b)) return Object.is(a.x, b.x) && Object.is(a.y, b.y);
+  // Option objects such as `relief={{ kind: 'bevel', width: 4 }}`: by their (number/string) fields.
+  if (isKind(a) && isKind(b)) {
+    const ka = Object.keys(a);
+    return ka.length === Object.keys(b).length && ka.every((k) => Object.is(a[k], b[k]));
+  }
   return false;
+}
+
+function isKind(value: unknown): value is Record<string, unknown> {
+  return typeof value === 'object' && value !== null && !Array.isArray(value) && 'kind' in value;
 }
 
 function isXY(value: unknown): value is { x: unknown; y: unknown } {

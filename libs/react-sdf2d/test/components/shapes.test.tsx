@@ -10,6 +10,7 @@ import {
   Light,
   LineLight as LineLightSource,
   type Polygon as PolygonShape,
+  type Relief,
   Shape,
   SpotLight as SpotLightSource,
 } from 'three-sdf2d';
@@ -140,6 +141,25 @@ describe('built-in components', () => {
     expect([spot.direction.toArray(), spot.angle, spot.penumbra, spot.range]).toEqual([[0, 1], 0.4, 0.5, 90]);
     expect([sun.direction.toArray(), sun.shadowDistance, sun.castShadows]).toEqual([[1, -1], 120, false]);
     expect([line.to.toArray(), line.radius, line.color.getHexString()]).toEqual([[50, 0], 3, 'ff69b4']);
+    await r.unmount();
+  });
+
+  test('relief is a prop: none by default, dome or bevel, updated in place', async () => {
+    const probe = newProbe();
+    const scene = (relief?: Relief) => (
+      <SdfLayer>
+        <Circle center={[0, 0]} radius={10} relief={relief} />
+        <Capture probe={probe} />
+      </SdfLayer>
+    );
+    const r = await create(scene());
+    const circle = [...probe.layer!.sdf.shapes][0] as CircleShape;
+    expect(circle.relief).toBe('none');
+    await r.update(scene('dome'));
+    expect(circle.relief).toBe('dome');
+    await r.update(scene({ kind: 'bevel', width: 3 }));
+    expect(circle.relief).toEqual({ kind: 'bevel', width: 3 });
+    expect([...probe.layer!.sdf.shapes][0]).toBe(circle);
     await r.unmount();
   });
 

@@ -92,6 +92,9 @@ test('props compare by value: inline tuples, {x, y} and vertex lists with equal 
   expect(samePropValue([1, 2], [1, 3])).toBe(false);
   expect(samePropValue({ x: 1, y: 2 }, new Vector2(1, 2))).toBe(true);
   expect(samePropValue([[0, 0], { x: 1, y: 1 }], [[0, 0], { x: 1, y: 1 }])).toBe(true);
+  expect(samePropValue({ kind: 'bevel', width: 4 }, { kind: 'bevel', width: 4 })).toBe(true);
+  expect(samePropValue({ kind: 'bevel', width: 4 }, { kind: 'bevel', width: 5 })).toBe(false);
+  expect(samePropValue({ kind: 'dome', size: 4 }, { kind: 'bevel', width: 4 })).toBe(false);
   expect(
     samePropValue(
       [[0, 0]],
