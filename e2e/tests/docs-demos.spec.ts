@@ -11,6 +11,7 @@ const DEMOS = [
   'many-lights',
   'thousand-lights',
   'neon',
+  'relief',
   'custom-light',
   'react',
 ];

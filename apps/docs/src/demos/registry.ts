@@ -94,6 +94,16 @@ export const demos: readonly DemoEntry[] = [
     source: () => import('./neon.ts?raw'),
   },
   {
+    id: 'relief',
+    title: 'Relief',
+    file: 'relief.ts',
+    summary:
+      'Shapes shaded as 2.5D surfaces from their own distance field, no normal maps: domed planets turn their lit side to the sun, bevelled characters catch a neon bar on their edges.',
+    beyond: true,
+    load: () => import('./relief.js'),
+    source: () => import('./relief.ts?raw'),
+  },
+  {
     id: 'custom-light',
     title: 'Custom light and shape',
     file: 'custom-light.ts',
