@@ -148,7 +148,7 @@ describe('built-in components', () => {
     const probe = newProbe();
     const scene = (relief?: Relief) => (
       <SdfLayer>
-        <Circle center={[0, 0]} radius={10} relief={relief} />
+        <Circle center={[0, 0]} radius={10} {...(relief ? { relief } : {})} />
         <Capture probe={probe} />
       </SdfLayer>
     );
