@@ -37,6 +37,7 @@ export {
   Polygon,
   polygonDescriptor,
 } from './drawables/polygons.js';
+export type { Relief } from './drawables/relief.js';
 export {
   Capsule,
   capsuleDescriptor,
