@@ -21,6 +21,7 @@ import {
   type SdfSettings,
   Shape,
 } from 'three-sdf2d';
+import { heightScenes } from './height-scenes.js';
 import { lightScenes } from './light-scenes.js';
 import { metaClusterCircles } from './meta-cluster.js';
 import { reliefScenes } from './relief-scenes.js';
@@ -156,4 +157,5 @@ export const scenes: Record<string, () => Scene> = {
   },
   ...lightScenes,
   ...reliefScenes,
+  ...heightScenes,
 };

@@ -46,12 +46,17 @@ export function packProperties(
 
 const byte = (v: number) => Math.round(Math.min(1, Math.max(0, v)) * 255);
 
+/** {@link packShapeColor} flags: the shape has a relief / a finite height. */
+export const HAS_RELIEF = 1;
+export const HAS_HEIGHT = 2;
+
 /**
- * Slot 0 of a shape: (colour, opacity, relief width, reserved). The colour is RGB as one 24-bit
+ * Slot 0 of a shape: (colour, opacity, relief width, height). The colour is RGB as one 24-bit
  * integer (r + 256 g + 65536 b, exact in float32; the field stores 8 bits per channel anyway) and
- * the opacity, or (paletteIndex, −1) for palette colours. Returns whether the shape has a relief.
+ * the opacity, or (paletteIndex, −1) for palette colours; an infinite height is −1. Returns
+ * {@link HAS_RELIEF} | {@link HAS_HEIGHT} flags.
  */
-export function packShapeColor(shape: Shape, out: Float32Array, base: number): boolean {
+export function packShapeColor(shape: Shape, out: Float32Array, base: number): number {
   if (shape.paletteIndex >= 0) {
     out[base] = shape.paletteIndex;
     out[base + 1] = -1;
@@ -61,9 +66,12 @@ export function packShapeColor(shape: Shape, out: Float32Array, base: number): b
     out[base + 1] = Math.min(1, Math.max(0, shape.opacity));
   }
   const width = reliefWidth(shape.relief, shape.descriptor.innerRadius(shape));
+  const height = shape.height;
+  if (Number.isNaN(height) || height < 0)
+    throw new Error(`three-sdf2d: shape height must be ≥ 0 or Infinity, not ${String(height)}`);
   out[base + 2] = width;
-  out[base + 3] = 0;
-  return width !== 0;
+  out[base + 3] = Number.isFinite(height) ? height : -1;
+  return (width !== 0 ? HAS_RELIEF : 0) | (Number.isFinite(height) ? HAS_HEIGHT : 0);
 }
 
 /** Distance from a point to an axis-aligned rectangle (0 inside). */

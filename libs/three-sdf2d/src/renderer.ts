@@ -94,8 +94,8 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
   private readonly extraTypes: ShapeDescriptor[];
   private disposed = false;
   private readonly fieldSize = new Vector2();
-  /** Some visible shape had a relief in the last distance pass. */
-  private reliefVisible = false;
+  /** Some visible shape had a relief / a finite height in the last distance pass. */
+  private readonly planFlags = { relief: false, heights: false };
   /** How the field and light sums are stored (resolved from the `fieldEncoding` option). */
   readonly fieldEncoding: FieldEncoding;
 
@@ -250,7 +250,9 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
         field: {
           color: field.color,
           distance: field.distance,
-          relief: this.reliefVisible ? field.relief : null,
+          relief: field.relief,
+          hasRelief: this.planFlags.relief,
+          hasHeights: this.planFlags.heights,
           used: field.used,
           size: this.fieldSize,
           decodeScale: this.distance.decodeScale,
@@ -300,7 +302,8 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     for (const name of frame.textureNames()) frame.setTexture(name, this.textureFor(name));
     const plan = this.planner.plan(this.shapes, this.view, this.settings, this.field.used.x);
     this.distance.render(this.renderer, plan, this.field);
-    this.reliefVisible = plan.relief;
+    this.planFlags.relief = plan.relief;
+    this.planFlags.heights = plan.heights;
     const stats = Object.assign(this.stats, plan.stats);
     stats.chunkedTiles = this.distance.chunkedTiles;
     stats.distanceWidth = this.field.used.x;

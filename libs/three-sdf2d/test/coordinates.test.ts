@@ -40,8 +40,8 @@ describe('ViewTransform', () => {
     packProperties(circleDescriptor.layout, c, v, out, 0);
     // Exactly representable: no precision lost at 1e6 from the origin.
     expect([...out.slice(4, 7)]).toEqual([0.25, 0.125, 7.5]);
-    // Red as a 24-bit integer (255 + 256·0 + 65536·0), opacity 1, no relief.
-    expect([...out.slice(0, 4)]).toEqual([255, 1, 0, 0]);
+    // Red as a 24-bit integer (255 + 256·0 + 65536·0), opacity 1, no relief, infinite height.
+    expect([...out.slice(0, 4)]).toEqual([255, 1, 0, -1]);
     // A float32 of the raw world position would be off by ~0.01; view space is off by ~1e-6.
     c.center.set(1e6 + 160.01, 1e6);
     packProperties(circleDescriptor.layout, c, v, out, 0);
@@ -50,20 +50,32 @@ describe('ViewTransform', () => {
     expect(v.worldToView(new Vector2(1e6, 1e6 + 200))).toEqual(new Vector2(-160, 100));
   });
 
-  it('packs palette colours as (index, -1, relief, 0)', () => {
+  it('packs palette colours as (index, -1, relief, height)', () => {
     const out = new Float32Array(4);
-    expect(packShapeColor(new Circle(new Vector2(), 1, { paletteIndex: 7 }), out, 0)).toBe(false);
-    expect([...out]).toEqual([7, -1, 0, 0]);
+    expect(packShapeColor(new Circle(new Vector2(), 1, { paletteIndex: 7 }), out, 0)).toBe(0);
+    expect([...out]).toEqual([7, -1, 0, -1]);
   });
 
   it('packs RGB as one 24-bit integer and the relief width beside it', () => {
     const out = new Float32Array(4);
     const c = new Circle(new Vector2(), 12, { color: new Color(1, 0.5, 0.2), opacity: 0.5, relief: 'dome' });
-    expect(packShapeColor(c, out, 0)).toBe(true);
-    expect([...out]).toEqual([255 + 256 * 128 + 65536 * 51, 0.5, 12, 0]);
+    expect(packShapeColor(c, out, 0)).toBe(1);
+    expect([...out]).toEqual([255 + 256 * 128 + 65536 * 51, 0.5, 12, -1]);
     c.relief = { kind: 'bevel', width: 3 };
     packShapeColor(c, out, 0);
     expect(out[2]).toBe(3);
+  });
+
+  it('packs the occluder height in the fourth component (-1: infinite) and rejects bad ones', () => {
+    const out = new Float32Array(4);
+    const c = new Circle(new Vector2(), 1, { height: 25 });
+    expect(packShapeColor(c, out, 0)).toBe(2);
+    expect(out[3]).toBe(25);
+    c.height = Number.POSITIVE_INFINITY;
+    expect(packShapeColor(c, out, 0)).toBe(0);
+    expect(out[3]).toBe(-1);
+    c.height = -1;
+    expect(() => packShapeColor(c, out, 0)).toThrow(/height must be ≥ 0 or Infinity/);
   });
 });
 

@@ -128,7 +128,7 @@ describe('built-in components', () => {
     const probe = newProbe();
     const r = await create(
       <SdfLayer>
-        <SpotLight center={[1, 2]} direction={[0, 1]} angle={0.4} penumbra={0.5} range={90} />
+        <SpotLight center={[1, 2]} direction={[0, 1]} angle={0.4} penumbra={0.5} range={90} height={50} />
         <DirectionalLight direction={[1, -1]} shadowDistance={120} castShadows={false} />
         <LineLight center={[0, 0]} to={[50, 0]} radius={3} color="hotpink" />
         <Capture probe={probe} />
@@ -138,17 +138,23 @@ describe('built-in components', () => {
     const spot = lights.find((l) => l instanceof SpotLightSource) as SpotLightSource;
     const sun = lights.find((l) => l instanceof DirectionalLightSource) as DirectionalLightSource;
     const line = lights.find((l) => l instanceof LineLightSource) as LineLightSource;
-    expect([spot.direction.toArray(), spot.angle, spot.penumbra, spot.range]).toEqual([[0, 1], 0.4, 0.5, 90]);
+    expect([spot.direction.toArray(), spot.angle, spot.penumbra, spot.range, spot.height]).toEqual([
+      [0, 1],
+      0.4,
+      0.5,
+      90,
+      50,
+    ]);
     expect([sun.direction.toArray(), sun.shadowDistance, sun.castShadows]).toEqual([[1, -1], 120, false]);
     expect([line.to.toArray(), line.radius, line.color.getHexString()]).toEqual([[50, 0], 3, 'ff69b4']);
     await r.unmount();
   });
 
-  test('relief is a prop: none by default, dome or bevel, updated in place', async () => {
+  test('relief and height are props: relief none by default, dome or bevel, updated in place', async () => {
     const probe = newProbe();
     const scene = (relief?: Relief) => (
       <SdfLayer>
-        <Circle center={[0, 0]} radius={10} {...(relief ? { relief } : {})} />
+        <Circle center={[0, 0]} radius={10} height={12} {...(relief ? { relief } : {})} />
         <Capture probe={probe} />
       </SdfLayer>
     );
@@ -159,6 +165,7 @@ describe('built-in components', () => {
     expect(circle.relief).toBe('dome');
     await r.update(scene({ kind: 'bevel', width: 3 }));
     expect(circle.relief).toEqual({ kind: 'bevel', width: 3 });
+    expect(circle.height).toBe(12);
     expect([...probe.layer!.sdf.shapes][0]).toBe(circle);
     await r.unmount();
   });

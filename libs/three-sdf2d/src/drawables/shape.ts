@@ -12,6 +12,8 @@ export interface ShapeColorOptions {
   paletteIndex?: number;
   /** 2.5D shading from the field: `'none'`, `'dome'` or `{ kind: 'bevel', width }`. @defaultValue `'none'` */
   relief?: Relief;
+  /** Occluder height (world units) for lights with a `height`; `Infinity`: endless shadows. @defaultValue Infinity */
+  height?: number;
 }
 
 /**
@@ -33,12 +35,20 @@ export abstract class Shape {
    * (rim light, highlights). `'none'` is sdf-2d's flat look.
    */
   relief: Relief;
+  /**
+   * Height above the ground plane (world units): a light at `height` h_L is hidden from a pixel
+   * only while the ray from the pixel up to the light is below this, so the shadow is bounded
+   * (about h·D / (h_L − h) long for a light D away). `Infinity` (the default): sdf-2d's endless
+   * shadows; `0`: a flat decal that casts none.
+   */
+  height: number;
 
   constructor(options: ShapeColorOptions = {}) {
     this.color = new Color(options.color ?? 0xffffff);
     this.opacity = options.opacity ?? 1;
     this.paletteIndex = options.paletteIndex ?? -1;
     this.relief = options.relief ?? 'none';
+    this.height = options.height ?? Number.POSITIVE_INFINITY;
   }
 
   /** A lower bound of the distance from world point `p` to this shape (never above the truth). */

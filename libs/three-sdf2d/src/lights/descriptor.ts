@@ -50,7 +50,7 @@ export interface LightDescriptor {
   readonly glsl: string;
   readonly shadowTarget: string | null;
   readonly shadowSpread: string | null;
-  /** vec4 texels per light; texel 0 is the renderer's header (type, fade, reach, flags). */
+  /** vec4 texels per light; texel 0 is the renderer's header (type + fade / 2, height, reach, flags). */
   readonly slots: number;
   readonly layout: ReadonlyArray<PropertyLayout>;
   /** CPU reach (method syntax: a descriptor of a subclass is a descriptor of Light). */
@@ -111,6 +111,14 @@ export abstract class Light {
    * step. Smaller ranges mean shorter per-tile light lists. @defaultValue 0
    */
   range = 0;
+  /**
+   * Height above the ground plane, world units, for finite-height occluders: a shape of `height`
+   * h shadows this light only where the ray from the pixel up to the light is still below h, so
+   * its shadow ends. `0` (lights in the plane) keeps every shadow endless, as do shapes of the
+   * default `Infinity` height. For a DirectionalLight, `height / shadowDistance` is the tangent of
+   * the sun's elevation. @defaultValue 0
+   */
+  height = 0;
   constructor(
     /** World position; shadows are traced toward it. */
     public center: Vector2,

@@ -46,7 +46,7 @@ function floatTexture(width: number, height: number, format: PixelFormat, channe
  * doubling and are reused; nothing is allocated per frame once they are large enough.
  */
 export class LightBuffer {
-  /** RGBA32F, `stride` texels per light: header (type, fade, reach, flags), then properties. */
+  /** RGBA32F, `stride` texels per light: header (type + fade / 2, height, reach, flags), then properties. */
   data: DataTexture;
   /** R32F light indices, one run per leaf tile. */
   list: DataTexture;
@@ -98,8 +98,9 @@ export class LightBuffer {
       const base = drawn * this.stride * 4;
       this.ensureData(base + this.stride * 4);
       const out = this.data.image.data as Float32Array;
-      out[base] = t;
-      out[base + 1] = fade;
+      // Type and fade (0 < fade ≤ 1) share a float, so the header has room for the height.
+      out[base] = t + 0.5 * fade;
+      out[base + 1] = Math.max(0, light.height);
       out[base + 2] = Number.isFinite(reach.radius) ? reach.radius : 0;
       out[base + 3] = (light.castShadows ? 1 : 0) | (reach.window << 1);
       packProperties(this.types[t]!.layout, light, view, out, base);

@@ -8,8 +8,11 @@ import { fullScreenVertexShader } from '../shaders/lights-glsl.js';
 export interface FieldTextures {
   readonly color: Texture;
   readonly distance: Texture;
-  /** The relief attachment, or null when no visible shape has a relief (relief shading off). */
-  readonly relief: Texture | null;
+  /** The relief attachment: sag, has-relief weight, occluder height code (see distance-glsl.ts). */
+  readonly relief: Texture;
+  /** Some visible shape has a relief (relief shading on) / a finite height (height-aware traces). */
+  readonly hasRelief: boolean;
+  readonly hasHeights: boolean;
   /** Texels in use and the texture's full size (it only grows). */
   readonly used: Vector2;
   readonly size: Vector2;
@@ -52,6 +55,7 @@ export class LightMaterial extends RawShaderMaterial {
     u_lightList: { value: null as Texture | null },
     u_lightTiles: { value: null as Texture | null },
     u_lightGrid: { value: 1 },
+    u_heightField: { value: null as Texture | null },
   };
 
   constructor({ types, byteField = false }: LightMaterialParameters) {
@@ -104,6 +108,13 @@ export class LightMaterial extends RawShaderMaterial {
     u.u_nearestSlack.value = 0.5 * Math.hypot(f.viewSize.x / f.used.x, f.viewSize.y / f.used.y);
     // Three texels: exits overshoot by little, and crossing an object takes a few steps.
     u.u_crossStep.value = 6 * u.u_nearestSlack.value;
+    u.u_heightField.value = f.relief;
+    // A define, so scenes without finite-height shapes trace exactly as before (no height reads).
+    if (f.hasHeights !== 'OCCLUDER_HEIGHTS' in this.defines) {
+      if (f.hasHeights) this.defines['OCCLUDER_HEIGHTS'] = '';
+      else delete this.defines['OCCLUDER_HEIGHTS'];
+      this.needsUpdate = true;
+    }
   }
 
   /** The frame's light data and per-tile lists. */

@@ -95,7 +95,7 @@ export class ShadingMaterial extends RawShaderMaterial {
     u.u_reliefTexelWorld.value.set(f.viewSize.x / f.used.x, f.viewSize.y / f.used.y);
     u.u_viewSize.value.copy(f.viewSize);
     // A define, so scenes without relief shapes pay nothing; it flips (and recompiles) with them.
-    this.toggle('RELIEF', f.relief !== null);
+    this.toggle('RELIEF', f.hasRelief);
   }
 
   /** The frame's light data and per-tile lists (relief shading reads them). */

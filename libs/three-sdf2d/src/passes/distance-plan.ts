@@ -1,7 +1,7 @@
 import type { ViewTransform } from '../coordinates.js';
 import type { ShapeDescriptor } from '../drawables/descriptor.js';
 import type { Shape } from '../drawables/shape.js';
-import { packProperties, packShapeColor } from '../pack.js';
+import { HAS_HEIGHT, HAS_RELIEF, packProperties, packShapeColor } from '../pack.js';
 import type { SdfSettings } from '../settings.js';
 import { gridTiles, type Rect } from '../tiles/binning.js';
 import { type PlannedTile, planTile } from '../tiles/plan.js';
@@ -33,6 +33,8 @@ export interface DistancePlan {
   readonly solidColor: Float32Array;
   /** Some visible shape has a relief (the shading then reads the relief field). */
   readonly relief: boolean;
+  /** Some visible shape has a finite height (shadow traces then read it). */
+  readonly heights: boolean;
   /** `settings.isWorldInverted`: solid is where the field is positive. */
   readonly worldInverted: boolean;
   readonly leaves: readonly PlannedTile[];
@@ -67,7 +69,7 @@ export class DistancePlanner {
     }
     while (this.byType.length < types.length) this.byType.push([]);
     let hasInverted = false;
-    let relief = false;
+    let flags = 0;
     let wall: Shape | undefined;
     types.forEach((type, t) => {
       const list = this.byType[t]!;
@@ -77,7 +79,7 @@ export class DistancePlanner {
         this.packed[t] = new Float32Array(Math.max(list.length, 16) * stride * 2);
       const out = this.packed[t]!;
       for (let i = 0; i < list.length; i++) {
-        if (packShapeColor(list[i]!, out, i * stride)) relief = true;
+        flags |= packShapeColor(list[i]!, out, i * stride);
         packProperties(type.layout, list[i]!, view, out, i * stride);
       }
       if (list.length === 0) return;
@@ -129,7 +131,8 @@ export class DistancePlanner {
       inverted,
       hasInverted,
       solidColor: this.solidColor,
-      relief,
+      relief: (flags & HAS_RELIEF) !== 0,
+      heights: (flags & HAS_HEIGHT) !== 0,
       worldInverted: settings.isWorldInverted,
       leaves,
       stats: {

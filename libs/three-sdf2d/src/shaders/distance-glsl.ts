@@ -57,13 +57,15 @@ function loop(part: VariantPart): string {
   }
   const k = combine.smoothing.toFixed(6);
   return `{
-  float sum = 0.0; vec4 csum = vec4(0.0); float wsum = 0.0;
+  float sum = 0.0; vec4 csum = vec4(0.0); vec2 asum = vec2(0.0);
   ${head}
     float w = exp2(-di / ${k});
-    sum += w; csum += w * sdfColor(${arr}[b]); wsum += w * sdfReliefWidth(${arr}[b]);
+    sum += w; csum += w * sdfColor(${arr}[b]);
+    asum += w * vec2(sdfReliefWidth(${arr}[b]), sdfHeightCode(${arr}[b]));
   }
-  // The blend is packed again (RGB to 8 bits, as the colour target stores it) with its mean relief width.
-  if (sum > 0.0) { float ds = -${k} * log2(sum); if (ds < d) { d = ds; color = sdfPackColor(csum / sum, wsum / sum); } }
+  // The blend is packed again (RGB to 8 bits, as the colour target stores it) with its members'
+  // mean relief width and height.
+  if (sum > 0.0) { float ds = -${k} * log2(sum); if (ds < d) { d = ds; color = sdfPackColor(csum / sum, asum / sum); } }
 }`;
 }
 
@@ -100,18 +102,22 @@ layout(location = 1) out vec4 outDistance;
 layout(location = 2) out vec4 outRelief;
 
 vec2 worldPosition(vec2 p) { return p + u_viewCenter; }
-// Slot 0 of an object: (RGB as r + 256 g + 65536 b in bytes | palette index, opacity | −1, relief width, 0).
+// Slot 0 of an object: (RGB as r + 256 g + 65536 b in bytes | palette index, opacity | −1, relief width, height | −1).
 vec4 sdfColor(vec4 c) {
   if (c.y < 0.0) return texture(u_palette, vec2((c.x + 0.5) / u_paletteSize, 0.5));
   float g = floor(c.x / 256.0);
   return vec4(c.x - 256.0 * g, g - 256.0 * floor(g / 256.0), floor(c.x / 65536.0), 255.0 * c.y) / 255.0;
 }
-vec4 sdfPackColor(vec4 rgba, float reliefWidth) {
-  vec3 b = floor(clamp(rgba.rgb, 0.0, 1.0) * 255.0 + 0.5);
-  return vec4(b.r + 256.0 * b.g + 65536.0 * b.b, rgba.a, reliefWidth, 0.0);
-}
+// Occluder height h stored as h / (h + clamp): 1 is infinitely tall (packed −1).
+float sdfHeightCode(vec4 c) { return c.w < 0.0 ? 1.0 : c.w / (c.w + u_clamp); }
 // A dome without a known inner radius (width −1) rises over the clamp distance.
 float sdfReliefWidth(vec4 c) { return c.z < 0.0 ? u_clamp : c.z; }
+vec4 sdfPackColor(vec4 rgba, vec2 widthAndCode) {
+  vec3 b = floor(clamp(rgba.rgb, 0.0, 1.0) * 255.0 + 0.5);
+  float e = widthAndCode.y;
+  float h = e > 0.9997 ? -1.0 : u_clamp * e / (1.0 - e);
+  return vec4(b.r + 256.0 * b.g + 65536.0 * b.b, rgba.a, widthAndCode.x, h);
+}
 ${declarations}
 
 void main() {
@@ -124,7 +130,8 @@ void main() {
   outColor = sdfColor(color);
   // Relief: the height profile z = √(x (2W − x)) by the depth x below the edge (unclamped, so domes
   // deeper than the clamp stay round), stored as the sag W − z (finest near the top, where the
-  // slope is small) plus a 0/1 weight for "has a relief", so shading can tell none from a flat top.
+  // slope is small) plus a 0/1 weight for "has a relief", so shading can tell none from a flat top,
+  // and the nearest shape's occluder height for the shadow traces.
   float reliefW = sdfReliefWidth(color);
   float x = clamp(-u_reliefSign * d, 0.0, reliefW);
   float sag = reliefW - sqrt(x * (2.0 * reliefW - x));
@@ -135,9 +142,9 @@ void main() {
   // correctly, near edges; coarser far away, where only shadow rays read it.
   float knee = ${BYTE_FIELD_KNEE.toFixed(6)} * u_clamp;
   outDistance = vec4(0.5 + 0.5 * d / (abs(d) + knee), 0.0, 0.0, 1.0);
-  outRelief = vec4(0.5 + 0.5 * sag / (sag + knee), step(1e-6, reliefW), 0.0, 1.0);`
+  outRelief = vec4(0.5 + 0.5 * sag / (sag + knee), step(1e-6, reliefW), sdfHeightCode(color), 1.0);`
       : `outDistance = vec4(d * u_fieldScale, 0.0, 0.0, 1.0);
-  outRelief = vec4(sag * u_fieldScale, step(1e-6, reliefW), 0.0, 1.0);`
+  outRelief = vec4(sag * u_fieldScale, step(1e-6, reliefW), sdfHeightCode(color), 1.0);`
   }
   gl_FragDepth = 0.5 + 0.5 * d / u_clamp;
 }

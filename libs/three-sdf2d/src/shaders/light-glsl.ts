@@ -1,6 +1,7 @@
 import type { PropertyLayout } from '../drawables/descriptor.js';
 import type { LightDescriptor } from '../lights/descriptor.js';
 import { LIGHT_TEXTURE_WIDTH, lightStride } from '../lights/texture-layout.js';
+import { heightShadowChunk } from './height-shadow-glsl.js';
 import { storageChunk } from './lights-glsl.js';
 import { renameSnippet } from './pack-glsl.js';
 import { shadowChunk } from './shadow-glsl.js';
@@ -45,13 +46,21 @@ function shadowBranch(type: LightDescriptor, index: number): string {
   const { declarations, args } = texelArguments(type.layout);
   const list = args.join(', ');
   const target = type.shadowTarget ? `light_${type.name}ShadowTarget(q, ${list})` : 'center';
+  const spread = `light_${type.name}ShadowSpread(q, ${list})`;
   const trace = type.shadowSpread
-    ? `areaShadowTransparency(q, ${target}, light_${type.name}ShadowSpread(q, ${list}))`
+    ? `areaShadowTransparency(q, ${target}, ${spread})`
     : `shadowTransparency(q, ${target})`;
-  if (!type.shadowTarget && !type.shadowSpread) return `if (type == ${index}) transparency = ${trace};`;
+  // header.y: the light's height, for finite-height occluders.
+  const heights = type.shadowSpread
+    ? `heightAreaShadowTransparency(q, ${target}, ${spread}, header.y)`
+    : `heightShadowTransparency(q, ${target}, header.y)`;
   return `if (type == ${index}) {
       ${declarations}
+#ifdef OCCLUDER_HEIGHTS
+      transparency = ${heights};
+#else
       transparency = ${trace};
+#endif
     }`;
 }
 
@@ -108,6 +117,7 @@ float field(vec2 p) {
   return sdfDecodeField(texture(u_distanceField, uv).r);
 }
 ${shadowChunk}
+${heightShadowChunk}
 ${lightDataChunk}
 ${snippets}
 
@@ -135,14 +145,14 @@ void main() {
     int k = offset + i;
     int index = int(texelFetch(u_lightList, ivec2(k % ${LIGHT_TEXTURE_WIDTH}, k / ${LIGHT_TEXTURE_WIDTH}), 0).r);
     int base = index * ${stride};
-    vec4 header = lightTexel(base); // type, fade, reach, flags
+    vec4 header = lightTexel(base); // type + fade / 2, height, reach, flags
     int type = int(header.x);
     int flags = int(header.w);
     ${Array.from({ length: stride - 1 }, (_, k) => `vec4 L${k + 1} = lightTexel(base + ${k + 1});`).join(' ')}
     vec3 radiance = vec3(0.0);
     vec2 center = vec2(0.0);
     ${types.map((t, i) => radianceBranch(t, i)).join(' else ')}
-    radiance *= header.y * lightWindow(distance(q, center), header.z, (flags >> 1) & 3);
+    radiance *= 2.0 * fract(header.x) * lightWindow(distance(q, center), header.z, (flags >> 1) & 3);
     unshadowed += radiance;
     bool traced = (flags & 1) == 1 && !deep && max(radiance.r, max(radiance.g, radiance.b)) >= WEAK;
     float transparency = 1.0;

@@ -71,7 +71,7 @@ vec3 sdfReliefLight(vec2 q, vec3 n) {
     int k = offset + i;
     int index = int(texelFetch(u_lightList, ivec2(k % ${LIGHT_TEXTURE_WIDTH}, k / ${LIGHT_TEXTURE_WIDTH}), 0).r);
     int base = index * ${stride};
-    vec4 header = lightTexel(base); // type, fade, reach, flags
+    vec4 header = lightTexel(base); // type + fade / 2, height, reach, flags
     int type = int(header.x);
     int flags = int(header.w);
     ${Array.from({ length: stride - 1 }, (_, k) => `vec4 L${k + 1} = lightTexel(base + ${k + 1});`).join(' ')}
@@ -79,7 +79,7 @@ vec3 sdfReliefLight(vec2 q, vec3 n) {
     vec2 center = vec2(0.0);
     vec2 from = vec2(0.0);
     ${types.map((t, i) => reliefBranch(t, i)).join(' else ')}
-    radiance *= header.y * lightWindow(distance(q, center), header.z, (flags >> 1) & 3);
+    radiance *= 2.0 * fract(header.x) * lightWindow(distance(q, center), header.z, (flags >> 1) & 3);
     vec2 toward = from - q;
     float len = length(toward);
     vec2 l = len > 1e-4 ? toward / len : vec2(0.0);
