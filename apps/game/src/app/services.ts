@@ -37,7 +37,7 @@ export function createServices(pageUrl: string, envServerUrl: string | undefined
       const { name } = store.getState();
       services.session = await GameSession.join(services.serverUrl, name, roomId, store, openPrivate);
       // The game screen mounts only once the session exists (its render loop needs it).
-      store.getState().patch({ screen: 'game', privateRoom: openPrivate });
+      store.getState().joined(openPrivate);
       const unsubscribe = store.subscribe((state) => {
         if (state.screen === 'lobby' && services.session) {
           services.session = null;

@@ -32,12 +32,12 @@ describe('HUD', () => {
       for (let i = 0; i < 50; i++) {
         // What a patch without score changes does: self health, players re-read unchanged.
         const s = store.getState();
-        s.patch({ self: { ...s.self, health: 100 - i } });
-        s.patch({ players: playersRecord(s.players, []) });
+        s.selfChanged({ ...s.self, health: 100 - i });
+        s.playersChanged(playersRecord(s.players, []));
       }
     });
     expect(renders).toBe(initial);
-    act(() => store.getState().patch({ round: { ...store.getState().round, scores: [12, 3] } }));
+    act(() => store.getState().roundChanged({ ...store.getState().round, scores: [12, 3] }));
     expect(renders).toBe(initial + 1);
     expect(screen.getByTestId('score-decla').textContent).toBe('12');
   });
@@ -50,7 +50,7 @@ describe('HUD', () => {
       </StoreProvider>,
     );
     act(() =>
-      store.getState().patch({
+      store.setState({
         self: { id: 'me', team: 0, alive: false, health: 0, respawnIn: 4, watching: null },
         players: {
           me: { id: 'me', name: 'me', team: 0, isBot: false, kills: 0, deaths: 1, captures: 0, ping: 0 },
@@ -59,7 +59,7 @@ describe('HUD', () => {
     );
     expect(screen.getByRole('status').textContent).toBe('Reviving in 4');
     act(() =>
-      store.getState().patch({
+      store.setState({
         self: { ...store.getState().self, watching: 'k' },
         players: {
           ...store.getState().players,
@@ -68,7 +68,7 @@ describe('HUD', () => {
       }),
     );
     expect(screen.getByRole('status').textContent).toBe('Reviving in 4 · watching Kat');
-    act(() => store.getState().patch({ round: { ...store.getState().round, phase: 'ended', winner: 1 } }));
+    act(() => store.getState().roundChanged({ ...store.getState().round, phase: 'ended', winner: 1 }));
     expect(screen.getByRole('status').textContent).toBe('red won the round');
   });
 
@@ -81,7 +81,7 @@ describe('HUD', () => {
     );
     expect(container.textContent).toBe('');
     act(() =>
-      store.getState().patch({
+      store.setState({
         round: {
           number: 2,
           phase: 'ended',
@@ -159,7 +159,7 @@ describe('HUD', () => {
     );
     expect(container.textContent).toBe('');
     act(() => {
-      store.getState().patch({
+      store.setState({
         players: {
           a: { id: 'a', name: 'Ann', team: 0, isBot: false, kills: 1, deaths: 0, captures: 0, ping: 0 },
           b: { id: 'b', name: 'Dora', team: 1, isBot: true, kills: 0, deaths: 1, captures: 0, ping: 0 },
@@ -192,7 +192,7 @@ describe('HUD', () => {
       ping,
     });
     act(() => {
-      store.getState().patch({
+      store.setState({
         players: { a: p('a', 0, 1, 40), b: p('b', 0, 5, 90), c: p('c', 1, 3, 0) },
         self: { ...store.getState().self, id: 'a' },
       });
@@ -242,9 +242,9 @@ describe('ConnectionBanner', () => {
       </StoreProvider>,
     );
     expect(screen.queryByRole('alert')).toBeNull();
-    act(() => store.getState().patch({ connection: 'restarting' }));
+    act(() => store.getState().restarting());
     expect(screen.getByTestId('restarting').textContent).toMatch(/Server restarting/);
-    act(() => store.getState().patch({ connection: 'reconnecting' }));
+    act(() => store.getState().dropped());
     expect(screen.getByTestId('reconnecting').textContent).toMatch(/reconnecting/);
   });
 

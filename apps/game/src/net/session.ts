@@ -102,19 +102,19 @@ export class GameSession {
       // Rejections are counted by the server; nothing for the player to do.
     });
     // The room closes (4001) right after this; the banner says why until it does.
-    room.onMessage(ServerMessage.shutdown, () => store.getState().patch({ connection: 'restarting' }));
-    room.onDrop(() => store.getState().patch({ connection: 'reconnecting' }));
+    room.onMessage(ServerMessage.shutdown, () => store.getState().restarting());
+    room.onDrop(() => store.getState().dropped());
     room.onReconnect(() => {
       this.buffer.clear();
       this.predictor?.stop();
       this.viewDebouncer.reset();
       this.inputPacer.reset();
-      store.getState().patch({ connection: 'connected' });
+      store.getState().connected();
     });
     room.onLeave((code) => this.onLeave(code));
     this.timers.push(setInterval(() => this.measureRtt(), 2000));
     this.measureRtt();
-    store.getState().patch({ connection: 'connected' });
+    store.getState().connected();
   }
 
   /**
@@ -128,7 +128,7 @@ export class GameSession {
     store: GameStore,
     openPrivate = false,
   ): Promise<GameSession> {
-    store.getState().patch({ connection: 'connecting', lobbyMessage: null });
+    store.getState().joining();
     try {
       const client = new Client(serverUrl);
       // `private` + joinOrCreate: the server opens a hidden room for this player (friends use its code).
@@ -138,11 +138,9 @@ export class GameSession {
         : await client.joinOrCreate<GameState>(ROOM_NAME, options, GameState);
       return new GameSession(room, store);
     } catch (error) {
-      store.getState().patch({
-        connection: 'idle',
-        screen: 'lobby',
-        lobbyMessage: `Could not join: ${error instanceof Error ? error.message : String(error)}`,
-      });
+      store
+        .getState()
+        .joinFailed(`Could not join: ${error instanceof Error ? error.message : String(error)}`);
       throw error;
     }
   }
@@ -158,8 +156,7 @@ export class GameSession {
     this.leaving = true;
     void this.room.leave(true);
     this.dispose();
-    this.store.getState().resetGame();
-    this.store.getState().patch({ screen: 'lobby', connection: 'idle' });
+    this.store.getState().left(null);
   }
 
   /**
@@ -225,9 +222,9 @@ export class GameSession {
 
     store.netMeasured({ serverLoad: state.tickLoad });
     const nextRound = roundInfo(round);
-    if (!sameRound(store.round, nextRound)) store.patch({ round: nextRound });
+    if (!sameRound(store.round, nextRound)) store.roundChanged(nextRound);
     const players = playersRecord(store.players, state.players.values());
-    if (players !== store.players) store.patch({ players });
+    if (players !== store.players) store.playersChanged(players);
     const nextSelf = {
       id: this.selfId,
       team: self?.team ?? this.team,
@@ -236,7 +233,7 @@ export class GameSession {
       respawnIn: self?.respawnIn ?? 0,
       watching: self?.alive ? null : this.killerId,
     };
-    if (!sameSelf(store.self, nextSelf)) store.patch({ self: nextSelf });
+    if (!sameSelf(store.self, nextSelf)) store.selfChanged(nextSelf);
   }
 
   /** This round's world as the client generates it from the seed, or null before the first patch. */
@@ -263,8 +260,7 @@ export class GameSession {
     this.dispose();
     if (this.leaving) return;
     const store = this.store.getState();
-    store.resetGame();
-    store.patch({ screen: 'lobby', connection: 'idle', lobbyMessage: leaveMessage(code) });
+    store.left(leaveMessage(code));
   }
 
   private dispose(): void {

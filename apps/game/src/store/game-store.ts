@@ -97,7 +97,24 @@ export interface GameStoreState {
 export interface GameStoreActions {
   setName(name: string): void;
   setSetting<K extends keyof Settings>(key: K, value: Settings[K]): void;
-  patch(partial: Partial<GameStoreState>): void;
+  /** A join started: the lobby shows "Joining…". */
+  joining(): void;
+  /** A join failed: back to the lobby with why. */
+  joinFailed(message: string): void;
+  /** Joined a room (the session exists): the game screen mounts. */
+  joined(privateRoom: boolean): void;
+  /** The connection is up (first join, or a reconnection succeeded). */
+  connected(): void;
+  /** The socket dropped; the client is trying to reconnect. */
+  dropped(): void;
+  /** The server said it is shutting down. */
+  restarting(): void;
+  /** Left the room (on purpose, or the server closed it): back to the lobby, with why if known. */
+  left(message: string | null): void;
+  /** State patches: a new round state, scoreboard lines or own status. */
+  roundChanged(round: RoundInfo): void;
+  playersChanged(players: Readonly<Record<string, PlayerEntry>>): void;
+  selfChanged(self: SelfInfo): void;
   addPopup(planetId: string, team: number, at: number): void;
   prunePopups(before: number): void;
   /** A kill event arrived: adds a feed line with the names and teams known now. */
@@ -108,7 +125,6 @@ export interface GameStoreActions {
   netMeasured(net: Partial<NetInfo>): void;
   /** Opens or closes the scoreboard (no argument: toggles). */
   showScoreboard(open?: boolean): void;
-  resetGame(): void;
 }
 
 export type GameStore = StoreApi<GameStoreState & GameStoreActions>;
@@ -169,8 +185,35 @@ export function createGameStore(): GameStore {
       saveSettings(settings);
       set({ settings });
     },
-    patch(partial) {
-      set(partial);
+    joining() {
+      set({ connection: 'connecting', lobbyMessage: null });
+    },
+    joinFailed(message) {
+      set({ connection: 'idle', screen: 'lobby', lobbyMessage: message });
+    },
+    joined(privateRoom) {
+      set({ screen: 'game', privateRoom });
+    },
+    connected() {
+      set({ connection: 'connected' });
+    },
+    dropped() {
+      set({ connection: 'reconnecting' });
+    },
+    restarting() {
+      set({ connection: 'restarting' });
+    },
+    left(message) {
+      set({ ...freshGame(), screen: 'lobby', connection: 'idle', lobbyMessage: message });
+    },
+    roundChanged(round) {
+      set({ round });
+    },
+    playersChanged(players) {
+      set({ players });
+    },
+    selfChanged(self) {
+      set({ self });
     },
     addPopup(planetId, team, at) {
       popupKey += 1;
@@ -208,9 +251,6 @@ export function createGameStore(): GameStore {
     },
     showScoreboard(open) {
       set({ scoreboardOpen: open ?? !get().scoreboardOpen });
-    },
-    resetGame() {
-      set(freshGame());
     },
   }));
 }

@@ -61,7 +61,7 @@ describe('store', () => {
       captures: 0,
       ping: 0,
     });
-    store.getState().patch({ players: { me: line('me', 0), bot1: line('bot1', 1) } });
+    store.getState().playersChanged({ me: line('me', 0), bot1: line('bot1', 1) });
     store.getState().killed('bot1', 'me', 'me', 100);
     expect(store.getState().killFeed[0]).toMatchObject({
       killer: { name: 'bot1', team: 1, isBot: true },
@@ -74,5 +74,35 @@ describe('store', () => {
     expect(store.getState().killFeed).toHaveLength(5);
     store.getState().pruneKillFeed(303);
     expect(store.getState().killFeed.map((k) => k.at)).toEqual([303, 304, 305]);
+  });
+
+  it('walks the connection lifecycle through named actions; leaving clears the game', () => {
+    const store = createGameStore();
+    const s = () => store.getState();
+    s().joining();
+    expect(s()).toMatchObject({ connection: 'connecting', lobbyMessage: null });
+    s().joinFailed('Could not join: full');
+    expect(s()).toMatchObject({ connection: 'idle', screen: 'lobby', lobbyMessage: 'Could not join: full' });
+    s().joining();
+    s().connected();
+    s().joined(true);
+    expect(s()).toMatchObject({ connection: 'connected', screen: 'game', privateRoom: true });
+    s().roundChanged({ ...s().round, number: 3 });
+    s().selfChanged({ ...s().self, id: 'me', alive: true });
+    s().killed('', 'me', 'me', 1);
+    s().dropped();
+    expect(s().connection).toBe('reconnecting');
+    s().restarting();
+    expect(s().connection).toBe('restarting');
+    s().left('The server restarted');
+    expect(s()).toMatchObject({
+      screen: 'lobby',
+      connection: 'idle',
+      lobbyMessage: 'The server restarted',
+      privateRoom: false,
+      killFeed: [],
+    });
+    expect(s().round.number).toBe(1);
+    expect(s().self.id).toBeNull();
   });
 });

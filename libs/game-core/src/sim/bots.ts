@@ -9,23 +9,20 @@ import {
   BOT_SHOOT_DISTANCE,
   BOT_SHOOT_INTERVAL,
 } from '../rules/constants.js';
+import type { BotBrain } from './brain.js';
 import type { Character } from './character.js';
-import type { Simulation } from './simulation.js';
+import type { Rng } from './prng.js';
+import type { World } from './world.js';
 
-/** What a bot is doing, per the decla.red rule table. */
-export type BotMode = 'home' | 'flee' | 'chase' | 'conquer' | 'wander';
-
-/** A bot's memory between decisions. */
-export interface BotBrain {
-  mode: BotMode;
-  /** Seconds until the next rule evaluation / shooting consideration. */
-  decideIn: number;
-  shootIn: number;
-  goalX: number;
-  goalY: number;
-  /** Chased character (its position is followed between decisions). */
-  targetId: string | null;
+/** What the bot rules read (a `Simulation` is one); tests pass their own. */
+export interface BotState {
+  readonly world: Pick<World, 'size' | 'planets'>;
+  readonly characters: readonly Character[];
+  readonly byId: ReadonlyMap<string, Character>;
+  readonly rng: Rng;
 }
+
+export type { BotBrain, BotMode } from './brain.js';
 
 /** Preset bot names (clients mark bots by `isBot`, not by the name). */
 export const BOT_NAMES: readonly string[] = [
@@ -56,7 +53,7 @@ export const BOT_NAMES: readonly string[] = [
 ];
 
 /** A fresh brain; timers are staggered so bots do not all think on the same step. */
-export function createBrain(sim: Simulation): BotBrain {
+export function createBrain(sim: Pick<BotState, 'rng'>): BotBrain {
   return {
     mode: 'wander',
     decideIn: sim.rng.next() * BOT_DECISION_INTERVAL,
@@ -67,11 +64,7 @@ export function createBrain(sim: Simulation): BotBrain {
   };
 }
 
-function nearest(
-  sim: Simulation,
-  self: Character,
-  enemiesOnly: boolean,
-): { ch: Character; d: number } | null {
+function nearest(sim: BotState, self: Character, enemiesOnly: boolean): { ch: Character; d: number } | null {
   let best: Character | null = null;
   let bestD = Number.POSITIVE_INFINITY;
   for (const o of sim.characters) {
@@ -86,7 +79,7 @@ function nearest(
 }
 
 /** Evaluates the rule table once, top rule first. */
-function decide(sim: Simulation, ch: Character, brain: BotBrain): void {
+function decide(sim: BotState, ch: Character, brain: BotBrain): void {
   brain.targetId = null;
   if (Math.hypot(ch.x, ch.y) > sim.world.size) {
     brain.mode = 'home';
@@ -137,7 +130,7 @@ function decide(sim: Simulation, ch: Character, brain: BotBrain): void {
 }
 
 /** Considers a shot at the first enemy within 1000, aiming with ±200 jitter, half of the time. */
-function considerShot(sim: Simulation, ch: Character): void {
+function considerShot(sim: BotState, ch: Character): void {
   if (sim.rng.next() >= BOT_SHOOT_CHANCE) return;
   for (const o of sim.characters) {
     if (!o.alive || o.team === ch.team) continue;
@@ -157,7 +150,7 @@ function considerShot(sim: Simulation, ch: Character): void {
 }
 
 /** Runs a bot's timers and sets its input for this step. */
-export function stepBot(sim: Simulation, ch: Character, dt: number): void {
+export function stepBot(sim: BotState, ch: Character, dt: number): void {
   const brain = ch.bot;
   if (brain === null || !ch.alive) return;
   brain.decideIn -= dt;

@@ -10,7 +10,7 @@ import {
   NAME_MAX_LENGTH,
   type Team,
 } from '../rules/constants.js';
-import type { BotBrain } from './bots.js';
+import type { BotBrain } from './brain.js';
 import type { Planet } from './world.js';
 
 /** One of a character's three circles, a point mass on a spring. */

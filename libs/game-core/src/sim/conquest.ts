@@ -7,7 +7,19 @@ import {
   TEAM_RED,
   type Team,
 } from '../rules/constants.js';
-import type { Simulation } from './simulation.js';
+import type { Character } from './character.js';
+import type { SimEvent } from './events.js';
+import type { World } from './world.js';
+
+/** What conquest reads and changes (a `Simulation` is one); tests pass their own. */
+export interface ConquestState {
+  readonly world: Pick<World, 'planets'>;
+  readonly characters: readonly Character[];
+  /** Scores by team index. */
+  readonly scores: [number, number];
+  readonly tick: number;
+  emit(event: SimEvent): void;
+}
 
 /** Owner for an ownership value: neutral while |o − 0.5| < 0.1. */
 export function ownerOf(ownership: number): Team | -1 {
@@ -20,7 +32,7 @@ export function ownerOf(ownership: number): Team | -1 {
  * per second (decla toward 0, red toward 1; opposite teams cancel); a planet nobody stands on
  * drifts back toward neutral by 0.5/24 per second.
  */
-export function stepConquest(sim: Simulation, dt: number, counts: Int32Array): void {
+export function stepConquest(sim: ConquestState, dt: number, counts: Int32Array): void {
   counts.fill(0);
   for (const ch of sim.characters) {
     if (!ch.alive || ch.planetId < 0) continue;
@@ -55,13 +67,13 @@ export function stepConquest(sim: Simulation, dt: number, counts: Int32Array): v
 }
 
 /** Counts a capture for every living character of `team` standing on the planet. */
-function creditCapture(sim: Simulation, planetId: number, team: Team): void {
+function creditCapture(sim: ConquestState, planetId: number, team: Team): void {
   for (const ch of sim.characters)
     if (ch.alive && ch.planetId === planetId && ch.team === team) ch.captures++;
 }
 
 /** Gives each owned planet's team one point (called every 1.5 s of simulated time). */
-export function awardPlanetPoints(sim: Simulation): void {
+export function awardPlanetPoints(sim: ConquestState): void {
   for (const planet of sim.world.planets) {
     if (planet.owner === -1) continue;
     sim.scores[planet.owner] += POINTS_PER_PLANET;

@@ -9,8 +9,14 @@ import {
 } from '../rules/constants.js';
 import type { CharacterView } from './character.js';
 import type { ProjectileView } from './projectile.js';
-import type { Simulation } from './simulation.js';
-import type { Lamp, Planet } from './world.js';
+import type { Lamp, Planet, World } from './world.js';
+
+/** What interest reads (a `Simulation` is one); tests and tools pass their own. */
+export interface InterestSource {
+  readonly world: Pick<World, 'planetIndex' | 'lampIndex'>;
+  readonly characters: readonly CharacterView[];
+  readonly projectiles: readonly ProjectileView[];
+}
 
 /** A view rectangle: centre and size in world units. */
 export interface ViewRect {
@@ -99,7 +105,7 @@ export const VIEW_CAPS: ViewCaps = {
  * Entities intersecting `rect` grown × {@link VIEW_MARGIN} (planets through the spatial index, lamps
  * with their light reach), plus directions to living characters outside it; at most `caps` of each.
  */
-export function viewFor(sim: Simulation, rect: ViewRect, caps: ViewCaps = VIEW_CAPS): InterestView {
+export function viewFor(sim: InterestSource, rect: ViewRect, caps: ViewCaps = VIEW_CAPS): InterestView {
   const hw = (rect.width * caps.margin) / 2;
   const hh = (rect.height * caps.margin) / 2;
   const minX = rect.x - hw;

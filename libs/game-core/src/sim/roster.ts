@@ -1,9 +1,17 @@
 import { TEAM_DECLA, TEAM_RED, type Team } from '../rules/constants.js';
 import type { CharacterView } from './character.js';
-import type { Simulation } from './simulation.js';
+
+/** What the roster rules read and change (a `Simulation` is one); tests pass their own. */
+export interface RosterState {
+  readonly characters: readonly CharacterView[];
+  readonly options: { readonly botCount: number };
+  addPlayer(id: string, name: string, team?: Team, isBot?: boolean): CharacterView;
+  addBot(team?: Team): CharacterView;
+  removePlayer(id: string): boolean;
+}
 
 /** Characters per team, optionally only bots or only humans. */
-export function teamCounts(sim: Simulation, filter?: 'bots' | 'humans'): [number, number] {
+export function teamCounts(sim: RosterState, filter?: 'bots' | 'humans'): [number, number] {
   const counts: [number, number] = [0, 0];
   for (const ch of sim.characters) {
     if (filter === 'bots' && !ch.isBot) continue;
@@ -14,14 +22,14 @@ export function teamCounts(sim: Simulation, filter?: 'bots' | 'humans'): [number
 }
 
 /** The team with fewer characters; ties go to the team with fewer humans, then to decla. */
-export function smallerTeam(sim: Simulation): Team {
+export function smallerTeam(sim: RosterState): Team {
   const all = teamCounts(sim);
   if (all[TEAM_DECLA] !== all[TEAM_RED]) return all[TEAM_DECLA] < all[TEAM_RED] ? TEAM_DECLA : TEAM_RED;
   const humans = teamCounts(sim, 'humans');
   return humans[TEAM_RED] < humans[TEAM_DECLA] ? TEAM_RED : TEAM_DECLA;
 }
 
-function lastBotOf(sim: Simulation, team: Team | -1): string | undefined {
+function lastBotOf(sim: RosterState, team: Team | -1): string | undefined {
   for (let i = sim.characters.length - 1; i >= 0; i--) {
     const ch = sim.characters[i];
     if (ch?.isBot && (team === -1 || ch.team === team)) return ch.id;
@@ -33,7 +41,7 @@ function lastBotOf(sim: Simulation, team: Team | -1): string | undefined {
  * Keeps max(0, botCount − humans) bots: surplus bots leave from the larger team, missing ones join
  * the smaller team, so the teams stay balanced.
  */
-export function fillBots(sim: Simulation): void {
+export function fillBots(sim: RosterState): void {
   const humans = sim.characters.filter((c) => !c.isBot).length;
   const target = Math.max(0, sim.options.botCount - humans);
   let bots = sim.characters.length - humans;
@@ -52,7 +60,7 @@ export function fillBots(sim: Simulation): void {
 }
 
 /** A human joins the smaller team and replaces one of that team's bots. */
-export function joinHuman(sim: Simulation, id: string, name: string): CharacterView {
+export function joinHuman(sim: RosterState, id: string, name: string): CharacterView {
   const team = smallerTeam(sim);
   const bot = lastBotOf(sim, team);
   if (bot !== undefined) sim.removePlayer(bot);
@@ -62,7 +70,7 @@ export function joinHuman(sim: Simulation, id: string, name: string): CharacterV
 }
 
 /** A human leaves; bots refill. */
-export function leaveHuman(sim: Simulation, id: string): boolean {
+export function leaveHuman(sim: RosterState, id: string): boolean {
   const removed = sim.removePlayer(id);
   fillBots(sim);
   return removed;

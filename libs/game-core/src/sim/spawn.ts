@@ -7,9 +7,19 @@ import {
 } from '../rules/constants.js';
 import { planetSdf } from '../sdf/planet.js';
 import type { Character } from './character.js';
+import type { SimEvent } from './events.js';
 import { gravityAt } from './physics.js';
-import type { Simulation } from './simulation.js';
-import type { Planet } from './world.js';
+import type { Rng } from './prng.js';
+import type { Planet, World } from './world.js';
+
+/** What spawning reads (a `Simulation` is one); tests pass their own. */
+export interface SpawnState {
+  readonly world: Pick<World, 'planets' | 'planetIndex'>;
+  readonly characters: readonly Character[];
+  readonly rng: Rng;
+  readonly tick: number;
+  emit(event: SimEvent): void;
+}
 
 /** Extra clearance around each circle of a spawning character. */
 const SPAWN_CLEARANCE = 10;
@@ -18,7 +28,7 @@ const SPAWN_PERSONAL_SPACE = 150;
 const scratch: Planet[] = [];
 const g = { x: 0, y: 0 };
 
-function isFree(sim: Simulation, self: Character, x: number, y: number, angle: number): boolean {
+function isFree(sim: SpawnState, self: Character, x: number, y: number, angle: number): boolean {
   sim.world.planetIndex.query(x - 200, y - 200, x + 200, y + 200, scratch);
   const c = Math.cos(angle);
   const s = Math.sin(angle);
@@ -34,7 +44,7 @@ function isFree(sim: Simulation, self: Character, x: number, y: number, angle: n
   return true;
 }
 
-function uprightAngle(sim: Simulation, x: number, y: number): number {
+function uprightAngle(sim: SpawnState, x: number, y: number): number {
   sim.world.planetIndex.query(x - 200, y - 200, x + 200, y + 200, scratch);
   gravityAt(scratch, x, y, g);
   return g.x === 0 && g.y === 0 ? 0 : Math.atan2(g.x, -g.y);
@@ -44,7 +54,7 @@ function uprightAngle(sim: Simulation, x: number, y: number): number {
  * Places `ch` alive near a random living teammate (or, with none, just above a random planet),
  * searching outward on an Archimedean spiral for the first spot where all three circles are clear.
  */
-export function spawnCharacter(sim: Simulation, ch: Character): void {
+export function spawnCharacter(sim: SpawnState, ch: Character): void {
   const mates = sim.characters.filter((o) => o.alive && o.team === ch.team && o !== ch);
   let ax: number;
   let ay: number;
