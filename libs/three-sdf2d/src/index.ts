@@ -47,6 +47,8 @@ export {
 } from './drawables/segments.js';
 export { Shape, type ShapeColorOptions } from './drawables/shape.js';
 export * from './effects/index.js';
+export { GI_UNAVAILABLE_WARNING } from './gi/gi-state.js';
+export { type CascadeLayout, cascadeCount, cascadeLayout, intervalStart } from './gi/layout.js';
 export { defineLight, Light, type LightDescriptor, type LightDescriptorInput } from './lights/descriptor.js';
 export { CircleLight, circleLightDescriptor, Flashlight, flashlightDescriptor } from './lights/lights.js';
 export {

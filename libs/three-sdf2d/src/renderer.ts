@@ -9,6 +9,8 @@ import {
 import { ViewTransform } from './coordinates.js';
 import type { ShapeDescriptor } from './drawables/descriptor.js';
 import type { Shape } from './drawables/shape.js';
+import type { GiLight } from './gi/gi-pass.js';
+import { GiState } from './gi/gi-state.js';
 import type { LightDescriptor } from './lights/descriptor.js';
 import { Light } from './lights/descriptor.js';
 import { circleLightDescriptor, flashlightDescriptor } from './lights/lights.js';
@@ -17,6 +19,8 @@ import {
   lineLightDescriptor,
   spotLightDescriptor,
 } from './lights/more-lights.js';
+import type { FieldTextures } from './materials/light-material.js';
+import type { LightSums } from './materials/shading-material.js';
 import { DistancePass } from './passes/distance-pass.js';
 import { DistancePlanner } from './passes/distance-plan.js';
 import { FieldTarget, resolveFieldEncoding } from './passes/field-target.js';
@@ -96,6 +100,8 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
   private readonly fieldSize = new Vector2();
   /** How the field and light sums are stored (resolved from the `fieldEncoding` option). */
   readonly fieldEncoding: FieldEncoding;
+  /** GI mode (built per mode; see `settings.globalIllumination`). */
+  private readonly gi: GiState;
 
   constructor(
     readonly renderer: WebGLRenderer,
@@ -107,6 +113,8 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     this.paletteSize = options.paletteSize ?? 256;
     this.extraTypes = options.shapes ?? [];
     this.fieldEncoding = resolveFieldEncoding(options.fieldEncoding, renderer);
+    this.gi = new GiState(this.fieldEncoding === 'float');
+    this.gi.needsRebuild(this.settings.globalIllumination);
     renderer.getSize(size);
     this.pixelRatio = options.pixelRatio ?? renderer.getPixelRatio();
     this.view.displaySize.set(options.width ?? size.x, options.height ?? size.y);
@@ -118,8 +126,9 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
   private build(): void {
     const maxUniforms = this.renderer.capabilities.maxFragmentUniforms;
     const byte = this.fieldEncoding === 'byte';
-    this.field = new FieldTarget(byte);
-    this.distance = new DistancePass(maxUniforms, byte);
+    this.field = new FieldTarget(byte, this.gi.built);
+    this.distance = new DistancePass(maxUniforms, byte, this.gi.built);
+    this.gi.create();
     this.planner = new DistancePlanner(this.distance.programs);
     this.lighting = new LightsPass(this.lightTypes, byte);
     this.lighting.setShadowTrace(this.settings.shadowTraceCount, this.settings.secondShadows);
@@ -184,8 +193,14 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
   /** Compiles every queued shader variant and the lighting shader in parallel; resolves when ready. */
   async compile(): Promise<void> {
     const lights = this.lighting.compile(this.renderer);
-    await Promise.all([this.distance.compile(this.renderer, this.field), lights]);
+    const gi = this.gi.compile(this.renderer);
+    await Promise.all([this.distance.compile(this.renderer, this.field), lights, gi]);
     this.dispatchEvent({ type: 'compiled' });
+  }
+
+  /** Whether GI can run here (it needs float render targets); see `settings.globalIllumination`. */
+  get giAvailable(): boolean {
+    return this.gi.available;
   }
 
   /** Frees every GPU resource and creates it again (after `webglcontextrestored`). */
@@ -205,6 +220,7 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     this.field.dispose();
     this.distance.dispose();
     this.lighting.dispose();
+    this.gi.dispose();
     this.palette.dispose();
     this.noise?.dispose();
     this.noise = null;
@@ -220,6 +236,8 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     const r = this.renderer;
     const s = this.settings;
     const stats = this.stats;
+    // GI on/off changes what the distance programs write: rebuild them for the new mode.
+    if (this.gi.needsRebuild(s.globalIllumination)) this.rebuild();
     this.dispatchEvent({ type: 'beforerender' });
     const previousTarget = r.getRenderTarget();
     const previousAutoClear = r.autoClear;
@@ -240,21 +258,10 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     this.dispatchEvent({ type: 'afterdistance' });
 
     const l = this.lighting;
-    const field = this.field;
-    this.fieldSize.set(field.target.width, field.target.height);
     l.render(
       r,
       {
-        field: {
-          color: field.color,
-          distance: field.distance,
-          used: field.used,
-          size: this.fieldSize,
-          decodeScale: this.distance.decodeScale,
-          viewSize: this.view.size,
-          clampDistance: this.distance.programs.frame.clamp,
-          inverted: s.isWorldInverted,
-        },
+        field: this.fieldTextures(),
         lights: this.lights,
         view: this.view,
         settings: s,
@@ -264,6 +271,8 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
         // Like three's own materials: encode for the canvas only. A render target holds linear
         // values (an sRGB8 one is encoded by the GPU on write).
         encodeSrgb: !target && r.outputColorSpace === SRGBColorSpace,
+        emission: this.field.emission,
+        globalIllumination: this.gi.pass ? (sums) => this.renderGi(sums, outW) : undefined,
       },
       target,
     );
@@ -275,12 +284,42 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     stats.averageLightsPerTile = lit.tiling.averagePerTile;
     stats.lightsWidth = l.shadingSize.x;
     stats.lightsHeight = l.shadingSize.y;
+    this.gi.report(stats);
 
     r.setRenderTarget(previousTarget);
     r.autoClear = previousAutoClear;
-    stats.drawCalls = this.distance.draws + l.draws;
+    stats.drawCalls = this.distance.draws + l.draws + (this.gi.pass?.draws ?? 0);
     stats.cpuMs = performance.now() - start;
     this.dispatchEvent({ type: 'render', stats });
+  }
+
+  /** The memoised field as the lighting and GI passes read it. */
+  private fieldTextures(): FieldTextures {
+    const field = this.field;
+    this.fieldSize.set(field.target.width, field.target.height);
+    return {
+      color: field.color,
+      distance: field.distance,
+      used: field.used,
+      size: this.fieldSize,
+      decodeScale: this.distance.decodeScale,
+      viewSize: this.view.size,
+      clampDistance: this.distance.programs.frame.clamp,
+      inverted: this.settings.isWorldInverted,
+    };
+  }
+
+  /** Runs the cascades between the light sums and the shading (GI mode). */
+  private renderGi(sums: LightSums, outputWidth: number): GiLight | null {
+    const pass = this.gi.pass;
+    const emission = this.field.emission;
+    if (!pass || !emission) return null;
+    const s = this.settings;
+    return pass.render(
+      this.renderer,
+      { field: this.fieldTextures(), emission, lightSums: sums, outputWidth, settings: s },
+      s.giIntensity,
+    );
   }
 
   private textureFor(name: string) {
@@ -295,7 +334,13 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     const frame = this.distance.programs.frame;
     updatePalette(this.palette, this.settings.palette);
     for (const name of frame.textureNames()) frame.setTexture(name, this.textureFor(name));
-    const plan = this.planner.plan(this.shapes, this.view, this.settings, this.field.used.x);
+    const emitters = this.gi.emitters;
+    emitters?.begin();
+    const plan = this.planner.plan(this.shapes, this.view, this.settings, this.field.used.x, emitters);
+    if (emitters) {
+      emitters.end();
+      frame.u_emitters.value = emitters.texture;
+    }
     this.distance.render(this.renderer, plan, this.field);
     const stats = Object.assign(this.stats, plan.stats);
     stats.chunkedTiles = this.distance.chunkedTiles;

@@ -76,6 +76,29 @@ export interface SdfSettings {
   lightTileSplitThreshold: number;
   /** Maximum quad-tree splits of a crowded light tile; no light is ever dropped. @defaultValue 3 */
   maxLightTileSplits: number;
+  /**
+   * Global illumination with radiance cascades over the memoised field: emissive shapes
+   * (`emission`) light the scene with soft shadows, bounce light and colour bleeding; the
+   * direct lights still add their own light on top. Needs float render targets (otherwise the
+   * renderer warns once, reports `giAvailable = false` and `stats.giCascades = 0` and draws direct light only).
+   * Turning it on or off rebuilds the distance programs once. @defaultValue false
+   */
+  globalIllumination: boolean;
+  /** Cascade-0 probe spacing in output pixels; larger is cheaper and blurrier (the autoscaler's GI lever). @defaultValue 2 */
+  giProbeSpacing: number;
+  /** Share of last frame's GI light that lit surfaces reflect back (one bounce per frame, 0–1). @defaultValue 0.5 */
+  giBounce: number;
+  /** Share of the direct lights' light that lit surfaces reflect into the cascades (0: lights add no GI). @defaultValue 1 */
+  giLightInjection: number;
+  /** Multiplier of the GI light in the shading. @defaultValue 1 */
+  giIntensity: number;
+  /**
+   * Merge each ray with the four upper probes through rays of their own instead of one bilinear
+   * fetch: no ringing around small emitters, about 4× the ray cost. @defaultValue false
+   */
+  giBilinearFix: boolean;
+  /** Sphere-trace steps per cascade ray (4–64); recompiles the cascade shader. @defaultValue 24 */
+  giSteps: number;
 }
 
 /** Storage of the memoised field and light sums: half float, or companded 8-bit. */
@@ -133,6 +156,10 @@ export interface SdfFrameStats {
   distanceHeight: number;
   lightsWidth: number;
   lightsHeight: number;
+  /** Cascades and cascade-0 probe grid of the frame's GI; 0 when GI did not run (off, or no float targets). */
+  giCascades: number;
+  giProbesX: number;
+  giProbesY: number;
   /** CPU time spent in render(), ms. */
   cpuMs: number;
 }
@@ -163,6 +190,13 @@ export function defaultSettings(): SdfSettings {
     lightBinning: true,
     lightTileSplitThreshold: 16,
     maxLightTileSplits: 3,
+    globalIllumination: false,
+    giProbeSpacing: 2,
+    giBounce: 0.5,
+    giLightInjection: 1,
+    giIntensity: 1,
+    giBilinearFix: false,
+    giSteps: 24,
   };
 }
 
@@ -187,6 +221,9 @@ export function emptyStats(): SdfFrameStats {
     distanceHeight: 0,
     lightsWidth: 0,
     lightsHeight: 0,
+    giCascades: 0,
+    giProbesX: 0,
+    giProbesY: 0,
     cpuMs: 0,
   };
 }

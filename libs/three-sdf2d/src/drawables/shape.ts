@@ -9,6 +9,10 @@ export interface ShapeColorOptions {
   opacity?: number;
   /** Palette entry to use instead of `color`; −1 means "use `color`". @defaultValue −1 */
   paletteIndex?: number;
+  /** Light the shape gives off in GI mode (linear RGB, see `settings.globalIllumination`). @defaultValue black */
+  emission?: ColorRepresentation;
+  /** Multiplier of `emission` (radiance = emission × intensity). @defaultValue 1 */
+  emissionIntensity?: number;
 }
 
 /**
@@ -23,6 +27,10 @@ export abstract class Shape {
   opacity: number;
   /** Palette entry (0 … paletteSize − 1), or −1 for the fixed `color`. */
   paletteIndex: number;
+  /** Light given off in GI mode (linear RGB); black: none. Ignored by smooth-union types. */
+  emission: Color;
+  /** Multiplier of {@link emission}. */
+  emissionIntensity: number;
   /** Hidden shapes are skipped on the CPU. */
   visible = true;
 
@@ -30,6 +38,8 @@ export abstract class Shape {
     this.color = new Color(options.color ?? 0xffffff);
     this.opacity = options.opacity ?? 1;
     this.paletteIndex = options.paletteIndex ?? -1;
+    this.emission = new Color(options.emission ?? 0x000000);
+    this.emissionIntensity = options.emissionIntensity ?? 1;
   }
 
   /** A lower bound of the distance from world point `p` to this shape (never above the truth). */

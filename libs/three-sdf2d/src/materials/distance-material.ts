@@ -21,6 +21,8 @@ export class DistanceFrameUniforms {
   readonly u_paletteSize = { value: 256 };
   readonly u_solid = { value: 0 };
   readonly u_solidColor = { value: new Vector4(1, 1, 1, 1) };
+  /** GI: the frame's emitter table (only programs built with emission read it). */
+  readonly u_emitters: IUniform<Texture | null> = { value: null };
   private readonly textures = new Map<string, IUniform<Texture | null>>();
 
   /** Field clamp distance D in world units (also the depth range of chunk draws). */
@@ -101,6 +103,8 @@ export class DistanceMaterial extends RawShaderMaterial {
     counts: readonly number[],
     frame: DistanceFrameUniforms,
     byteField: boolean,
+    /** Also write the nearest object's emission to attachment 2 (GI mode). */
+    emission = false,
   ) {
     const parts: VariantPart[] = [];
     const uniforms: Record<string, IUniform> = {
@@ -112,6 +116,7 @@ export class DistanceMaterial extends RawShaderMaterial {
       u_paletteSize: frame.u_paletteSize,
       u_solid: frame.u_solid,
       u_solidColor: frame.u_solidColor,
+      ...(emission ? { u_emitters: frame.u_emitters } : {}),
     };
     const slots = counts.map((count, t): TypeSlot | undefined => {
       const type = types[t]!;
@@ -127,7 +132,7 @@ export class DistanceMaterial extends RawShaderMaterial {
       name: `three-sdf2d.distance[${parts.map((p) => `${p.type.name}:${p.count}`).join(',')}]`,
       glslVersion: GLSL3,
       vertexShader: tileVertexShader,
-      fragmentShader: distanceFragmentShader(parts, byteField),
+      fragmentShader: distanceFragmentShader(parts, byteField, emission),
       uniforms,
       depthTest: true,
       depthWrite: true,

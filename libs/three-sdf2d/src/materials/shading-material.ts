@@ -1,4 +1,5 @@
 import { type Color, GLSL3, NormalBlending, RawShaderMaterial, type Texture, Vector2, Vector3 } from 'three';
+import type { GiLight } from '../gi/gi-pass.js';
 import { fullScreenVertexShader, shadingFragmentShader } from '../shaders/lights-glsl.js';
 import type { FieldTextures } from './light-material.js';
 
@@ -46,6 +47,10 @@ export class ShadingMaterial extends RawShaderMaterial {
     u_ground: { value: new Vector3() },
     u_fieldTexel: { value: new Vector2(1, 1) },
     u_fieldClamp: { value: 1 },
+    u_gi: { value: null as Texture | null },
+    u_giUvScale: { value: new Vector2(1, 1) },
+    u_giIntensity: { value: 1 },
+    u_emissionField: { value: null as Texture | null },
   };
 
   constructor({ byteField = false }: { readonly byteField?: boolean } = {}) {
@@ -101,6 +106,21 @@ export class ShadingMaterial extends RawShaderMaterial {
       u.u_sky.value.set(h.sky.r, h.sky.g, h.sky.b);
       u.u_ground.value.set(h.ground.r, h.ground.g, h.ground.b);
     }
+  }
+
+  /** Adds GI light and the field's emission (null: direct light only). Toggling recompiles once. */
+  setGlobalIllumination(gi: GiLight | null, emission: Texture | null): void {
+    const on = gi !== null && emission !== null;
+    if (on !== 'GI' in this.defines) {
+      if (on) this.defines['GI'] = '';
+      else delete this.defines['GI'];
+      this.needsUpdate = true;
+    }
+    if (!gi || !emission) return;
+    this.u.u_gi.value = gi.texture;
+    this.u.u_giUvScale.value.copy(gi.uvScale);
+    this.u.u_giIntensity.value = gi.intensity;
+    this.u.u_emissionField.value = emission;
   }
 
   /** World size of one output pixel (the antialiasing ramp's width). */

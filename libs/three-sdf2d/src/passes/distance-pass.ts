@@ -28,8 +28,10 @@ export class DistancePass {
     maxUniformVectors: number,
     /** Store the distance as companded 8-bit (no float render targets). */
     private readonly byteField = false,
+    /** Also write each texel's emission (GI mode, float fields only). */
+    emission = false,
   ) {
-    this.programs = new DistancePrograms(maxUniformVectors, byteField);
+    this.programs = new DistancePrograms(maxUniformVectors, byteField, emission);
   }
 
   /** Factor that turns a stored field value back into world units (see the encodings). */

@@ -1,6 +1,7 @@
 import type { ViewTransform } from '../coordinates.js';
 import type { ShapeDescriptor } from '../drawables/descriptor.js';
 import type { Shape } from '../drawables/shape.js';
+import { type EmitterTable, encodeEmitter } from '../gi/emitters.js';
 import { packProperties, packShapeColor } from '../pack.js';
 import type { SdfSettings } from '../settings.js';
 import { gridTiles, type Rect } from '../tiles/binning.js';
@@ -52,6 +53,8 @@ export class DistancePlanner {
     view: ViewTransform,
     settings: SdfSettings,
     fieldWidth: number,
+    /** GI mode: emissive shapes get an entry here, carried in their packed colour. */
+    emitters: EmitterTable | null = null,
   ): DistancePlan {
     const types = this.programs.types;
     for (const list of this.byType) list.length = 0;
@@ -73,6 +76,7 @@ export class DistancePlanner {
       const out = this.packed[t]!;
       for (let i = 0; i < list.length; i++) {
         packShapeColor(list[i]!, out, i * stride);
+        if (emitters) out[i * stride + 3] = encodeEmitter(out[i * stride + 3]!, emitters.add(list[i]!));
         packProperties(type.layout, list[i]!, view, out, i * stride);
       }
       if (list.length === 0) return;

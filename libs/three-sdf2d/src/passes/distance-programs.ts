@@ -27,6 +27,8 @@ export class DistancePrograms {
   constructor(
     private readonly maxUniformVectors: number,
     private readonly byteField: boolean,
+    /** Programs also write emission (GI mode). */
+    private readonly emission = false,
   ) {}
 
   /** Uniform vectors a variant may use (the rest is kept for the fixed uniforms). */
@@ -62,7 +64,7 @@ export class DistancePrograms {
       .join(',');
     let v = this.variants.get(key);
     if (!v) {
-      const material = new DistanceMaterial(this.types, counts, this.frame, this.byteField);
+      const material = new DistanceMaterial(this.types, counts, this.frame, this.byteField, this.emission);
       v = { key, counts: material.counts, material, ready: false };
       this.variants.set(key, v);
       this.pending.push(v);

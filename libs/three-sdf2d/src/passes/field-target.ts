@@ -37,9 +37,11 @@ export class FieldTarget {
   constructor(
     /** Distance stored as companded 8-bit (no float render targets). */
     readonly byteField: boolean,
+    /** A third attachment holds the nearest object's emission (GI mode; RGBA16F). */
+    readonly withEmission = false,
   ) {
     this.target = new WebGLRenderTarget(1, 1, {
-      count: 2,
+      count: withEmission ? 3 : 2,
       depthBuffer: true,
       minFilter: LinearFilter,
       magFilter: LinearFilter,
@@ -50,6 +52,11 @@ export class FieldTarget {
     distance.format = RedFormat;
     distance.name = 'three-sdf2d.distance';
     this.target.textures[0]!.name = 'three-sdf2d.color';
+    const emission = this.target.textures[2];
+    if (emission) {
+      emission.type = HalfFloatType;
+      emission.name = 'three-sdf2d.emission';
+    }
   }
 
   get color() {
@@ -58,6 +65,11 @@ export class FieldTarget {
 
   get distance() {
     return this.target.textures[1]!;
+  }
+
+  /** The emission attachment, or null when the field was built without it. */
+  get emission() {
+    return this.target.textures[2] ?? null;
   }
 
   /** Grows the target if needed and uses `width × height` of it. */

@@ -2,6 +2,7 @@ import {
   HalfFloatType,
   LinearFilter,
   type ShaderMaterial,
+  type Texture,
   UnsignedByteType,
   Vector2,
   type WebGLRenderer,
@@ -9,11 +10,12 @@ import {
 } from 'three';
 import { FullScreenQuad } from 'three/addons/postprocessing/Pass.js';
 import type { ViewTransform } from '../coordinates.js';
+import type { GiLight } from '../gi/gi-pass.js';
 import type { Light, LightDescriptor } from '../lights/descriptor.js';
 import { LightBuffer, type LightBufferSettings } from '../lights/light-buffer.js';
 import { BlitMaterial } from '../materials/blit-material.js';
 import { type FieldTextures, LightMaterial } from '../materials/light-material.js';
-import { type ShadingLook, ShadingMaterial } from '../materials/shading-material.js';
+import { type LightSums, type ShadingLook, ShadingMaterial } from '../materials/shading-material.js';
 import { compileMaterials } from './compile.js';
 import { growTo } from './grow.js';
 
@@ -37,6 +39,10 @@ export interface LightsFrame {
   readonly scale: number;
   /** Encode linear → sRGB at the end (canvas output). */
   readonly encodeSrgb: boolean;
+  /** GI: runs between the light sums and the shading; returns the GI light to add (null: none). */
+  readonly globalIllumination?: ((sums: LightSums) => GiLight | null) | undefined;
+  /** The field's emission attachment (GI mode). */
+  readonly emission?: Texture | null | undefined;
 }
 
 /**
@@ -67,6 +73,7 @@ export class LightsPass {
   private drawCount = 0;
   private readonly lightSize = new Vector2();
   private readonly lowSize = new Vector2();
+  private readonly sums: LightSums;
 
   constructor(
     readonly types: readonly LightDescriptor[],
@@ -93,6 +100,12 @@ export class LightsPass {
       magFilter: LinearFilter,
     });
     this.lowResolution.texture.name = 'three-sdf2d.lights';
+    this.sums = {
+      shadowed: this.lightTarget.textures[0]!,
+      unshadowed: this.lightTarget.textures[1]!,
+      used: this.lightUsed,
+      size: this.lightSize,
+    };
   }
 
   /** Compiles the light, shading and blit programs (in parallel where the browser can). */
@@ -125,14 +138,11 @@ export class LightsPass {
     growTo(this.lightTarget, this.lightUsed, w * shadowScale, h * shadowScale);
     light.texelWorld = frame.view.size.x / this.lightUsed.x;
     this.lightSize.set(this.lightTarget.width, this.lightTarget.height);
-    this.shading.setLightSums({
-      shadowed: this.lightTarget.textures[0]!,
-      unshadowed: this.lightTarget.textures[1]!,
-      used: this.lightUsed,
-      size: this.lightSize,
-    });
+    this.shading.setLightSums(this.sums);
     renderer.setRenderTarget(this.lightTarget);
     this.draw(renderer, light);
+    const gi = frame.globalIllumination?.(this.sums) ?? null;
+    this.shading.setGlobalIllumination(gi, frame.emission ?? null);
 
     const eightBit = target ? target.texture.type === UnsignedByteType : true;
     const dither = s.dithering && eightBit;

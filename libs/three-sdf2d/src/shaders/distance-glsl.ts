@@ -1,4 +1,5 @@
 import type { ShapeDescriptor } from '../drawables/descriptor.js';
+import { emitterGlsl } from '../gi/emitters.js';
 import { renameSnippet, unpackArguments } from './pack-glsl.js';
 
 /** One type's share of a distance-shader variant. */
@@ -72,7 +73,11 @@ function loop(part: VariantPart): string {
  * object's colour to attachment 0 and the clamped distance to attachment 1, and the distance as
  * depth so over-full tiles can be drawn in chunks combined by the depth test (min).
  */
-export function distanceFragmentShader(parts: readonly VariantPart[], byteField = false): string {
+export function distanceFragmentShader(
+  parts: readonly VariantPart[],
+  byteField = false,
+  emission = false,
+): string {
   const textures = new Set<string>();
   for (const { type } of parts) for (const t of type.textures) textures.add(t);
   const declarations = parts
@@ -96,9 +101,13 @@ uniform float u_paletteSize;
 ${[...textures].map((t) => `uniform sampler2D ${t};`).join('\n')}
 layout(location = 0) out vec4 outColor;
 layout(location = 1) out vec4 outDistance;
+${emission ? `#define SDF_EMISSION\nlayout(location = 2) out vec4 outEmission;\n${emitterGlsl}` : ''}
 
 vec2 worldPosition(vec2 p) { return p + u_viewCenter; }
 vec4 sdfColor(vec4 c) {
+#ifdef SDF_EMISSION
+  c = sdfStripEmitter(c);
+#endif
   return c.a < 0.0 ? texture(u_palette, vec2((c.r + 0.5) / u_paletteSize, 0.5)) : c;
 }
 ${declarations}
@@ -111,6 +120,11 @@ void main() {
   vec4 color = u_solidColor;
   ${parts.map(loop).join('\n  ')}
   d = clamp(d, -u_clamp, u_clamp);
+#ifdef SDF_EMISSION
+  // GI: the nearest object's radiance, carried in its colour's alpha (see EmitterTable).
+  outEmission = vec4(sdfEmission(sdfEmitterOf(color)), 1.0);
+  color = sdfStripEmitter(color);
+#endif
   outColor = color.a > 1.5 ? vec4(color.rgb, color.a - 2.0) : sdfColor(color);
   ${
     byteField

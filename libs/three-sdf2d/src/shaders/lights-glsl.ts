@@ -56,6 +56,12 @@ uniform float u_backgroundOpacity;
 uniform float u_penetration;
 uniform bool u_encodeSrgb;
 uniform bool u_dither;
+#ifdef GI
+uniform sampler2D u_gi; // gathered GI light (gi/gi-pass.ts)
+uniform vec2 u_giUvScale;
+uniform float u_giIntensity;
+uniform sampler2D u_emissionField;
+#endif
 out vec4 outColor;
 ${outputChunk}
 ${storageChunk(byteField)}
@@ -67,6 +73,12 @@ void main() {
   vec2 lightUv = min(vUv * u_lightUvScale, u_lightUvClamp);
   vec3 shadowed = sdfDecodeLight(texture(u_shadowed, lightUv));
   vec3 unshadowed = sdfDecodeLight(texture(u_unshadowed, lightUv));
+#ifdef GI
+  // GI light adds to the direct lights' (it has its own shadows: the cascades are occluded).
+  vec3 gi = u_giIntensity * texture(u_gi, vUv * u_giUvScale).rgb;
+  shadowed += gi;
+  unshadowed += gi;
+#endif
   // 1 inside, 0 outside, a ramp one output pixel wide across the edge.
   float coverage = clamp(0.5 - d / u_pixelSize, 0.0, 1.0);
   vec3 outside = u_background * (u_ambient + shadowed);
@@ -85,6 +97,9 @@ void main() {
   insideAmbient = mix(u_ground, u_sky, 0.5 + 0.5 * up);
 #endif
   vec3 inside = objectColor.rgb * (insideAmbient + unshadowed) * u_penetration;
+#ifdef GI
+  inside += texture(u_emissionField, fieldUv).rgb;
+#endif
   float insideAlpha = coverage * objectColor.a;
   vec3 rgb = mix(outside, inside, insideAlpha);
   float alpha = mix(u_backgroundOpacity, 1.0, insideAlpha);

@@ -1,0 +1,157 @@
+// Renders the GI scenes with three-sdf2d and reads them back; tests drive it via window.giTest.
+import * as THREE from 'three';
+import { ContextLossHandler, type SdfFrameStats, SdfRenderer, type SdfSettings } from 'three-sdf2d';
+import { type SceneParameters, scenes } from './scenes.js';
+
+const WORLD = new THREE.Vector2(160, 100);
+
+function makeRenderer(withoutFloatTargets: boolean): THREE.WebGLRenderer {
+  const canvas = document.createElement('canvas');
+  const gl = canvas.getContext('webgl2', { antialias: false, preserveDrawingBuffer: true });
+  if (!gl) throw new Error('no WebGL2');
+  if (withoutFloatTargets) {
+    // WebGL2 enables float render targets only through getExtension: hiding it really disables them.
+    const original = gl.getExtension.bind(gl);
+    gl.getExtension = ((name: string) =>
+      name === 'EXT_color_buffer_float' ? null : original(name)) as typeof gl.getExtension;
+  }
+  const r = new THREE.WebGLRenderer({ canvas, context: gl, antialias: false });
+  r.setPixelRatio(1);
+  document.body.appendChild(canvas);
+  return r;
+}
+
+const renderers = new Map<boolean, THREE.WebGLRenderer>();
+const rendererFor = (noFloat: boolean) => {
+  let r = renderers.get(noFloat);
+  if (!r) {
+    r = makeRenderer(noFloat);
+    renderers.set(noFloat, r);
+  }
+  return r;
+};
+
+interface RenderOptions extends SceneParameters {
+  settings?: Partial<SdfSettings>;
+  /** Renders before reading back (bounce light builds up over frames). */
+  frames?: number;
+  width?: number;
+  height?: number;
+  /** Read linear light from a float target instead of sRGB bytes. */
+  linear?: boolean;
+  withoutFloatTargets?: boolean;
+  /** After `frames`, resize the output to this and render `frames` more. */
+  resizeTo?: [number, number];
+  /** Lose and restore the context after the first frames, then render `frames` more. */
+  loseContext?: boolean;
+}
+
+interface Image {
+  width: number;
+  height: number;
+  /** RGBA, top row first: sRGB bytes, or linear floats with `linear`. */
+  data: number[];
+  stats: SdfFrameStats;
+  warnings: string[];
+  giAvailable: boolean;
+  restores: number;
+}
+
+function read(r: THREE.WebGLRenderer, target: THREE.WebGLRenderTarget, linear: boolean): number[] {
+  const { width, height } = target;
+  const data = linear ? new Float32Array(width * height * 4) : new Uint8Array(width * height * 4);
+  r.readRenderTargetPixels(target, 0, 0, width, height, data);
+  const rows: number[] = [];
+  for (let y = height - 1; y >= 0; y--)
+    for (let x = 0; x < width * 4; x++) rows.push(data[y * width * 4 + x]!);
+  return rows;
+}
+
+async function render(name: string, o: RenderOptions = {}): Promise<Image> {
+  const make = scenes[name];
+  if (!make) throw new Error(`unknown scene ${name}`);
+  const scene = make(o);
+  const warnings: string[] = [];
+  const warn = console.warn;
+  console.warn = (...args: unknown[]) => {
+    warnings.push(args.map(String).join(' '));
+    warn(...args);
+  };
+  const r = rendererFor(o.withoutFloatTargets ?? false);
+  let width = o.width ?? WORLD.x;
+  let height = o.height ?? WORLD.y;
+  r.setSize(width, height, false);
+  const makeTarget = () =>
+    new THREE.WebGLRenderTarget(
+      width,
+      height,
+      o.linear ? { type: THREE.FloatType } : { colorSpace: THREE.SRGBColorSpace },
+    );
+  let target = makeTarget();
+  const sdf = new SdfRenderer(r, {
+    width,
+    height,
+    settings: {
+      ambientLight: new THREE.Color(0, 0, 0),
+      backgroundColor: new THREE.Color(1, 1, 1),
+      lightPenetrationRatio: 1,
+      dithering: false,
+      globalIllumination: true,
+      giBounce: 0,
+      ...scene.settings,
+      ...o.settings,
+    },
+  });
+  const context = new ContextLossHandler(r).add(sdf);
+  sdf.setViewArea(new THREE.Vector2(0, 0), WORLD);
+  sdf.add(...scene.drawables);
+  await sdf.compile();
+  const frames = Math.max(1, o.frames ?? 1);
+  const run = () => {
+    for (let i = 0; i < frames; i++) context.guard(() => sdf.render(target));
+  };
+  run();
+  if (o.resizeTo) {
+    [width, height] = o.resizeTo;
+    target.dispose();
+    target = makeTarget();
+    r.setSize(width, height, false);
+    sdf.setSize(width, height);
+    run();
+  }
+  if (o.loseContext) {
+    const ext = r.getContext().getExtension('WEBGL_lose_context');
+    if (!ext) throw new Error('no WEBGL_lose_context');
+    const restored = new Promise<Promise<void>>((resolve) =>
+      context.addEventListener('restored', (e) => resolve(e.compiled)),
+    );
+    const lost = new Promise((resolve) => context.addEventListener('lost', resolve));
+    ext.loseContext();
+    await lost;
+    // Restoring is refused until the lost event's task is over.
+    await new Promise((resolve) => setTimeout(resolve, 10));
+    context.guard(() => sdf.render(target));
+    ext.restoreContext();
+    await await restored;
+    target.dispose();
+    target = makeTarget();
+    run();
+  }
+  const data = read(r, target, o.linear ?? false);
+  const image = {
+    width,
+    height,
+    data,
+    stats: { ...sdf.stats },
+    warnings,
+    giAvailable: sdf.giAvailable,
+    restores: context.restoreCount,
+  };
+  console.warn = warn;
+  context.dispose();
+  sdf.dispose();
+  target.dispose();
+  return image;
+}
+
+Object.assign(window, { giTest: { render, scenes: Object.keys(scenes) }, __ready: true });

@@ -1,0 +1,78 @@
+import type { Page, TestInfo } from '@playwright/test';
+import { PNG } from 'pngjs';
+import type { SdfFrameStats, SdfSettings } from 'three-sdf2d';
+
+/** What the sdf-gi page returns (RGBA, top row first; floats when `linear`). */
+export interface GiImage {
+  width: number;
+  height: number;
+  data: number[];
+  stats: SdfFrameStats;
+  warnings: string[];
+  giAvailable: boolean;
+  restores: number;
+}
+
+export interface GiOptions {
+  settings?: Partial<Record<keyof SdfSettings, unknown>>;
+  intensity?: number;
+  frames?: number;
+  width?: number;
+  height?: number;
+  linear?: boolean;
+  withoutFloatTargets?: boolean;
+  resizeTo?: [number, number];
+  loseContext?: boolean;
+}
+
+/** Renders a named scene of e2e/pages/sdf-gi (settings may hold plain values only). */
+export function renderGi(page: Page, name: string, options: GiOptions = {}): Promise<GiImage> {
+  return page.evaluate(
+    ([n, o]) =>
+      (window as unknown as { giTest: { render(n: string, o: GiOptions): Promise<GiImage> } }).giTest.render(
+        n,
+        o,
+      ),
+    [name, options] as const,
+  );
+}
+
+/** Pixel at world point (x, y) of the 160×100 GI world (y-up), scaled to the image size. */
+function index(image: GiImage, x: number, y: number): number {
+  const px = Math.min(image.width - 1, Math.floor((x / 160) * image.width));
+  const py = Math.min(image.height - 1, Math.floor(((100 - y) / 100) * image.height));
+  return (py * image.width + px) * 4;
+}
+
+export function rgbAt(image: GiImage, x: number, y: number): [number, number, number] {
+  const i = index(image, x, y);
+  return [image.data[i]!, image.data[i + 1]!, image.data[i + 2]!];
+}
+
+/** Linear RGB at a world point of a `linear` image. */
+export const linearAt = rgbAt;
+
+/** Mean absolute channel difference of two images of the same size. */
+export function meanDifference(a: GiImage, b: GiImage): number {
+  let sum = 0;
+  for (let i = 0; i < a.data.length; i++) if (i % 4 !== 3) sum += Math.abs(a.data[i]! - b.data[i]!);
+  return sum / ((a.data.length * 3) / 4);
+}
+
+/** Attaches a 4× PNG of an sRGB image to the test (and writes it to the output folder to look at). */
+export async function saveGi(info: TestInfo, name: string, image: GiImage, scale = 4): Promise<void> {
+  const png = new PNG({ width: image.width * scale, height: image.height * scale });
+  for (let y = 0; y < png.height; y++) {
+    for (let x = 0; x < png.width; x++) {
+      const from = (Math.floor(y / scale) * image.width + Math.floor(x / scale)) * 4;
+      const to = (y * png.width + x) * 4;
+      for (let c = 0; c < 3; c++) png.data[to + c] = image.data[from + c]!;
+      png.data[to + 3] = 255;
+    }
+  }
+  const body = PNG.sync.write(png);
+  await info.attach(name, { body, contentType: 'image/png' });
+  const { writeFile, mkdir } = await import('node:fs/promises');
+  await mkdir(info.outputDir, { recursive: true });
+  await writeFile(info.outputPath(`${name}.png`), body);
+}

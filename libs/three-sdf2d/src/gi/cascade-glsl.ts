@@ -1,0 +1,193 @@
+import { storageChunk } from '../shaders/lights-glsl.js';
+
+/** Reads of the memoised field, shared by the cascade and gather shaders (p: view-space world). */
+const fieldChunk = /* glsl */ `
+uniform sampler2D u_distanceField;
+uniform vec2 u_fieldUvScale;
+uniform vec2 u_fieldUvClamp;
+uniform float u_fieldUnscale;
+uniform float u_inverted;
+uniform vec2 u_viewSize;
+uniform ivec2 u_probes0; // cascade-0 probes per axis (the size of every cascade texture)
+uniform float u_spacing0; // world distance between cascade-0 probes
+${storageChunk(false)}
+vec2 fieldUv(vec2 p) { return min(max(p / u_viewSize + 0.5, 0.0) * u_fieldUvScale, u_fieldUvClamp); }
+float field(vec2 p) { return sdfDecodeField(texture(u_distanceField, fieldUv(p)).r); }
+vec2 gridOrigin() { return -0.5 * u_viewSize; }
+`;
+
+/**
+ * One cascade: every texel is one probe × one group of four directions (direction-first layout,
+ * see gi/layout.ts). It marches the four rays through the memoised field over the cascade's
+ * interval; a ray that hits a surface takes the surface's radiance (its emission, plus its colour
+ * times last frame's GI light × bounce and the direct lights' light × injection), a ray that
+ * gets through takes the cascade above's pre-averaged radiance for the same direction, weighted
+ * by its transparency. The mean of the four is stored.
+ *
+ * Merge clamping: a ray continues into the upper probes' rays, which start beside its end (offset
+ * by the probe distance); an upper probe is only used when a short trace from the ray's end
+ * reaches its ray's start, so light never steps sideways through a thin wall. With GI_BILINEAR_FIX each ray is instead re-cast to every upper probe's
+ * interval start (4× rays, no ringing, and occlusion is exact).
+ */
+export const cascadeFragmentShader = /* glsl */ `
+precision highp float;
+precision highp int;
+precision highp sampler2D;
+${fieldChunk}
+uniform sampler2D u_colorField;
+uniform sampler2D u_emissionField;
+uniform sampler2D u_previous; // last frame's gathered GI light, one texel per cascade-0 probe
+uniform sampler2D u_light; // the direct lights' shadowed sum
+uniform vec2 u_lightUvScale;
+uniform vec2 u_lightUvClamp;
+uniform sampler2D u_upper; // the cascade above (merged already)
+uniform bool u_hasUpper;
+uniform int u_cascade;
+uniform float u_interval0;
+uniform float u_minStep;
+uniform float u_hitEpsilon;
+uniform float u_bounce;
+uniform float u_inject;
+out vec4 outRadiance;
+
+const float TAU = 6.283185307;
+
+vec3 surfaceRadiance(vec2 x) {
+  vec2 uv = fieldUv(x);
+  vec3 emitted = texture(u_emissionField, uv).rgb;
+  vec3 albedo = texture(u_colorField, uv).rgb;
+  vec2 probeUv = (x - gridOrigin()) / (u_spacing0 * vec2(u_probes0));
+  vec2 lightUv = min(max(x / u_viewSize + 0.5, 0.0) * u_lightUvScale, u_lightUvClamp);
+  vec3 incoming = u_bounce * texture(u_previous, probeUv).rgb + u_inject * texture(u_light, lightUv).rgb;
+  return emitted + albedo * incoming;
+}
+
+/** Sphere trace from 'from' along 'dir' for 'len': (radiance, transparency). */
+vec4 march(vec2 from, vec2 dir, float len) {
+  float t = 0.0;
+  vec2 bound = 0.5 * u_viewSize + 4.0 * u_minStep;
+  for (int s = 0; s < GI_STEPS; s++) {
+    vec2 x = from + dir * t;
+    // Nothing lies outside the view: a ray leaving it sees darkness.
+    if (any(greaterThan(abs(x), bound))) return vec4(0.0, 0.0, 0.0, 1.0);
+    float d = field(x);
+    if (d < u_hitEpsilon) return vec4(surfaceRadiance(x), 0.0);
+    t += max(d, u_minStep);
+    if (t >= len) return vec4(0.0, 0.0, 0.0, 1.0);
+  }
+  return vec4(0.0, 0.0, 0.0, 1.0);
+}
+
+/** True when a trace from a to b meets no surface (merge clamping). */
+bool reaches(vec2 a, vec2 b) {
+  vec2 ab = b - a;
+  float len = length(ab);
+  if (len < 1e-6) return field(a) >= 0.0;
+  vec2 dir = ab / len;
+  float t = 0.0;
+  for (int s = 0; s < 8; s++) {
+    float d = field(a + dir * t);
+    if (d < 0.0) return false;
+    t += max(d, u_minStep);
+    if (t >= len) return field(b) >= 0.0;
+  }
+  return true;
+}
+
+void main() {
+  ivec2 texel = ivec2(gl_FragCoord.xy);
+  int side = 1 << u_cascade; // direction blocks per axis
+  ivec2 block = u_probes0 / side; // probes per axis of this cascade
+  ivec2 dirBlock = texel / block;
+  ivec2 probe = texel - dirBlock * block;
+  int group = dirBlock.x + dirBlock.y * side;
+  float spacing = u_spacing0 * float(side);
+  vec2 P = gridOrigin() + (vec2(probe) + 0.5) * spacing;
+  float rays = float(4 * side * side);
+  float t0 = u_interval0 * (float(side * side) - 1.0) / 3.0;
+  float t1 = u_interval0 * (float(4 * side * side) - 1.0) / 3.0;
+
+  // The four upper probes around P and their bilinear weights.
+  int upperSide = 2 * side;
+  ivec2 upperBlock = max(block / 2, ivec2(1));
+  vec2 u = (vec2(probe) + 0.5) * 0.5 - 0.5;
+  ivec2 base = ivec2(floor(u));
+  vec2 f = u - vec2(base);
+  ivec2 q[4];
+  float w[4];
+  q[0] = base; q[1] = base + ivec2(1, 0); q[2] = base + ivec2(0, 1); q[3] = base + ivec2(1, 1);
+  w[0] = (1.0 - f.x) * (1.0 - f.y); w[1] = f.x * (1.0 - f.y); w[2] = (1.0 - f.x) * f.y; w[3] = f.x * f.y;
+  vec2 Q[4];
+  for (int k = 0; k < 4; k++) {
+    q[k] = clamp(q[k], ivec2(0), upperBlock - 1);
+    Q[k] = gridOrigin() + (vec2(q[k]) + 0.5) * 2.0 * spacing;
+  }
+
+  vec3 sum = vec3(0.0);
+  for (int r = 0; r < 4; r++) {
+    int j = group * 4 + r;
+    float angle = (float(j) + 0.5) * TAU / rays;
+    vec2 dir = vec2(cos(angle), sin(angle));
+    ivec2 upperOrigin = ivec2(j % upperSide, j / upperSide) * upperBlock;
+#ifdef GI_BILINEAR_FIX
+    vec3 merged = vec3(0.0);
+    for (int k = 0; k < 4; k++) {
+      if (w[k] <= 0.0) continue;
+      vec2 from = P + dir * t0;
+      vec2 to = Q[k] + dir * t1;
+      vec4 hit = march(from, normalize(to - from), length(to - from));
+      vec3 L = hit.rgb;
+      if (u_hasUpper && hit.a > 0.0) L += hit.a * texelFetch(u_upper, upperOrigin + q[k], 0).rgb;
+      merged += w[k] * L;
+    }
+    sum += merged;
+#else
+    vec4 hit = march(P + dir * t0, dir, t1 - t0);
+    vec3 L = hit.rgb;
+    if (u_hasUpper && hit.a > 0.0) {
+      // Merge clamping: an upper probe's ray starts beside this one's end; it only continues
+      // this ray when nothing lies between the two (else light would step through a wall).
+      vec2 end = P + dir * t1;
+      vec3 upper = vec3(0.0);
+      float total = 0.0;
+      for (int k = 0; k < 4; k++) {
+        if (w[k] <= 0.0 || !reaches(end, Q[k] + dir * t1)) continue;
+        upper += w[k] * texelFetch(u_upper, upperOrigin + q[k], 0).rgb;
+        total += w[k];
+      }
+      if (total > 1e-4) L += hit.a * upper / total;
+    }
+    sum += L;
+#endif
+  }
+  outRadiance = vec4(0.25 * sum, 1.0);
+}
+`;
+
+/**
+ * Final gather, one texel per cascade-0 probe: cascade 0 holds each probe's mean radiance over
+ * all directions, the GI light there. Probes inside objects take it from just outside the nearest
+ * edge instead (like the light pass's inside texels), so upsampling it has no dark halo and an
+ * object's surface is lit by what reaches its outside.
+ */
+export const gatherFragmentShader = /* glsl */ `
+precision highp float;
+precision highp int;
+precision highp sampler2D;
+${fieldChunk}
+uniform sampler2D u_cascade0;
+out vec4 outLight;
+
+void main() {
+  vec2 P = gridOrigin() + (floor(gl_FragCoord.xy) + 0.5) * u_spacing0;
+  vec2 q = P;
+  float d = field(P);
+  if (d < 0.0) {
+    vec2 e = vec2(0.5 * u_spacing0, 0.0);
+    vec2 g = vec2(field(P + e.xy) - field(P - e.xy), field(P + e.yx) - field(P - e.yx));
+    if (dot(g, g) > 1e-12) q = P + normalize(g) * (-d + 0.75 * u_spacing0);
+  }
+  vec2 c = clamp((q - gridOrigin()) / u_spacing0, vec2(0.5), vec2(u_probes0) - 0.5);
+  outLight = vec4(texture(u_cascade0, c / vec2(u_probes0)).rgb, 1.0);
+}
+`;

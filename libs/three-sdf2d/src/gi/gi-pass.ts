@@ -1,0 +1,170 @@
+import {
+  Color,
+  HalfFloatType,
+  LinearFilter,
+  NearestFilter,
+  type ShaderMaterial,
+  type Texture,
+  Vector2,
+  type WebGLRenderer,
+  WebGLRenderTarget,
+} from 'three';
+import { FullScreenQuad } from 'three/addons/postprocessing/Pass.js';
+import type { FieldTextures } from '../materials/light-material.js';
+import type { LightSums } from '../materials/shading-material.js';
+import { compileMaterials } from '../passes/compile.js';
+import { CascadeMaterial, GatherMaterial } from './gi-materials.js';
+import { type CascadeLayout, cascadeLayout } from './layout.js';
+
+/** Settings the GI pass reads each frame (a subset of SdfSettings). */
+export interface GiSettings {
+  readonly giProbeSpacing: number;
+  readonly giBounce: number;
+  readonly giLightInjection: number;
+  readonly giBilinearFix: boolean;
+  readonly giSteps: number;
+}
+
+/** One frame's input of {@link GiPass.render}. */
+export interface GiFrame {
+  readonly field: FieldTextures;
+  readonly emission: Texture;
+  /** The light pass's sums (its shadowed sum is injected into the cascades). */
+  readonly lightSums: LightSums;
+  readonly outputWidth: number;
+  readonly settings: GiSettings;
+}
+
+/** The GI light as the shading reads it: one texel per cascade-0 probe over the view. */
+export interface GiLight {
+  readonly texture: Texture;
+  /** vUv (0–1 over the view) × this = uv in the texture. */
+  readonly uvScale: Vector2;
+  readonly intensity: number;
+}
+
+/** Called around each cascade's draw (GPU timers hook here); `index` counts from the top cascade down. */
+export type CascadeListener = (cascade: number, phase: 'begin' | 'end') => void;
+
+const clearColor = new Color();
+
+const halfFloatTarget = (name: string, filter: typeof LinearFilter | typeof NearestFilter) => {
+  const t = new WebGLRenderTarget(1, 1, {
+    depthBuffer: false,
+    type: HalfFloatType,
+    minFilter: filter,
+    magFilter: filter,
+  });
+  t.texture.name = name;
+  return t;
+};
+
+/**
+ * Global illumination by radiance cascades over the memoised field (gi/layout.ts explains the
+ * layout): the cascades are marched and merged from the top one down into two ping-pong
+ * half-float targets, then gathered into the GI light texture the shading adds to the direct
+ * light. The gathered light also feeds the next frame's cascades (one bounce per frame). Nothing
+ * here depends on the number of emitters: they are texels of the field's emission attachment.
+ */
+export class GiPass {
+  /** Layout of the last frame (null before the first). */
+  layout: CascadeLayout | null = null;
+  /** Draw calls of the last frame. */
+  draws = 0;
+  /** Hooks around each cascade draw (see {@link CascadeListener}). */
+  onCascade: CascadeListener | null = null;
+  private readonly cascades = [
+    halfFloatTarget('three-sdf2d.gi.cascadeA', NearestFilter),
+    halfFloatTarget('three-sdf2d.gi.cascadeB', NearestFilter),
+  ];
+  /** The gathered GI light; read by the shading and, next frame, by the cascades (bounce). */
+  private readonly gathered = halfFloatTarget('three-sdf2d.gi.light', LinearFilter);
+  private readonly cascade = new CascadeMaterial();
+  private readonly gather = new GatherMaterial();
+  private readonly quad = new FullScreenQuad();
+  private readonly light = {
+    texture: this.gathered.texture as Texture,
+    uvScale: new Vector2(),
+    intensity: 1,
+  };
+  private readonly lightUvScale = new Vector2();
+  private readonly lightUvClamp = new Vector2();
+
+  /** Compiles the cascade and gather programs. */
+  compile(renderer: WebGLRenderer): Promise<unknown> {
+    return compileMaterials(renderer, [this.cascade, this.gather], this.gathered);
+  }
+
+  /** Runs every cascade and the gather; returns the GI light for the shading. */
+  render(renderer: WebGLRenderer, frame: GiFrame, intensity: number): GiLight {
+    const s = frame.settings;
+    const f = frame.field;
+    const layout = cascadeLayout(f.viewSize.x, f.viewSize.y, frame.outputWidth, s.giProbeSpacing);
+    this.resize(renderer, layout);
+    this.layout = layout;
+    this.draws = 0;
+    const sums = frame.lightSums;
+    this.lightUvScale.set(sums.used.x / sums.size.x, sums.used.y / sums.size.y);
+    this.lightUvClamp.set((sums.used.x - 0.5) / sums.size.x, (sums.used.y - 0.5) / sums.size.y);
+    const c = this.cascade;
+    c.steps = s.giSteps;
+    c.bilinearFix = s.giBilinearFix;
+    c.setFrame(f, layout, {
+      color: f.color,
+      emission: frame.emission,
+      previous: this.gathered.texture,
+      light: sums.shadowed,
+      lightUvScale: this.lightUvScale,
+      lightUvClamp: this.lightUvClamp,
+      bounce: Math.min(1, s.giBounce),
+      injection: s.giLightInjection,
+    });
+    for (let i = layout.count - 1; i >= 0; i--) {
+      const target = this.cascades[i % 2]!;
+      const upper = i + 1 < layout.count ? this.cascades[(i + 1) % 2]!.texture : null;
+      c.setCascade(i, upper);
+      this.onCascade?.(i, 'begin');
+      renderer.setRenderTarget(target);
+      this.draw(renderer, c);
+      this.onCascade?.(i, 'end');
+    }
+    this.gather.setFrame(f, layout, this.cascades[0]!.texture);
+    renderer.setRenderTarget(this.gathered);
+    this.draw(renderer, this.gather);
+    // vUv × viewSize / spacing0 = continuous probe coordinates; ÷ probes = uv.
+    this.light.uvScale.set(
+      f.viewSize.x / (layout.spacing0 * layout.probesX),
+      f.viewSize.y / (layout.spacing0 * layout.probesY),
+    );
+    this.light.intensity = intensity;
+    return this.light;
+  }
+
+  /** Sizes every target to the probe grid; a new grid starts without bounce light. */
+  private resize(renderer: WebGLRenderer, layout: CascadeLayout): void {
+    const t = this.gathered;
+    if (t.width === layout.probesX && t.height === layout.probesY) return;
+    for (const target of [...this.cascades, t]) target.setSize(layout.probesX, layout.probesY);
+    renderer.getClearColor(clearColor);
+    const alpha = renderer.getClearAlpha();
+    renderer.setRenderTarget(t);
+    renderer.setClearColor(0x000000, 0);
+    renderer.clear(true, false, false);
+    renderer.setClearColor(clearColor, alpha);
+  }
+
+  private draw(renderer: WebGLRenderer, material: ShaderMaterial): void {
+    this.quad.material = material;
+    material.uniformsNeedUpdate = true;
+    this.quad.render(renderer);
+    this.draws++;
+  }
+
+  dispose(): void {
+    for (const t of this.cascades) t.dispose();
+    this.gathered.dispose();
+    this.cascade.dispose();
+    this.gather.dispose();
+    this.quad.dispose();
+  }
+}
