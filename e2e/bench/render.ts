@@ -7,6 +7,7 @@ import { parseArgs } from 'node:util';
 import { chromium, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { sweepChart } from './chart.ts';
+import { giBenchmarks } from './gi.ts';
 import { lightBenchmarks } from './lights.ts';
 import { configGrid, configLabel, fastestComplete, type Sdf2dConfig, stepsUpTo } from './sdf2d-configs.ts';
 import { serveStatic } from './serve.ts';
@@ -47,6 +48,12 @@ const { values: flags } = parseArgs({
     'lights-sweep-frames': { type: 'string', default: '3' },
     'no-lights': { type: 'boolean', default: false },
     'only-lights': { type: 'boolean', default: false },
+    // GI benchmarks (bench/gi.ts): 1920×1080 by default, their own frame count.
+    'gi-width': { type: 'string', default: '1920' },
+    'gi-height': { type: 'string', default: '1080' },
+    'gi-frames': { type: 'string', default: '5' },
+    'no-gi': { type: 'boolean', default: false },
+    'only-gi': { type: 'boolean', default: false },
   },
 });
 const num = (k: keyof typeof flags) => Number(flags[k]);
@@ -212,6 +219,22 @@ const browser = await chromium.launch({
   ],
 });
 try {
+  const giResults = flags['no-gi']
+    ? null
+    : await giBenchmarks(browser, server.url, {
+        width: num('gi-width'),
+        height: num('gi-height'),
+        frames: num('gi-frames'),
+        seed: num('seed'),
+        capture: (name, png) => writeFileSync(resolve(results, `${name}.png`), png),
+      });
+  if (flags['only-gi']) {
+    writeFileSync(resolve(results, 'gi.json'), JSON.stringify(giResults, null, 2));
+    console.log(JSON.stringify({ globalIllumination: giResults }));
+    await browser.close();
+    await server.close();
+    process.exit(0);
+  }
   const lightResults = flags['no-lights']
     ? null
     : await lightBenchmarks(browser, server.url, {
@@ -385,6 +408,7 @@ try {
       : {}),
     sweep,
     manyLights: lightResults,
+    globalIllumination: giResults,
   };
   writeFileSync(resolve(results, 'render.json'), JSON.stringify(summary, null, 2));
   console.log(JSON.stringify(summary));

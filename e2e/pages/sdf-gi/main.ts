@@ -98,6 +98,8 @@ async function render(name: string, o: RenderOptions = {}): Promise<Image> {
       dithering: false,
       globalIllumination: true,
       giBounce: 0,
+      // Small canvases: probes every 2 px keep the test scenes' walls and shadows resolved.
+      giProbeSpacing: 2,
       ...scene.settings,
       ...o.settings,
     },

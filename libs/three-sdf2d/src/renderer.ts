@@ -46,6 +46,8 @@ export interface SdfRendererEventMap {
   beforerender: object;
   /** The distance pass was submitted and the lighting pass is next (per-pass GPU timers). */
   afterdistance: object;
+  /** GI mode: around each cascade's draw, top cascade (`count − 1`) first (per-cascade timers). */
+  gicascade: { cascade: number; count: number; phase: 'begin' | 'end' };
   /** A frame was submitted; `stats` is the renderer's live stats object. */
   render: { stats: SdfFrameStats };
 }
@@ -128,7 +130,9 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     const byte = this.fieldEncoding === 'byte';
     this.field = new FieldTarget(byte, this.gi.built);
     this.distance = new DistancePass(maxUniforms, byte, this.gi.built);
-    this.gi.create();
+    this.gi.create((cascade, count, phase) =>
+      this.dispatchEvent({ type: 'gicascade', cascade, count, phase }),
+    );
     this.planner = new DistancePlanner(this.distance.programs);
     this.lighting = new LightsPass(this.lightTypes, byte);
     this.lighting.setShadowTrace(this.settings.shadowTraceCount, this.settings.secondShadows);

@@ -84,7 +84,10 @@ export interface SdfSettings {
    * Turning it on or off rebuilds the distance programs once. @defaultValue false
    */
   globalIllumination: boolean;
-  /** Cascade-0 probe spacing in output pixels; larger is cheaper and blurrier (the autoscaler's GI lever). @defaultValue 2 */
+  /**
+   * Cascade-0 probe spacing in output pixels; cost falls with its square, sharpness of GI shadows
+   * with it (the autoscaler's GI lever). @defaultValue 4
+   */
   giProbeSpacing: number;
   /** Share of last frame's GI light that lit surfaces reflect back (one bounce per frame, 0–1). @defaultValue 0.5 */
   giBounce: number;
@@ -97,7 +100,7 @@ export interface SdfSettings {
    * fetch: no ringing around small emitters, about 4× the ray cost. @defaultValue false
    */
   giBilinearFix: boolean;
-  /** Sphere-trace steps per cascade ray (4–64); recompiles the cascade shader. @defaultValue 24 */
+  /** Sphere-trace steps per cascade ray (4–64); recompiles the cascade shader. @defaultValue 16 */
   giSteps: number;
 }
 
@@ -191,12 +194,12 @@ export function defaultSettings(): SdfSettings {
     lightTileSplitThreshold: 16,
     maxLightTileSplits: 3,
     globalIllumination: false,
-    giProbeSpacing: 2,
+    giProbeSpacing: 4,
     giBounce: 0.5,
     giLightInjection: 1,
     giIntensity: 1,
     giBilinearFix: false,
-    giSteps: 24,
+    giSteps: 16,
   };
 }
 

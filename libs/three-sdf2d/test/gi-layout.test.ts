@@ -80,3 +80,17 @@ describe('GI state', () => {
     expect(state.needsRebuild(false)).toBe(true);
   });
 });
+
+describe('GI quality ladder', () => {
+  it('coarsens the cascades on the way down and refines them on the way up', async () => {
+    const { createQualityLadder, relativeCost } = await import('../src/runtime/quality-ladder.js');
+    const { ladder, startLevel } = createQualityLadder({ giProbeSpacing: { start: 2, min: 1, max: 6 } });
+    const spacings = ladder.map((l) => l.giProbeSpacing!);
+    expect(spacings[startLevel]).toBe(2);
+    expect(spacings[0]).toBeGreaterThan(spacings[startLevel]!);
+    for (let i = 1; i < spacings.length; i++) expect(spacings[i]!).toBeLessThanOrEqual(spacings[i - 1]!);
+    expect(Math.max(...spacings)).toBeLessThanOrEqual(6);
+    expect(relativeCost(ladder[0]!)).toBeLessThan(relativeCost(ladder[ladder.length - 1]!));
+    expect(createQualityLadder().ladder.every((l) => l.giProbeSpacing === undefined)).toBe(true);
+  });
+});

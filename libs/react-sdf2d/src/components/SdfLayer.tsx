@@ -81,6 +81,10 @@ export function SdfLayer(props: SdfLayerProps): ReactNode {
     const controller = new SdfLayerController(gl, {
       ...(rendererOptions ? { renderer: rendererOptions } : {}),
       ...(autoscale !== undefined ? { autoscale } : {}),
+      // GI at mount picks the autoscaler's ladder (it also scales the cascades).
+      ...(settings?.globalIllumination
+        ? { settings: { globalIllumination: true, giProbeSpacing: settings.giProbeSpacing ?? 4 } }
+        : {}),
       invalidate: () => invalidate(),
     });
     appliedSettings.current = {};

@@ -14,6 +14,13 @@ export interface SdfSceneProps extends SdfLayerProps {
   background?: ColorRepresentation;
   /** Shortcut for `settings.ambientLight`. */
   ambientLight?: ColorRepresentation;
+  /**
+   * Shortcut for `settings.globalIllumination`: radiance-cascade GI, lit by the `emission` of
+   * shapes (`<Circle emission="orange" emissionIntensity={2} />`) and bounce light. Falls back to
+   * direct light, with a console warning, where float render targets are missing.
+   * @defaultValue false
+   */
+  gi?: boolean;
   /** The own canvas's frame loop (ignored when embedded). @defaultValue 'always' */
   frameloop?: CanvasProps['frameloop'];
   /**
@@ -37,14 +44,23 @@ export interface SdfSceneProps extends SdfLayerProps {
  * ```
  */
 export function SdfScene(props: SdfSceneProps): ReactNode {
-  const { embedded = false, background, ambientLight, frameloop = 'always', canvas, ...layerProps } = props;
+  const {
+    embedded = false,
+    background,
+    ambientLight,
+    gi,
+    frameloop = 'always',
+    canvas,
+    ...layerProps
+  } = props;
   const settings =
-    background === undefined && ambientLight === undefined
+    background === undefined && ambientLight === undefined && gi === undefined
       ? layerProps.settings
       : {
           ...layerProps.settings,
           ...(background === undefined ? {} : { backgroundColor: background }),
           ...(ambientLight === undefined ? {} : { ambientLight }),
+          ...(gi === undefined ? {} : { globalIllumination: gi }),
         };
   const layer = <SdfLayer {...layerProps} {...(settings ? { settings } : {})} />;
   if (embedded) return layer;

@@ -9,6 +9,7 @@ import {
 } from 'three';
 import {
   ContextLossHandler,
+  createQualityLadder,
   type Drawable,
   MotionBlur,
   QualityAutoscaler,
@@ -81,6 +82,7 @@ export class SdfLayerController {
     const autoscale = options.autoscale ?? true;
     this.autoscaler = autoscale
       ? new QualityAutoscaler({
+          ...giLadder(this.sdf),
           ...(autoscale === true ? {} : autoscale),
           apply: (scales) => this.setSettings(scales),
         })
@@ -241,4 +243,18 @@ export class SdfLayerController {
     this.target?.dispose();
     this.target = null;
   }
+}
+
+/**
+ * With GI on at creation the autoscaler's levels also scale the cascade resolution (probe
+ * spacing from the settings' value at the start level, up to 4× coarser at the cheapest).
+ */
+function giLadder(sdf: SdfRenderer): Pick<QualityAutoscalerOptions, 'ladder' | 'startLevel'> {
+  const s = sdf.settings;
+  if (!s.globalIllumination) return {};
+  const start = s.giProbeSpacing;
+  const { ladder, startLevel } = createQualityLadder({
+    giProbeSpacing: { start, min: Math.min(1, start), max: 4 * start },
+  });
+  return { ladder, startLevel };
 }

@@ -291,3 +291,34 @@ describe('frameloop="demand"', () => {
     await r.unmount();
   });
 });
+
+describe('global illumination', () => {
+  test('<SdfScene gi> turns GI on, emission props reach the shape, the autoscaler scales the cascades', async () => {
+    const { SdfScene } = await import('../../src/index.js');
+    const probe = newProbe();
+    const shape: { current: unknown } = { current: null };
+    const r = await create(
+      <SdfScene embedded gi settings={{ giProbeSpacing: 3 }}>
+        <Capture probe={probe} />
+        <Circle
+          ref={(c) => {
+            shape.current = c;
+          }}
+          center={[0, 0]}
+          radius={10}
+          emission="#ff8800"
+          emissionIntensity={2.5}
+        />
+      </SdfScene>,
+    );
+    const layer = probe.layer!;
+    expect(layer.sdf.settings.globalIllumination).toBe(true);
+    const circle = shape.current as { emission: { getHex(): number }; emissionIntensity: number };
+    expect(circle.emission.getHex()).toBe(0xff8800);
+    expect(circle.emissionIntensity).toBe(2.5);
+    const ladder = layer.autoscaler!.ladder;
+    expect(ladder[layer.autoscaler!.level]!.giProbeSpacing).toBe(3);
+    expect(ladder[0]!.giProbeSpacing).toBeGreaterThan(3);
+    await r.unmount();
+  });
+});

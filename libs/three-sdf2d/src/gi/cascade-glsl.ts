@@ -147,11 +147,14 @@ void main() {
     if (u_hasUpper && hit.a > 0.0) {
       // Merge clamping: an upper probe's ray starts beside this one's end; it only continues
       // this ray when nothing lies between the two (else light would step through a wall).
+      // Where the field around the end is wider than the offset, nothing can lie between.
       vec2 end = P + dir * t1;
+      float clear = field(end);
       vec3 upper = vec3(0.0);
       float total = 0.0;
       for (int k = 0; k < 4; k++) {
-        if (w[k] <= 0.0 || !reaches(end, Q[k] + dir * t1)) continue;
+        if (w[k] <= 0.0) continue;
+        if (clear < length(Q[k] - P) && !reaches(end, Q[k] + dir * t1)) continue;
         upper += w[k] * texelFetch(u_upper, upperOrigin + q[k], 0).rgb;
         total += w[k];
       }
@@ -185,7 +188,7 @@ void main() {
   if (d < 0.0) {
     vec2 e = vec2(0.5 * u_spacing0, 0.0);
     vec2 g = vec2(field(P + e.xy) - field(P - e.xy), field(P + e.yx) - field(P - e.yx));
-    if (dot(g, g) > 1e-12) q = P + normalize(g) * (-d + 0.75 * u_spacing0);
+    if (dot(g, g) > 1e-12) q = P + normalize(g) * (-d + 1.5 * u_spacing0);
   }
   vec2 c = clamp((q - gridOrigin()) / u_spacing0, vec2(0.5), vec2(u_probes0) - 0.5);
   outLight = vec4(texture(u_cascade0, c / vec2(u_probes0)).rgb, 1.0);

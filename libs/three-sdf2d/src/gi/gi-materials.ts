@@ -75,12 +75,12 @@ export class CascadeMaterial extends RawShaderMaterial {
       depthWrite: false,
     });
     this.uniforms = this.u;
-    this.defines = { GI_STEPS: 24 };
+    this.defines = { GI_STEPS: 16 };
   }
 
   /** Sphere-trace steps per ray (4–64). */
   set steps(steps: number) {
-    const clamped = Math.round(Math.min(64, Math.max(4, Number.isFinite(steps) ? steps : 24)));
+    const clamped = Math.round(Math.min(64, Math.max(4, Number.isFinite(steps) ? steps : 16)));
     if (clamped === this.defines['GI_STEPS']) return;
     this.defines['GI_STEPS'] = clamped;
     this.needsUpdate = true;

@@ -43,8 +43,8 @@ export interface GiLight {
   readonly intensity: number;
 }
 
-/** Called around each cascade's draw (GPU timers hook here); `index` counts from the top cascade down. */
-export type CascadeListener = (cascade: number, phase: 'begin' | 'end') => void;
+/** Called around each cascade's draw (GPU timers hook here), from the top cascade (`count − 1`) down. */
+export type CascadeListener = (cascade: number, count: number, phase: 'begin' | 'end') => void;
 
 const clearColor = new Color();
 
@@ -123,10 +123,10 @@ export class GiPass {
       const target = this.cascades[i % 2]!;
       const upper = i + 1 < layout.count ? this.cascades[(i + 1) % 2]!.texture : null;
       c.setCascade(i, upper);
-      this.onCascade?.(i, 'begin');
+      this.onCascade?.(i, layout.count, 'begin');
       renderer.setRenderTarget(target);
       this.draw(renderer, c);
-      this.onCascade?.(i, 'end');
+      this.onCascade?.(i, layout.count, 'end');
     }
     this.gather.setFrame(f, layout, this.cascades[0]!.texture);
     renderer.setRenderTarget(this.gathered);

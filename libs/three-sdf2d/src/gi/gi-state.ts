@@ -1,7 +1,7 @@
 import type { WebGLRenderer } from 'three';
 import type { SdfFrameStats } from '../settings.js';
 import { EmitterTable } from './emitters.js';
-import { GiPass } from './gi-pass.js';
+import { type CascadeListener, GiPass } from './gi-pass.js';
 
 /** Said once per renderer when GI is asked for where it cannot run. */
 export const GI_UNAVAILABLE_WARNING =
@@ -39,9 +39,10 @@ export class GiState {
   }
 
   /** Creates the GI pass and emitter table when built for GI (part of the renderer's build). */
-  create(): void {
+  create(onCascade: CascadeListener | null = null): void {
     if (!this.built) return;
     this.pass = new GiPass();
+    this.pass.onCascade = onCascade;
     this.emitters = new EmitterTable();
   }
 

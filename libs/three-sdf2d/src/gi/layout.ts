@@ -48,7 +48,7 @@ export function cascadeLayout(
 ): CascadeLayout {
   if (!(viewWidth > 0) || !(viewHeight > 0) || !(outputWidth > 0))
     throw new Error('three-sdf2d: the GI cascade layout needs a non-empty view');
-  const pixels = Math.max(0.5, Number.isFinite(probeSpacing) ? probeSpacing : 2);
+  const pixels = Math.max(0.5, Number.isFinite(probeSpacing) ? probeSpacing : 4);
   let spacing0 = (pixels * viewWidth) / outputWidth;
   // Never more probes than MAX_PROBES on the long axis.
   spacing0 = Math.max(spacing0, Math.max(viewWidth, viewHeight) / MAX_PROBES);

@@ -34,11 +34,30 @@ export interface SdfInsights {
     readonly averageObjectsPerTile: number;
     readonly maxObjectsPerTile: number;
   };
+  /**
+   * The light pass; in GI mode its GPU time covers the light sums only (the cascades and the
+   * shading after them are in `gi`).
+   */
   readonly lights: PassInsights & { readonly lights: number; readonly lightsCulled: number };
+  /** GI mode's cascades, or null when GI did not run in the last frame. */
+  readonly gi: {
+    readonly cascades: number;
+    readonly probesX: number;
+    readonly probesY: number;
+    /** Smoothed GPU ms per cascade, index = cascade (0 = finest), null where unavailable. */
+    readonly cascadeGpuMs: readonly (number | null)[];
+    /** Gather + shading after the cascades. */
+    readonly shadingGpuMs: number | null;
+  } | null;
 }
 
 const DISTANCE = 0;
 const LIGHTS = 1;
+/** Gather + shading after the cascades (GI mode). */
+const GI_SHADING = 2;
+/** Section of cascade i is GI_CASCADE + i. */
+const GI_CASCADE = 3;
+const MAX_CASCADES = 12;
 
 /**
  * Collects the numbers behind sdf-2d's `insights` for an {@link SdfRenderer}: static facts about
@@ -60,7 +79,7 @@ export class RendererInsights {
     private readonly now: () => number = () => performance.now(),
   ) {
     const gl = sdf.renderer.getContext();
-    this.timer = new GpuTimer(gl as WebGL2RenderingContext, 2);
+    this.timer = new GpuTimer(gl as WebGL2RenderingContext, GI_CASCADE + MAX_CASCADES);
     const debug = gl.getExtension('WEBGL_debug_renderer_info');
     this.info = {
       webglVersion:
@@ -71,6 +90,7 @@ export class RendererInsights {
     sdf.addEventListener('beforerender', this.onBefore);
     sdf.addEventListener('afterdistance', this.onAfterDistance);
     sdf.addEventListener('render', this.onRender);
+    sdf.addEventListener('gicascade', this.onCascade);
     sdf.renderer.domElement.addEventListener('webglcontextrestored', this.onRestored);
   }
 
@@ -108,6 +128,18 @@ export class RendererInsights {
         lights: s.lightsDrawn,
         lightsCulled: s.lightsCulled,
       },
+      gi:
+        s.giCascades > 0
+          ? {
+              cascades: s.giCascades,
+              probesX: s.giProbesX,
+              probesY: s.giProbesY,
+              cascadeGpuMs: Array.from({ length: s.giCascades }, (_, i) =>
+                this.timer.milliseconds(GI_CASCADE + i),
+              ),
+              shadingGpuMs: this.timer.milliseconds(GI_SHADING),
+            }
+          : null,
     };
   }
 
@@ -115,6 +147,7 @@ export class RendererInsights {
     this.sdf.removeEventListener('beforerender', this.onBefore);
     this.sdf.removeEventListener('afterdistance', this.onAfterDistance);
     this.sdf.removeEventListener('render', this.onRender);
+    this.sdf.removeEventListener('gicascade', this.onCascade);
     this.sdf.renderer.domElement.removeEventListener('webglcontextrestored', this.onRestored);
     this.timer.dispose();
   }
@@ -134,6 +167,12 @@ export class RendererInsights {
 
   private readonly onAfterDistance = (): void => this.timer.begin(LIGHTS);
 
+  private readonly onCascade = (e: { cascade: number; phase: 'begin' | 'end' }): void => {
+    if (e.cascade >= MAX_CASCADES) return;
+    if (e.phase === 'begin') this.timer.begin(GI_CASCADE + e.cascade);
+    else if (e.cascade === 0) this.timer.begin(GI_SHADING);
+  };
+
   private readonly onRender = (): void => {
     this.timer.end();
     const now = this.now();
@@ -143,6 +182,9 @@ export class RendererInsights {
 
   private readonly onRestored = (): void => {
     // Queries of the lost context are gone; start over on the new one.
-    this.timer = new GpuTimer(this.sdf.renderer.getContext() as WebGL2RenderingContext, 2);
+    this.timer = new GpuTimer(
+      this.sdf.renderer.getContext() as WebGL2RenderingContext,
+      GI_CASCADE + MAX_CASCADES,
+    );
   };
 }

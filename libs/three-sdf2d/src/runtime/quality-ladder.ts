@@ -2,6 +2,8 @@
 export interface QualityScales {
   readonly distanceScale: number;
   readonly lightsScale: number;
+  /** GI's cascade-0 probe spacing in pixels (the cascade resolution), on ladders built with `giProbeSpacing`. */
+  readonly giProbeSpacing?: number;
 }
 
 /**
@@ -28,6 +30,17 @@ export interface QualityLadderOptions {
   minLights?: number;
   /** @defaultValue 1 */
   maxLights?: number;
+  /**
+   * Also scale GI's cascade resolution: each step down multiplies the probe spacing by `ratio`
+   * (coarser cascades), each step up divides it, within `min`–`max` pixels. Omit for direct-light
+   * scenes (levels then carry no `giProbeSpacing`).
+   */
+  giProbeSpacing?: {
+    readonly start: number;
+    readonly ratio?: number;
+    readonly min?: number;
+    readonly max?: number;
+  };
 }
 
 const clamp = (v: number, lo: number, hi: number): number => Math.min(hi, Math.max(lo, v));
@@ -55,12 +68,21 @@ export function createQualityLadder(options: QualityLadderOptions = {}): {
     maxLights: 1,
     ...options,
   };
-  const at = (n: number): QualityScales => ({
-    distanceScale: round(clamp(o.startDistance * o.distanceRatio ** n, o.minDistance, o.maxDistance)),
-    lightsScale: round(clamp(o.startLights * o.lightsRatio ** n, o.minLights, o.maxLights)),
-  });
+  const gi = options.giProbeSpacing;
+  const giAt = (n: number) =>
+    gi ? round(clamp(gi.start / (gi.ratio ?? 1.25) ** n, gi.min ?? 1, gi.max ?? 8)) : undefined;
+  const at = (n: number): QualityScales => {
+    const spacing = giAt(n);
+    return {
+      distanceScale: round(clamp(o.startDistance * o.distanceRatio ** n, o.minDistance, o.maxDistance)),
+      lightsScale: round(clamp(o.startLights * o.lightsRatio ** n, o.minLights, o.maxLights)),
+      ...(spacing === undefined ? {} : { giProbeSpacing: spacing }),
+    };
+  };
   const same = (a: QualityScales, b: QualityScales): boolean =>
-    a.distanceScale === b.distanceScale && a.lightsScale === b.lightsScale;
+    a.distanceScale === b.distanceScale &&
+    a.lightsScale === b.lightsScale &&
+    a.giProbeSpacing === b.giProbeSpacing;
 
   const down: QualityScales[] = [];
   for (let n = -1; n > -64; n--) {
@@ -82,5 +104,7 @@ export function createQualityLadder(options: QualityLadderOptions = {}): {
  * about their pixel count. Fixed overheads make real ratios smaller, so jumps stay conservative.
  */
 export function relativeCost(s: QualityScales): number {
-  return 0.5 * s.distanceScale ** 2 + 0.5 * s.lightsScale ** 2;
+  const passes = 0.5 * s.distanceScale ** 2 + 0.5 * s.lightsScale ** 2;
+  // The cascades cost about their probe count: (4 px / spacing)² of the default's.
+  return s.giProbeSpacing === undefined ? passes : passes + (4 / s.giProbeSpacing) ** 2;
 }
