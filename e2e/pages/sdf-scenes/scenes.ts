@@ -21,8 +21,10 @@ import {
   type SdfSettings,
   Shape,
 } from 'three-sdf2d';
+import { heightScenes } from './height-scenes.js';
 import { lightScenes } from './light-scenes.js';
 import { metaClusterCircles } from './meta-cluster.js';
+import { reliefScenes } from './relief-scenes.js';
 
 const V = (x: number, y: number) => new THREE.Vector2(x, y);
 const red = 0xff0000;
@@ -154,4 +156,6 @@ export const scenes: Record<string, () => Scene> = {
     return { drawables };
   },
   ...lightScenes,
+  ...reliefScenes,
+  ...heightScenes,
 };

@@ -100,6 +100,8 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
   private readonly extraTypes: ShapeDescriptor[];
   private disposed = false;
   private readonly fieldSize = new Vector2();
+  /** Some visible shape had a relief / a finite height in the last distance pass. */
+  private readonly planFlags = { relief: false, heights: false };
   /** How the field and light sums are stored (resolved from the `fieldEncoding` option). */
   readonly fieldEncoding: FieldEncoding;
   /** GI mode (built per mode; see `settings.globalIllumination`). */
@@ -304,6 +306,9 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     return {
       color: field.color,
       distance: field.distance,
+      relief: field.relief,
+      hasRelief: this.planFlags.relief,
+      hasHeights: this.planFlags.heights,
       used: field.used,
       size: this.fieldSize,
       decodeScale: this.distance.decodeScale,
@@ -346,6 +351,8 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
       frame.u_emitters.value = emitters.texture;
     }
     this.distance.render(this.renderer, plan, this.field);
+    this.planFlags.relief = plan.relief;
+    this.planFlags.heights = plan.heights;
     const stats = Object.assign(this.stats, plan.stats);
     stats.chunkedTiles = this.distance.chunkedTiles;
     stats.distanceWidth = this.field.used.x;

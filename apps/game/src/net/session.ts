@@ -11,10 +11,11 @@ import {
   type WelcomeMessage,
   type World,
 } from '@decla-red/game-core';
+import type { ControlInput } from '../controls/control-input.js';
 import type { GameStore } from '../store/game-store.js';
 import { emptyFrame, type FrameState } from '../world/frame.js';
+import { buildFrame } from '../world/frame-builder.js';
 import { CoreStepper } from './core-stepper.js';
-import { buildFrame } from './frame-builder.js';
 import { InputPacer, ViewDebouncer } from './pacing.js';
 import { Predictor } from './predictor.js';
 import { SnapshotBuffer } from './snapshot-buffer.js';
@@ -28,15 +29,6 @@ import {
   sameSelf,
 } from './state-reader.js';
 import { WorldModel } from './world-model.js';
-
-/** What the controls want this frame; aim is a world-space direction. */
-export interface ControlInput {
-  moveX: number;
-  moveY: number;
-  aimX: number;
-  aimY: number;
-  shoot: boolean;
-}
 
 /** What the lobby says after the room closed with `code`. */
 export function leaveMessage(code: number): string {
@@ -70,7 +62,6 @@ export class GameSession {
   private timers: ReturnType<typeof setInterval>[] = [];
   private readonly inputPacer = new InputPacer();
   private readonly viewDebouncer = new ViewDebouncer();
-  private seq = 0;
   private leaving = false;
   private lastAim = { x: 1, y: 0 };
   private pinged = false;
@@ -126,17 +117,22 @@ export class GameSession {
     store.getState().patch({ connection: 'connected' });
   }
 
-  /** Joins a room (by id) or the best one (`null`: join or create) and switches to the game. */
+  /**
+   * Joins a room (by id) or the best one (`null`: join or create; with `openPrivate`, a new private
+   * room) and switches to the game.
+   */
   static async join(
     serverUrl: string,
     name: string,
     roomId: string | null,
     store: GameStore,
+    openPrivate = false,
   ): Promise<GameSession> {
     store.getState().patch({ connection: 'connecting', lobbyMessage: null });
     try {
       const client = new Client(serverUrl);
-      const options: JoinOptions = { playerName: name };
+      // `private` + joinOrCreate: the server opens a hidden room for this player (friends use its code).
+      const options: JoinOptions = openPrivate ? { playerName: name, private: true } : { playerName: name };
       const room = roomId
         ? await client.joinById<GameState>(roomId, options, GameState)
         : await client.joinOrCreate<GameState>(ROOM_NAME, options, GameState);
@@ -187,17 +183,15 @@ export class GameSession {
   }
 
   /**
-   * Advances prediction, sends input (at most 40 a second whatever the frame rate, changes in
-   * between coalesced; resent every 200 ms while unchanged), rebuilds {@link frame}.
+   * Advances prediction, sends input (one frame per 25 ms input step whatever the frame rate, each
+   * message repeating the two frames before; pacing.ts), rebuilds {@link frame}.
    */
   update(now: number, input: ControlInput, viewWidth: number, viewHeight: number): FrameState {
     if (Math.hypot(input.aimX, input.aimY) > 1e-6) this.lastAim = { x: input.aimX, y: input.aimY };
     const move = { moveX: input.moveX, moveY: input.moveY, aimX: this.lastAim.x, aimY: this.lastAim.y };
-    const due = this.inputPacer.offer(now, { ...move, shoot: input.shoot });
-    if (due) {
-      this.seq = (this.seq + 1) >>> 0;
-      this.room.send(ClientMessage.input, { seq: this.seq, ...due });
-    }
+    // The tick the remote characters are drawn at: the server tests our shots against that moment.
+    const message = this.inputPacer.offer(now, { ...move, shoot: input.shoot }, this.buffer.tickAt(now));
+    if (message) this.room.send(ClientMessage.input, message);
     this.predictor?.advance(now, { ...move, shoot: false });
     return buildFrame(this, now, viewWidth, viewHeight, this.directions, this.lastAim);
   }
@@ -214,7 +208,7 @@ export class GameSession {
     state.projectiles.forEach((p, id) => {
       remote.set(`p:${id}`, projectileSample(p));
     });
-    this.buffer.push(now, remote);
+    this.buffer.push(now, remote, state.tick);
     this.world.update(state.planets.values(), state.lamps.values());
 
     const round = state.round;

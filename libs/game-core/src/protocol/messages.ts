@@ -9,9 +9,12 @@ export const ROOM_NAME = 'decla.red';
 /** Messages a client sends. */
 export const ClientMessage = {
   /**
-   * Movement, aim and trigger. Send on change, at most `INPUT_HZ` (40) a second, coalescing the
-   * changes in between, and every 200 ms while unchanged. The server takes 60 a second (burst 20);
-   * more are dropped without penalty, the newest applied once the budget refills.
+   * Movement, aim and trigger as an input stream: one {@link InputFrame} per input step
+   * (`INPUT_HZ`, 40 a second, 25 ms = 5 physics steps), whatever the display's frame rate. Each
+   * message carries the newest {@link INPUT_REDUNDANCY} (3) frames, so a lost, late or throttled
+   * message changes nothing: the server de-duplicates by `seq` and applies each frame once, at its
+   * own input step. About 3 × 90 bytes, far below the server's 4 KB payload limit. The server takes
+   * 60 a second (burst 20); more are dropped without penalty (the next message repeats them).
    */
   input: 'input',
   /**
@@ -62,11 +65,19 @@ export interface JoinOptions {
    * and more than 2 stacked combining marks are refused (`PlayerNameSchema`).
    */
   playerName: string;
+  /**
+   * With `joinOrCreate`: open a new private room (never listed, never matched; friends join it by
+   * its id, the room code) instead of joining the best public one. Servers without the rule ignore it.
+   */
+  private?: boolean | undefined;
 }
 
-/** Payload of {@link ClientMessage.input}. Movement and aim are directions in world axes. */
-export interface InputMessage {
-  /** Client's counter, echoed nowhere yet; lets a client drop stale acks later. Unsigned 32-bit. */
+/** Frames each {@link InputMessage} carries: the newest input step and the two before it. */
+export const INPUT_REDUNDANCY = 3;
+
+/** One input step of a player. Movement and aim are directions in world axes. */
+export interface InputFrame {
+  /** The client's input-step counter: +1 per step (25 ms), unsigned 32-bit, wrapping. */
   seq: number;
   /** Walk direction, each axis in [-1, 1] (world axes: +x right, +y up). */
   moveX: number;
@@ -74,8 +85,23 @@ export interface InputMessage {
   /** Aim direction (any length, normalised by the server; a zero vector keeps the last aim), ±1e6. */
   aimX: number;
   aimY: number;
-  /** True while the trigger is held. */
+  /** True while the trigger is held: the server fires whenever energy and the shot interval allow. */
   shoot: boolean;
+  /**
+   * Lag compensation: the server tick (`state.tick`, fractional) the player's screen showed the
+   * other characters at when this frame was produced (its interpolation time). Shots of this frame
+   * are tested against the targets as they were then, at most `MAX_REWIND_MS` (250 ms) ago.
+   * Omitted: no rewind.
+   */
+  viewTick?: number | undefined;
+}
+
+/**
+ * Payload of {@link ClientMessage.input}: 1–{@link INPUT_REDUNDANCY} frames, oldest first. A lone
+ * {@link InputFrame} (the older payload) is read as a one-frame message.
+ */
+export interface InputMessage {
+  frames: InputFrame[];
 }
 
 /** Payload of {@link ClientMessage.view}: the client's visible world size. */
@@ -126,8 +152,12 @@ export interface DirectionsMessage {
   enemies: number[];
 }
 
-/** World units per step of {@link MinimapMessage.allies}' coordinates. */
-export const MINIMAP_UNIT = 10;
+/**
+ * World units per step of {@link MinimapMessage.allies}' coordinates: far below a minimap pixel
+ * (a phone's minimap shows ~400 units per pixel at 256 players), and small enough numbers that
+ * msgpack sends most in 1–2 bytes.
+ */
+export const MINIMAP_UNIT = 100;
 
 /**
  * Payload of {@link ServerMessage.minimap}. The client generates the round's planets from the

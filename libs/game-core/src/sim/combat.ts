@@ -15,8 +15,26 @@ import {
 } from '../rules/constants.js';
 import type { Character, CircleBody } from './character.js';
 import { refreshNearby, type TraceResult, traceCircle } from './collide.js';
+import type { SimEvent } from './events.js';
+import type { PoseHistory } from './history.js';
 import { Projectile } from './projectile.js';
-import type { Simulation } from './simulation.js';
+import type { World } from './world.js';
+
+/** What shooting and projectiles read and change (a `Simulation` is one); tests pass their own. */
+export interface CombatState {
+  readonly world: World;
+  readonly characters: readonly Character[];
+  readonly byId: ReadonlyMap<string, Character>;
+  readonly projectiles: Projectile[];
+  /** Scores by team index. */
+  readonly scores: [number, number];
+  readonly tick: number;
+  readonly options: { readonly respawnSeconds: number };
+  /** Past circle positions, for shots of lagging players (lag compensation). */
+  readonly history: PoseHistory;
+  nextProjectileId: number;
+  emit(event: SimEvent): void;
+}
 
 const trace: TraceResult = { x: 0, y: 0, t: 0, hit: false, nx: 0, ny: 0 };
 /** A character's circles stay within this of its frame origin (head top at 115, plus spring stretch). */
@@ -26,7 +44,7 @@ const CHARACTER_REACH = 200;
  * Regenerates energy and fires when asked: a shot takes half the current energy (max 40) as its
  * strength and leaves the head along the aim at 2500 u/s.
  */
-export function stepShooting(sim: Simulation, ch: Character, dt: number): void {
+export function stepShooting(sim: CombatState, ch: Character, dt: number): void {
   ch.energy = Math.min(MAX_ENERGY, ch.energy + ENERGY_REGEN * dt);
   if (ch.shotCooldown > 0) ch.shotCooldown -= dt;
   if (!(ch.shoot || ch.shootOnce) || ch.shotCooldown > 0) return;
@@ -48,21 +66,45 @@ export function stepShooting(sim: Simulation, ch: Character, dt: number): void {
     PROJECTILE_RADIUS,
     strength,
   );
+  p.rewind = ch.rewindTicks;
   sim.projectiles.push(p);
   sim.emit({ type: 'shot', tick: sim.tick, shooterId: ch.id, projectileId: p.id, x: p.x, y: p.y, strength });
 }
 
-/** First living enemy of the projectile's team whose circles overlap it, or null. */
-function findTarget(sim: Simulation, p: Projectile): Character | null {
+const past = new Float64Array(6);
+
+/** True when the projectile overlaps circle (x, y, r). */
+function overlaps(p: Projectile, x: number, y: number, r: number): boolean {
+  const dx = x - p.x;
+  const dy = y - p.y;
+  const rr = r + p.r;
+  return dx * dx + dy * dy < rr * rr;
+}
+
+/**
+ * First living enemy of the projectile's team whose circles overlap it, or null. A rewound
+ * projectile meets its targets where they were `rewind` ticks ago (as its shooter saw them; the
+ * positions this step produces count as tick + 1); one not alive then is not hit.
+ */
+function findTarget(sim: CombatState, p: Projectile): Character | null {
+  const then = sim.tick + 1 - p.rewind;
   for (const ch of sim.characters) {
     if (!ch.alive || ch.team === p.team) continue;
-    if (Math.abs(ch.x - p.x) > CHARACTER_REACH || Math.abs(ch.y - p.y) > CHARACTER_REACH) continue;
-    for (const c of ch.circles) {
-      const dx = c.x - p.x;
-      const dy = c.y - p.y;
-      const rr = c.r + p.r;
-      if (dx * dx + dy * dy < rr * rr) return ch;
+    const [head, left, right] = ch.circles;
+    if (p.rewind > 0) {
+      if (!sim.history.at(ch.id, then, past)) continue;
+      if (Math.abs((past[0] as number) - p.x) > CHARACTER_REACH) continue;
+      if (Math.abs((past[1] as number) - p.y) > CHARACTER_REACH) continue;
+      if (
+        overlaps(p, past[0] as number, past[1] as number, head.r) ||
+        overlaps(p, past[2] as number, past[3] as number, left.r) ||
+        overlaps(p, past[4] as number, past[5] as number, right.r)
+      )
+        return ch;
+      continue;
     }
+    if (Math.abs(ch.x - p.x) > CHARACTER_REACH || Math.abs(ch.y - p.y) > CHARACTER_REACH) continue;
+    for (const c of ch.circles) if (overlaps(p, c.x, c.y, c.r)) return ch;
   }
   return null;
 }
@@ -72,7 +114,7 @@ function findTarget(sim: Simulation, p: Projectile): Character | null {
  * and starts the respawn timer.
  */
 export function damage(
-  sim: Simulation,
+  sim: CombatState,
   target: Character,
   amount: number,
   attackerId: string,
@@ -96,7 +138,7 @@ export function damage(
  * Moves every projectile: its strength fades 20/s, it bounces off planets (restitution 0.9, the
  * third contact removes it), passes through teammates and hits the first enemy it overlaps.
  */
-export function stepProjectiles(sim: Simulation, dt: number): void {
+export function stepProjectiles(sim: CombatState, dt: number): void {
   const list = sim.projectiles;
   for (const p of list) {
     p.strength -= PROJECTILE_FADE * dt;

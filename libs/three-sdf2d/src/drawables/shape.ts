@@ -1,5 +1,6 @@
 import { Color, type ColorRepresentation, type Vector2 } from 'three';
 import type { ShapeDescriptor } from './descriptor.js';
+import type { Relief } from './relief.js';
 
 /** Colour options shared by every shape. */
 export interface ShapeColorOptions {
@@ -13,6 +14,10 @@ export interface ShapeColorOptions {
   emission?: ColorRepresentation;
   /** Multiplier of `emission` (radiance = emission × intensity). @defaultValue 1 */
   emissionIntensity?: number;
+  /** 2.5D shading from the field: `'none'`, `'dome'` or `{ kind: 'bevel', width }`. @defaultValue `'none'` */
+  relief?: Relief;
+  /** Occluder height (world units) for lights with a `height`; `Infinity`: endless shadows. @defaultValue Infinity */
+  height?: number;
 }
 
 /**
@@ -33,6 +38,18 @@ export abstract class Shape {
   emissionIntensity: number;
   /** Hidden shapes are skipped on the CPU. */
   visible = true;
+  /**
+   * Height profile the lights shade (see {@link Relief}): lights then use N·L inside the shape
+   * (rim light, highlights). `'none'` is sdf-2d's flat look.
+   */
+  relief: Relief;
+  /**
+   * Height above the ground plane (world units): a light at `height` h_L is hidden from a pixel
+   * only while the ray from the pixel up to the light is below this, so the shadow is bounded
+   * (about h·D / (h_L − h) long for a light D away). `Infinity` (the default): sdf-2d's endless
+   * shadows; `0`: a flat decal that casts none.
+   */
+  height: number;
 
   constructor(options: ShapeColorOptions = {}) {
     this.color = new Color(options.color ?? 0xffffff);
@@ -40,6 +57,8 @@ export abstract class Shape {
     this.paletteIndex = options.paletteIndex ?? -1;
     this.emission = new Color(options.emission ?? 0x000000);
     this.emissionIntensity = options.emissionIntensity ?? 1;
+    this.relief = options.relief ?? 'none';
+    this.height = options.height ?? Number.POSITIVE_INFINITY;
   }
 
   /** A lower bound of the distance from world point `p` to this shape (never above the truth). */

@@ -6,8 +6,8 @@ export const EMITTER_TABLE_WIDTH = 256;
 
 /**
  * The frame's emissive shapes: their radiance (emission × intensity, linear RGB) in a float
- * texture, one texel each. A shape's packed colour carries its 1-based entry in the alpha as
- * `opacity + 4k` (palette colours: `−1 − 4k`), which the distance shader strips again, so
+ * texture, one texel each. A shape's packed colour slot carries its 1-based entry in the opacity
+ * component as `opacity + 4k` (palette colours: `−1 − 4k`), which the distance shader strips again, so
  * emission costs no extra uniform slot per object and nothing at all when GI is off.
  */
 export class EmitterTable {
@@ -67,17 +67,17 @@ export class EmitterTable {
   }
 }
 
-/** Stores emitter entry `k` (1-based, 0 = none) in a packed colour alpha (see {@link EmitterTable}). */
-export function encodeEmitter(alpha: number, k: number): number {
-  if (k <= 0) return alpha;
-  return alpha < 0 ? alpha - 4 * k : alpha + 4 * k;
+/** Stores emitter entry `k` (1-based, 0 = none) in a packed opacity (see {@link EmitterTable}). */
+export function encodeEmitter(opacity: number, k: number): number {
+  if (k <= 0) return opacity;
+  return opacity < 0 ? opacity - 4 * k : opacity + 4 * k;
 }
 
 /** GLSL of the distance shader's emission: strips and decodes the entry carried in the alpha. */
 export const emitterGlsl = /* glsl */ `
 uniform highp sampler2D u_emitters;
-float sdfEmitterOf(vec4 c) { return (c.a > 3.5 || c.a < -4.5) ? floor(abs(c.a) / 4.0) : 0.0; }
-vec4 sdfStripEmitter(vec4 c) { float k = sdfEmitterOf(c); c.a -= sign(c.a) * 4.0 * k; return c; }
+float sdfEmitterOf(vec4 c) { return (c.y > 3.5 || c.y < -4.5) ? floor(abs(c.y) / 4.0) : 0.0; }
+vec4 sdfStripEmitter(vec4 c) { float k = sdfEmitterOf(c); c.y -= sign(c.y) * 4.0 * k; return c; }
 vec3 sdfEmission(float k) {
   if (k < 0.5) return vec3(0.0);
   int i = int(k) - 1;

@@ -23,6 +23,8 @@ export class DistanceFrameUniforms {
   readonly u_solidColor = { value: new Vector4(1, 1, 1, 1) };
   /** GI: the frame's emitter table (only programs built with emission read it). */
   readonly u_emitters: IUniform<Texture | null> = { value: null };
+  /** −1 in an inverted world (solid where the field is positive): relief depth is measured into solid. */
+  readonly u_reliefSign = { value: 1 };
   private readonly textures = new Map<string, IUniform<Texture | null>>();
 
   /** Field clamp distance D in world units (also the depth range of chunk draws). */
@@ -117,6 +119,7 @@ export class DistanceMaterial extends RawShaderMaterial {
       u_solid: frame.u_solid,
       u_solidColor: frame.u_solidColor,
       ...(emission ? { u_emitters: frame.u_emitters } : {}),
+      u_reliefSign: frame.u_reliefSign,
     };
     const slots = counts.map((count, t): TypeSlot | undefined => {
       const type = types[t]!;

@@ -2,7 +2,7 @@ import type { ViewTransform } from '../coordinates.js';
 import type { ShapeDescriptor } from '../drawables/descriptor.js';
 import type { Shape } from '../drawables/shape.js';
 import { type EmitterTable, encodeEmitter } from '../gi/emitters.js';
-import { packProperties, packShapeColor } from '../pack.js';
+import { HAS_HEIGHT, HAS_RELIEF, packProperties, packShapeColor } from '../pack.js';
 import type { SdfSettings } from '../settings.js';
 import { gridTiles, type Rect } from '../tiles/binning.js';
 import { type PlannedTile, planTile } from '../tiles/plan.js';
@@ -32,6 +32,12 @@ export interface DistancePlan {
   readonly hasInverted: boolean;
   /** Colour of solid tiles: the first inverted shape's, else the first shape's (packed). */
   readonly solidColor: Float32Array;
+  /** Some visible shape has a relief (the shading then reads the relief field). */
+  readonly relief: boolean;
+  /** Some visible shape has a finite height (shadow traces then read it). */
+  readonly heights: boolean;
+  /** `settings.isWorldInverted`: solid is where the field is positive. */
+  readonly worldInverted: boolean;
   readonly leaves: readonly PlannedTile[];
   readonly stats: DistancePlanStats;
 }
@@ -66,6 +72,7 @@ export class DistancePlanner {
     }
     while (this.byType.length < types.length) this.byType.push([]);
     let hasInverted = false;
+    let flags = 0;
     let wall: Shape | undefined;
     types.forEach((type, t) => {
       const list = this.byType[t]!;
@@ -75,8 +82,8 @@ export class DistancePlanner {
         this.packed[t] = new Float32Array(Math.max(list.length, 16) * stride * 2);
       const out = this.packed[t]!;
       for (let i = 0; i < list.length; i++) {
-        packShapeColor(list[i]!, out, i * stride);
-        if (emitters) out[i * stride + 3] = encodeEmitter(out[i * stride + 3]!, emitters.add(list[i]!));
+        flags |= packShapeColor(list[i]!, out, i * stride);
+        if (emitters) out[i * stride + 1] = encodeEmitter(out[i * stride + 1]!, emitters.add(list[i]!));
         packProperties(type.layout, list[i]!, view, out, i * stride);
       }
       if (list.length === 0) return;
@@ -128,6 +135,9 @@ export class DistancePlanner {
       inverted,
       hasInverted,
       solidColor: this.solidColor,
+      relief: (flags & HAS_RELIEF) !== 0,
+      heights: (flags & HAS_HEIGHT) !== 0,
+      worldInverted: settings.isWorldInverted,
       leaves,
       stats: {
         shapes: this.byType.reduce((a, l) => a + l.length, 0),

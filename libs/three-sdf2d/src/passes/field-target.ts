@@ -25,9 +25,10 @@ export function resolveFieldEncoding(
 }
 
 /**
- * The memoised field the distance pass writes and the light pass reads: colour (RGBA8) and
- * distance (R16F, or companded R8 without float targets), linearly filtered. It only grows; a
- * resolution scale changes the part in use, so scales are cheap to change every frame.
+ * The memoised field the distance pass writes and the light pass reads: colour (RGBA8), distance
+ * (R16F, or companded R8 without float targets) and the nearest shape's relief (RGBA16F or RGBA8:
+ * sag below its top, has-relief weight), linearly filtered. It only grows; a resolution scale
+ * changes the part in use, so scales are cheap to change every frame.
  */
 export class FieldTarget {
   readonly target: WebGLRenderTarget;
@@ -41,7 +42,7 @@ export class FieldTarget {
     readonly withEmission = false,
   ) {
     this.target = new WebGLRenderTarget(1, 1, {
-      count: withEmission ? 3 : 2,
+      count: withEmission ? 4 : 3,
       depthBuffer: true,
       minFilter: LinearFilter,
       magFilter: LinearFilter,
@@ -52,7 +53,10 @@ export class FieldTarget {
     distance.format = RedFormat;
     distance.name = 'three-sdf2d.distance';
     this.target.textures[0]!.name = 'three-sdf2d.color';
-    const emission = this.target.textures[2];
+    const relief = this.target.textures[2]!;
+    relief.type = byteField ? UnsignedByteType : HalfFloatType;
+    relief.name = 'three-sdf2d.relief';
+    const emission = this.target.textures[3];
     if (emission) {
       emission.type = HalfFloatType;
       emission.name = 'three-sdf2d.emission';
@@ -69,7 +73,11 @@ export class FieldTarget {
 
   /** The emission attachment, or null when the field was built without it. */
   get emission() {
-    return this.target.textures[2] ?? null;
+    return this.target.textures[3] ?? null;
+  }
+
+  get relief() {
+    return this.target.textures[2]!;
   }
 
   /** Grows the target if needed and uses `width × height` of it. */

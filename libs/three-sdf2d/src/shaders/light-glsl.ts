@@ -1,6 +1,7 @@
 import type { PropertyLayout } from '../drawables/descriptor.js';
 import type { LightDescriptor } from '../lights/descriptor.js';
 import { LIGHT_TEXTURE_WIDTH, lightStride } from '../lights/texture-layout.js';
+import { heightShadowChunk } from './height-shadow-glsl.js';
 import { storageChunk } from './lights-glsl.js';
 import { renameSnippet } from './pack-glsl.js';
 import { shadowChunk } from './shadow-glsl.js';
@@ -8,7 +9,10 @@ import { shadowChunk } from './shadow-glsl.js';
 const components = ['x', 'y', 'z', 'w'];
 
 /** Reads of one light's properties from the texels `L1`, `L2`… fetched after its header. */
-function texelArguments(layout: ReadonlyArray<PropertyLayout>): { declarations: string; args: string[] } {
+export function texelArguments(layout: ReadonlyArray<PropertyLayout>): {
+  declarations: string;
+  args: string[];
+} {
   const read = (offset: number, width: number) =>
     `L${1 + Math.floor(offset / 4)}.${components.slice(offset % 4, (offset % 4) + width).join('')}`;
   const lines: string[] = [];
@@ -24,7 +28,7 @@ function texelArguments(layout: ReadonlyArray<PropertyLayout>): { declarations: 
   return { declarations: lines.join('\n      '), args };
 }
 
-const centerOf = (type: LightDescriptor, args: string[]) =>
+export const centerOf = (type: LightDescriptor, args: string[]) =>
   args[type.layout.findIndex((p) => p.name === 'center')]!;
 
 /** One branch of the radiance dispatch (the light's texels L1… are fetched already). */
@@ -42,15 +46,41 @@ function shadowBranch(type: LightDescriptor, index: number): string {
   const { declarations, args } = texelArguments(type.layout);
   const list = args.join(', ');
   const target = type.shadowTarget ? `light_${type.name}ShadowTarget(q, ${list})` : 'center';
+  const spread = `light_${type.name}ShadowSpread(q, ${list})`;
   const trace = type.shadowSpread
-    ? `areaShadowTransparency(q, ${target}, light_${type.name}ShadowSpread(q, ${list}))`
+    ? `areaShadowTransparency(q, ${target}, ${spread})`
     : `shadowTransparency(q, ${target})`;
-  if (!type.shadowTarget && !type.shadowSpread) return `if (type == ${index}) transparency = ${trace};`;
+  // header.y: the light's height, for finite-height occluders.
+  const heights = type.shadowSpread
+    ? `heightAreaShadowTransparency(q, ${target}, ${spread}, header.y)`
+    : `heightShadowTransparency(q, ${target}, header.y)`;
   return `if (type == ${index}) {
       ${declarations}
+#ifdef OCCLUDER_HEIGHTS
+      transparency = ${heights};
+#else
       transparency = ${trace};
+#endif
     }`;
 }
+
+/** Light data reads and the reach window, shared by the light pass and relief shading. */
+export const lightDataChunk = /* glsl */ `
+vec4 lightTexel(int k) { return texelFetch(u_lightData, ivec2(k % ${LIGHT_TEXTURE_WIDTH}, k / ${LIGHT_TEXTURE_WIDTH}), 0); }
+// Window at the reach: 1: 1 − smoothstep(0.8 R, R, d) (falloff tail below an 8-bit step); 2:
+// three.js's range window (1 − (d / R)⁴)²; 0: none.
+float lightWindow(float d, float reach, int kind) {
+  if (kind == 1) return 1.0 - smoothstep(0.8 * reach, reach, d);
+  if (kind == 2) { float x = d / reach; x *= x; float w = clamp(1.0 - x * x, 0.0, 1.0); return w * w; }
+  return 1.0;
+}
+`;
+
+/** The light types' GLSL, renamed per type (radiance, shadow target, spread). */
+export const lightSnippets = (types: readonly LightDescriptor[]) =>
+  types
+    .map((t) => renameSnippet(`${t.glsl}\n${t.shadowTarget ?? ''}\n${t.shadowSpread ?? ''}`, 'light', t.name))
+    .join('\n');
 
 /**
  * Light pass, run at reduced resolution (the traces are most of a frame's cost and soft light is
@@ -62,9 +92,7 @@ function shadowBranch(type: LightDescriptor, index: number): string {
  */
 export function lightFragmentShader(types: readonly LightDescriptor[], byteField: boolean): string {
   const stride = lightStride(types);
-  const snippets = types
-    .map((t) => renameSnippet(`${t.glsl}\n${t.shadowTarget ?? ''}\n${t.shadowSpread ?? ''}`, 'light', t.name))
-    .join('\n');
+  const snippets = lightSnippets(types);
   return /* glsl */ `
 precision highp float;
 precision highp int;
@@ -89,14 +117,8 @@ float field(vec2 p) {
   return sdfDecodeField(texture(u_distanceField, uv).r);
 }
 ${shadowChunk}
-vec4 lightTexel(int k) { return texelFetch(u_lightData, ivec2(k % ${LIGHT_TEXTURE_WIDTH}, k / ${LIGHT_TEXTURE_WIDTH}), 0); }
-// Window at the reach: 1: 1 − smoothstep(0.8 R, R, d) (falloff tail below an 8-bit step); 2:
-// three.js's range window (1 − (d / R)⁴)²; 0: none.
-float lightWindow(float d, float reach, int kind) {
-  if (kind == 1) return 1.0 - smoothstep(0.8 * reach, reach, d);
-  if (kind == 2) { float x = d / reach; x *= x; float w = clamp(1.0 - x * x, 0.0, 1.0); return w * w; }
-  return 1.0;
-}
+${heightShadowChunk}
+${lightDataChunk}
 ${snippets}
 
 /** Weak lights (per channel) are not worth a shadow trace. */
@@ -123,14 +145,14 @@ void main() {
     int k = offset + i;
     int index = int(texelFetch(u_lightList, ivec2(k % ${LIGHT_TEXTURE_WIDTH}, k / ${LIGHT_TEXTURE_WIDTH}), 0).r);
     int base = index * ${stride};
-    vec4 header = lightTexel(base); // type, fade, reach, flags
+    vec4 header = lightTexel(base); // type + fade / 2, height, reach, flags
     int type = int(header.x);
     int flags = int(header.w);
     ${Array.from({ length: stride - 1 }, (_, k) => `vec4 L${k + 1} = lightTexel(base + ${k + 1});`).join(' ')}
     vec3 radiance = vec3(0.0);
     vec2 center = vec2(0.0);
     ${types.map((t, i) => radianceBranch(t, i)).join(' else ')}
-    radiance *= header.y * lightWindow(distance(q, center), header.z, (flags >> 1) & 3);
+    radiance *= 2.0 * fract(header.x) * lightWindow(distance(q, center), header.z, (flags >> 1) & 3);
     unshadowed += radiance;
     bool traced = (flags & 1) == 1 && !deep && max(radiance.r, max(radiance.g, radiance.b)) >= WEAK;
     float transparency = 1.0;
