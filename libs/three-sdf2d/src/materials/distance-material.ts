@@ -21,6 +21,8 @@ export class DistanceFrameUniforms {
   readonly u_paletteSize = { value: 256 };
   readonly u_solid = { value: 0 };
   readonly u_solidColor = { value: new Vector4(1, 1, 1, 1) };
+  /** GI: the frame's emitter table (only programs built with emission read it). */
+  readonly u_emitters: IUniform<Texture | null> = { value: null };
   /** −1 in an inverted world (solid where the field is positive): relief depth is measured into solid. */
   readonly u_reliefSign = { value: 1 };
   private readonly textures = new Map<string, IUniform<Texture | null>>();
@@ -103,6 +105,8 @@ export class DistanceMaterial extends RawShaderMaterial {
     counts: readonly number[],
     frame: DistanceFrameUniforms,
     byteField: boolean,
+    /** Also write the nearest object's emission to attachment 2 (GI mode). */
+    emission = false,
   ) {
     const parts: VariantPart[] = [];
     const uniforms: Record<string, IUniform> = {
@@ -114,6 +118,7 @@ export class DistanceMaterial extends RawShaderMaterial {
       u_paletteSize: frame.u_paletteSize,
       u_solid: frame.u_solid,
       u_solidColor: frame.u_solidColor,
+      ...(emission ? { u_emitters: frame.u_emitters } : {}),
       u_reliefSign: frame.u_reliefSign,
     };
     const slots = counts.map((count, t): TypeSlot | undefined => {
@@ -130,7 +135,7 @@ export class DistanceMaterial extends RawShaderMaterial {
       name: `three-sdf2d.distance[${parts.map((p) => `${p.type.name}:${p.count}`).join(',')}]`,
       glslVersion: GLSL3,
       vertexShader: tileVertexShader,
-      fragmentShader: distanceFragmentShader(parts, byteField),
+      fragmentShader: distanceFragmentShader(parts, byteField, emission),
       uniforms,
       depthTest: true,
       depthWrite: true,

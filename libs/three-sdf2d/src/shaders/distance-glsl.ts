@@ -1,4 +1,5 @@
 import type { ShapeDescriptor } from '../drawables/descriptor.js';
+import { emitterGlsl } from '../gi/emitters.js';
 import { renameSnippet, unpackArguments } from './pack-glsl.js';
 
 /** One type's share of a distance-shader variant. */
@@ -74,7 +75,11 @@ function loop(part: VariantPart): string {
  * object's colour to attachment 0 and the clamped distance to attachment 1, and the distance as
  * depth so over-full tiles can be drawn in chunks combined by the depth test (min).
  */
-export function distanceFragmentShader(parts: readonly VariantPart[], byteField = false): string {
+export function distanceFragmentShader(
+  parts: readonly VariantPart[],
+  byteField = false,
+  emission = false,
+): string {
   const textures = new Set<string>();
   for (const { type } of parts) for (const t of type.textures) textures.add(t);
   const declarations = parts
@@ -100,10 +105,14 @@ ${[...textures].map((t) => `uniform sampler2D ${t};`).join('\n')}
 layout(location = 0) out vec4 outColor;
 layout(location = 1) out vec4 outDistance;
 layout(location = 2) out vec4 outRelief;
+${emission ? `#define SDF_EMISSION\nlayout(location = 3) out vec4 outEmission;\n${emitterGlsl}` : ''}
 
 vec2 worldPosition(vec2 p) { return p + u_viewCenter; }
 // Slot 0 of an object: (RGB as r + 256 g + 65536 b in bytes | palette index, opacity | −1, relief width, height | −1).
 vec4 sdfColor(vec4 c) {
+#ifdef SDF_EMISSION
+  c = sdfStripEmitter(c);
+#endif
   if (c.y < 0.0) return texture(u_palette, vec2((c.x + 0.5) / u_paletteSize, 0.5));
   float g = floor(c.x / 256.0);
   return vec4(c.x - 256.0 * g, g - 256.0 * floor(g / 256.0), floor(c.x / 65536.0), 255.0 * c.y) / 255.0;
@@ -127,6 +136,11 @@ void main() {
   // Far from everything the field is the clamp value and the colour the wall colour (inverted worlds).
   vec4 color = u_solidColor;
   ${parts.map(loop).join('\n  ')}
+#ifdef SDF_EMISSION
+  // GI: the nearest object's radiance, carried in its packed opacity (see EmitterTable).
+  outEmission = vec4(sdfEmission(sdfEmitterOf(color)), 1.0);
+  color = sdfStripEmitter(color);
+#endif
   outColor = sdfColor(color);
   // Relief: the height profile z = √(x (2W − x)) by the depth x below the edge (unclamped, so domes
   // deeper than the clamp stay round), stored as the sag W − z (finest near the top, where the

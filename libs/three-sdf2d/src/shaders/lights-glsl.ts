@@ -59,6 +59,12 @@ uniform float u_backgroundOpacity;
 uniform float u_penetration;
 uniform bool u_encodeSrgb;
 uniform bool u_dither;
+#ifdef GI
+uniform sampler2D u_gi; // gathered GI light (gi/gi-pass.ts)
+uniform vec2 u_giUvScale;
+uniform float u_giIntensity;
+uniform sampler2D u_emissionField;
+#endif
 out vec4 outColor;
 ${outputChunk}
 ${storageChunk(byteField)}
@@ -71,6 +77,11 @@ void main() {
   vec2 lightUv = min(vUv * u_lightUvScale, u_lightUvClamp);
   vec3 shadowed = sdfDecodeLight(texture(u_shadowed, lightUv));
   vec3 unshadowed = sdfDecodeLight(texture(u_unshadowed, lightUv));
+#ifdef GI
+  // GI light adds to the direct lights' (it has its own shadows: the cascades are occluded).
+  vec3 gi = u_giIntensity * texture(u_gi, vUv * u_giUvScale).rgb;
+  shadowed += gi;
+#endif
   // 1 inside, 0 outside, a ramp one output pixel wide across the edge.
   float coverage = clamp(0.5 - d / u_pixelSize, 0.0, 1.0);
   vec3 outside = u_background * (u_ambient + shadowed);
@@ -85,6 +96,9 @@ void main() {
     reliefNormal = sdfReliefNormal(fieldUv);
     unshadowed = mix(unshadowed, sdfReliefLight((vUv - 0.5) * u_viewSize, reliefNormal), reliefWeight);
   }
+#endif
+#ifdef GI
+  unshadowed += gi; // after the relief's own N·L light, which replaces the flat direct sum
 #endif
 #ifdef HEMISPHERE
   // Hemisphere ambient inside objects: sky above, ground below, by the field's outward normal
@@ -101,6 +115,9 @@ void main() {
   insideAmbient = mix(u_ground, u_sky, 0.5 + 0.5 * up);
 #endif
   vec3 inside = objectColor.rgb * (insideAmbient + unshadowed) * u_penetration;
+#ifdef GI
+  inside += texture(u_emissionField, fieldUv).rgb;
+#endif
   float insideAlpha = coverage * objectColor.a;
   vec3 rgb = mix(outside, inside, insideAlpha);
   float alpha = mix(u_backgroundOpacity, 1.0, insideAlpha);
