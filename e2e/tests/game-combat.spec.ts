@@ -78,5 +78,29 @@ test("two players see each other, and a shot from one lowers the other's health"
       timeout: 15_000,
     })
     .toBeLessThan(before);
+
+  // Keep shooting until Bob falls: the kill feed and the scoreboard of both show Alice's kill.
+  for (let i = 0; i < 200 && ((await gameState(page)).players[bobId]?.deaths ?? 0) === 0; i++) {
+    const target = await screenOf(page, bobId);
+    if (target) {
+      await page.mouse.move(target.x, target.y);
+      await page.mouse.down();
+    }
+    await page.waitForTimeout(300);
+  }
+  await page.mouse.up();
+  expect((await gameState(page)).players[aliceId]?.kills).toBe(1);
+  for (const p of [page, bob.page]) {
+    const line = p.getByRole('list', { name: 'Kill feed' }).locator('li').last();
+    await expect(line).toContainText(/Alice\s*hit\s*Bob/);
+    await expect(line.locator('span').first()).toHaveClass(/team-/);
+  }
+  await page.screenshot({ path: test.info().outputPath('kill-feed.png') });
+  await page.getByRole('button', { name: 'Scores' }).click();
+  const board = page.getByRole('region', { name: 'Scoreboard' });
+  const aliceRow = board.locator('tbody tr', { hasText: 'Alice' });
+  await expect(aliceRow.locator('td').nth(0)).toHaveText('1');
+  await expect(board.locator('tbody tr', { hasText: 'Bob' }).locator('td').nth(1)).toHaveText('1');
+  await page.screenshot({ path: test.info().outputPath('scoreboard-kill.png') });
   await bob.context.close();
 });

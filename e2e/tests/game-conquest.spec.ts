@@ -24,6 +24,26 @@ test('holding a planet raises the team score, with an ownership ring and +1 pop-
     .poll(async () => (await gameState(page)).round.scores[team], { timeout: 30_000, intervals: [1000] })
     .toBeGreaterThan(first);
   expect((await gameState(page)).round.scores[1 - team]).toBe(0);
+  // The minimap shows the captured (only) planet in the team's colour, and nothing neutral is left.
+  const teamRgb = team === 0 ? [0x40, 0x69, 0xa5] : [0xd1, 0x56, 0x52];
+  const minimapPixels = () =>
+    page.getByTestId('minimap').evaluate((canvas: HTMLCanvasElement, rgb: number[]) => {
+      const ctx = canvas.getContext('2d');
+      if (!ctx) return { team: 0, neutral: 0 };
+      const { data } = ctx.getImageData(0, 0, canvas.width, canvas.height);
+      const near = (i: number, c: number[]) =>
+        (data[i + 3] ?? 0) > 200 && c.every((v, k) => Math.abs((data[i + k] ?? 0) - v) < 6);
+      let own = 0;
+      let neutral = 0;
+      for (let i = 0; i < data.length; i += 4) {
+        if (near(i, rgb)) own++;
+        if (near(i, [82, 165, 64])) neutral++;
+      }
+      return { team: own, neutral };
+    }, teamRgb);
+  await expect.poll(async () => (await minimapPixels()).team, { timeout: 15_000 }).toBeGreaterThan(20);
+  expect((await minimapPixels()).neutral).toBe(0);
+  await page.getByTestId('minimap').screenshot({ path: test.info().outputPath('minimap-captured.png') });
   // The HUD shows it: the score bar's number, the ring's owner, a "+1".
   await expect(page.getByTestId(team === 0 ? 'score-decla' : 'score-red')).not.toHaveText('0');
   await expect(page.locator(`.planet-ring[data-owner="${team}"]`).first()).toBeAttached({ timeout: 30_000 });
