@@ -59,6 +59,22 @@ describe('input stream through the room', () => {
     expect(stream.skipped).toBeLessThan(5);
   });
 
+  it('fires a predicted shot once, and its event tells the shooter the shot id and fire tick', async () => {
+    const room = await createGameRoom();
+    const player = await join(t, room, { playerName: 'predicts' });
+    const shot = { ...frame(1), shot: 77 };
+    // Repeated in three messages (redundancy): still one shot.
+    player.client.send('input', { frames: [frame(0), shot] });
+    player.client.send('input', { frames: [frame(0), shot, frame(2)] });
+    player.client.send('input', { frames: [shot, frame(2), frame(3)] });
+    await until(() => player.events.some((e) => e.type === 'shot'), 3000, 'shot event');
+    await new Promise((resolve) => setTimeout(resolve, 300));
+    const shots = player.events.filter((e) => e.type === 'shot');
+    expect(shots).toHaveLength(1);
+    expect(shots[0]).toMatchObject({ shooterId: player.client.sessionId, shotId: 77 });
+    expect(typeof shots[0]?.tick).toBe('number');
+  });
+
   it('strikes a message of more than three frames, and the budget covers the game client rate', async () => {
     expect(MESSAGE_BUDGETS.input.perSecond).toBeGreaterThanOrEqual(40);
     const room = await createGameRoom();

@@ -163,3 +163,22 @@ describe('damage, death and respawn', () => {
     expect(body(sim, 'victim').health).toBe(MAX_HEALTH);
   });
 });
+
+describe('predicted shots (client shot ids)', () => {
+  test('a requested shot fires once, tagged with its id; without energy it is refused silently', () => {
+    const { sim } = arena();
+    sim.addPlayer('s', 's', TEAM_DECLA);
+    const s = body(sim, 's');
+    farAway(s, sim);
+    const idle = { move: { x: 0, y: 0 }, aim: { x: 1, y: 0 }, shoot: false };
+    sim.setInput('s', { ...idle, shot: 7 });
+    const shots = ofType(sim.advance(400), 'shot');
+    expect(shots.map((e) => e.shotId)).toEqual([7]);
+    expect(sim.projectiles[0]?.shotId).toBe(7);
+    s.energy = 0;
+    sim.setInput('s', { ...idle, shot: 8 });
+    expect(ofType(sim.advance(5), 'shot')).toEqual([]);
+    // The refused request is forgotten: energy coming back does not fire it later.
+    expect(ofType(sim.advance(1000), 'shot')).toEqual([]);
+  });
+});

@@ -2,7 +2,7 @@
 import { act, render, screen, within } from '@testing-library/react';
 import { Profiler } from 'react';
 import { describe, expect, it } from 'vitest';
-import { leaveMessage } from '../net/session.js';
+import { leaveMessage } from '../net/leave-message.js';
 import { playersRecord } from '../net/state-reader.js';
 import { StoreProvider } from '../store/context.js';
 import { createGameStore } from '../store/game-store.js';

@@ -1,4 +1,11 @@
-import { createSimulation, generateWorld, type Simulation, type World } from '@decla-red/game-core';
+import {
+  createSimulation,
+  generateWorld,
+  MAX_ENERGY,
+  type Projectile,
+  type Simulation,
+  type World,
+} from '@decla-red/game-core';
 import type { BodyState, MoveInput, Stepper } from './predictor.js';
 
 const SELF = 'self';
@@ -6,13 +13,15 @@ const SELF = 'self';
 /**
  * {@link Stepper} over the game-core simulation: a private simulation holding this round's world
  * (generated from the seed the server publishes, so planets, gravity and collisions are the
- * server's own) and one character, stepped at the server's fixed rate. Shooting stays with the
- * server; only movement is predicted.
+ * server's own) and one character, stepped at the server's fixed rate. Shots and energy are
+ * predicted too: the character fires in this simulation with game-core's own rules, and its
+ * projectiles fly (and bounce) here until the server's copies take over (shot-predictor.ts).
  */
 export class CoreStepper implements Stepper {
   readonly sim: Simulation;
   private readonly body: NonNullable<ReturnType<Simulation['byId']['get']>>;
   readonly state: BodyState = { x: 0, y: 0, vx: 0, vy: 0, angle: 0 };
+  private fresh: { projectile: Projectile; tick: number }[] = [];
 
   constructor(worldSeed: number, worldSize: number, team: 0 | 1, stepHz = 200) {
     // A score limit nobody reaches keeps the private round from ending.
@@ -80,10 +89,34 @@ export class CoreStepper implements Stepper {
     this.sim.setInput(SELF, {
       move: { x: input.moveX, y: input.moveY },
       aim: { x: input.aimX, y: input.aimY },
-      shoot: false,
+      shoot: input.shoot,
     });
-    this.sim.advance(ms);
+    for (const e of this.sim.advance(ms)) {
+      if (e.type !== 'shot') continue;
+      const projectile = this.sim.projectiles.find((p) => p.id === e.projectileId);
+      if (projectile) this.fresh.push({ projectile, tick: e.tick });
+    }
     this.read();
+  }
+
+  /** Predicted energy of the character. */
+  get energy(): number {
+    return this.body.energy;
+  }
+
+  /** Shifts the predicted energy (reconciliation with the server's), kept within [0, MAX_ENERGY]. */
+  nudgeEnergy(delta: number): void {
+    this.body.energy = Math.min(MAX_ENERGY, Math.max(0, this.body.energy + delta));
+  }
+
+  /**
+   * Projectiles the character fired since the last call, with the step they were fired at (as the
+   * server's `shot` event counts it); they fly on in {@link sim}.
+   */
+  newShots(): { projectile: Projectile; tick: number }[] {
+    const out = this.fresh;
+    this.fresh = [];
+    return out;
   }
 
   private read(): void {

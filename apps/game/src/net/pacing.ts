@@ -33,6 +33,7 @@ export class InputPacer {
   private lastStep = Number.NEGATIVE_INFINITY;
   private nextSeq = 0;
   private readonly recent: InputFrame[] = [];
+  private shot: { id: number; viewTick: number } | undefined;
 
   constructor(options: InputPacerOptions = {}) {
     this.stepMs = 1000 / (options.rateHz ?? INPUT_HZ);
@@ -45,7 +46,8 @@ export class InputPacer {
 
   /**
    * Offers the input of the display frame at `now` (ms) and the server tick its screen shows
-   * (`viewTick`, for lag compensation; NaN: unknown); returns the message due now, else null.
+   * (`viewTick`, for lag compensation; NaN: unknown); returns the message due now, else null. A
+   * shot queued with {@link fire} goes with the next frame.
    */
   offer(now: number, input: MoveInput, viewTick = Number.NaN): InputMessage | null {
     const step = Math.floor(now / this.stepMs);
@@ -55,12 +57,22 @@ export class InputPacer {
     const { moveX, moveY, aimX, aimY, shoot } = input;
     for (let i = 0; i < count; i++) {
       const frame: InputFrame = { seq: this.nextSeq, moveX, moveY, aimX, aimY, shoot };
-      if (viewTick >= 0) frame.viewTick = Math.round(viewTick * 10) / 10;
+      // A predicted shot rides on the newest frame, with the view of the moment it was fired.
+      const shot = this.shot !== undefined && i === count - 1 ? this.shot : undefined;
+      const view = shot ? shot.viewTick : viewTick;
+      if (view >= 0) frame.viewTick = Math.round(view * 10) / 10;
+      if (shot) frame.shot = shot.id;
       this.recent.push(frame);
       this.nextSeq = (this.nextSeq + 1) >>> 0;
     }
+    this.shot = undefined;
     if (this.recent.length > INPUT_REDUNDANCY) this.recent.splice(0, this.recent.length - INPUT_REDUNDANCY);
     return { frames: this.recent.slice() };
+  }
+
+  /** Queues a shot the client predicted (its id, the tick its screen showed); the next frame carries it. */
+  fire(shotId: number, viewTick = Number.NaN): void {
+    this.shot = { id: shotId, viewTick };
   }
 
   /** Forgets the repeated frames (a new connection); the seq keeps counting, as the server's stream does. */

@@ -1,4 +1,4 @@
-import { Client, CloseCode, type Room } from '@colyseus/sdk';
+import { Client, type Room } from '@colyseus/sdk';
 import {
   ClientMessage,
   type DirectionsMessage,
@@ -16,8 +16,10 @@ import type { GameStore } from '../store/game-store.js';
 import { emptyFrame, type FrameState } from '../world/frame.js';
 import { buildFrame } from '../world/frame-builder.js';
 import { CoreStepper } from './core-stepper.js';
+import { leaveMessage } from './leave-message.js';
 import { InputPacer, ViewDebouncer } from './pacing.js';
 import { Predictor } from './predictor.js';
+import { ShotPredictor } from './shot-predictor.js';
 import { SnapshotBuffer } from './snapshot-buffer.js';
 import {
   characterSample,
@@ -29,15 +31,6 @@ import {
   sameSelf,
 } from './state-reader.js';
 import { WorldModel } from './world-model.js';
-
-/** What the lobby says after the room closed with `code`. */
-export function leaveMessage(code: number): string {
-  if (code === CloseCode.SERVER_SHUTDOWN) return 'The server is restarting. Join again in a moment.';
-  if (code === CloseCode.FAILED_TO_RECONNECT) {
-    return 'Connection lost and could not be restored. Join again to keep playing.';
-  }
-  return `You left the room (code ${code}).`;
-}
 
 /** Receives game events (sound, vibration, pop-ups). */
 export type EventListener = (events: readonly SimEvent[], selfId: string) => void;
@@ -56,6 +49,8 @@ export class GameSession {
   /** Smoothed round trip, ms (starts at a typical value until the first ping). */
   rtt = 100;
   predictor: Predictor | null = null;
+  /** Own shots, predicted and matched to the server's (shot-predictor.ts). */
+  readonly shots = new ShotPredictor();
   private stepperKey = '';
   private readonly eventListeners = new Set<EventListener>();
   private directions: DirectionsMessage = { allies: [], enemies: [] };
@@ -93,7 +88,9 @@ export class GameSession {
           this.killerId = e.killerId;
         if (e.type === 'respawn' && e.id === this.selfId) this.killerId = null;
       }
-      for (const listener of this.eventListeners) listener(events, this.selfId);
+      // Own shots were played when fired (predicted): their server events only match them up.
+      const rest = this.shots.onEvents(events, this.selfId);
+      for (const listener of this.eventListeners) listener(rest, this.selfId);
     });
     room.onMessage(ServerMessage.minimap, (m: MinimapMessage) => {
       if (m && Array.isArray(m.owners) && Array.isArray(m.allies)) this.minimap = m;
@@ -107,6 +104,7 @@ export class GameSession {
     room.onReconnect(() => {
       this.buffer.clear();
       this.predictor?.stop();
+      this.shots.clear();
       this.viewDebouncer.reset();
       this.inputPacer.reset();
       store.getState().patch({ connection: 'connected' });
@@ -189,10 +187,18 @@ export class GameSession {
   update(now: number, input: ControlInput, viewWidth: number, viewHeight: number): FrameState {
     if (Math.hypot(input.aimX, input.aimY) > 1e-6) this.lastAim = { x: input.aimX, y: input.aimY };
     const move = { moveX: input.moveX, moveY: input.moveY, aimX: this.lastAim.x, aimY: this.lastAim.y };
+    // Shots are predicted: the private simulation fires them (energy, interval) and they are sent
+    // by id; `shoot` stays false so the server fires only those.
+    const predictor = this.predictor;
+    predictor?.advance(now, { ...move, shoot: input.shoot && predictor.active });
     // The tick the remote characters are drawn at: the server tests our shots against that moment.
-    const message = this.inputPacer.offer(now, { ...move, shoot: input.shoot }, this.buffer.tickAt(now));
+    const viewTick = this.buffer.tickAt(now);
+    const stepper = predictor?.stepper as CoreStepper | undefined;
+    const fired = this.shots.step(now, stepper, this.selfId, this.team, this.rtt);
+    for (const e of fired) if (e.shotId !== undefined) this.inputPacer.fire(e.shotId, viewTick);
+    if (fired.length > 0) for (const listener of this.eventListeners) listener(fired, this.selfId);
+    const message = this.inputPacer.offer(now, { ...move, shoot: false }, viewTick);
     if (message) this.room.send(ClientMessage.input, message);
-    this.predictor?.advance(now, { ...move, shoot: false });
     return buildFrame(this, now, viewWidth, viewHeight, this.directions, this.lastAim);
   }
 
@@ -209,6 +215,8 @@ export class GameSession {
       remote.set(`p:${id}`, projectileSample(p));
     });
     this.buffer.push(now, remote, state.tick);
+    const stepper = this.predictor?.active ? (this.predictor.stepper as CoreStepper) : undefined;
+    this.shots.onPatch(now, state.tick, stepper, state.projectiles, state.self.get(this.selfId), this.rtt);
     this.world.update(state.planets.values(), state.lamps.values());
 
     const round = state.round;
@@ -217,6 +225,7 @@ export class GameSession {
       this.stepperKey = key;
       const team = this.team === 1 ? 1 : 0;
       this.predictor = new Predictor(new CoreStepper(round.seed, round.worldSize, team));
+      this.shots.clear();
     }
     if (self && this.predictor) {
       if (self.alive) this.predictor.reconcile(now, self, this.rtt);

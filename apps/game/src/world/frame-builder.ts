@@ -1,6 +1,7 @@
 import type { DirectionsMessage } from '@decla-red/game-core';
 import type { CoreStepper } from '../net/core-stepper.js';
 import type { Predictor } from '../net/predictor.js';
+import type { ShotPredictor } from '../net/shot-predictor.js';
 import type { Sample, SnapshotBuffer } from '../net/snapshot-buffer.js';
 import type { WorldModel } from '../net/world-model.js';
 import { FollowCamera } from './camera.js';
@@ -13,6 +14,8 @@ export interface FrameSource {
   readonly frame: FrameState;
   readonly selfId: string;
   readonly predictor: Predictor | null;
+  /** Own predicted shots (drawn instead of the server's copies of them). */
+  readonly shots?: ShotPredictor;
   /** Who killed you, while you wait to respawn (null otherwise). */
   readonly killerId: string | null;
   serverSelf(): { x: number; y: number; alive: boolean; team: number; health: number } | undefined;
@@ -74,7 +77,7 @@ export function buildFrame(
     if (key.startsWith('c:')) {
       const c = remoteCharacter(key.slice(2), s);
       if (c.alive) frame.characters.push(c);
-    } else {
+    } else if (!source.shots?.claimed.has(key.slice(2))) {
       frame.projectiles.push({
         id: key.slice(2),
         team: s['team'] ?? 0,
@@ -84,6 +87,7 @@ export function buildFrame(
       });
     }
   }
+  source.shots?.draw(frame.projectiles);
   const server = source.serverSelf();
   let focusX = server?.x ?? 0;
   let focusY = server?.y ?? 0;

@@ -66,7 +66,8 @@ export function directionsFor(offscreen: readonly OffscreenCharacter[], team: nu
 export function compactEvent(event: SimEvent): Record<string, unknown> {
   const out: Record<string, unknown> = {};
   for (const [key, value] of Object.entries(event)) {
-    if (key === 'tick') continue;
+    // A shot keeps its tick: its shooter aligns its predicted projectile on it.
+    if (key === 'tick' && event.type !== 'shot') continue;
     out[key] = typeof value === 'number' && !Number.isInteger(value) ? Math.round(value) : value;
   }
   return out;

@@ -21,6 +21,7 @@ export function applyInputSteps(sim: Simulation, sessions: ReadonlyMap<string, S
         aim: { x: frame.aimX, y: frame.aimY },
         shoot: frame.shoot,
         viewTick: frame.viewTick,
+        shot: frame.shot,
       });
     }
   };

@@ -94,6 +94,12 @@ export interface InputFrame {
    * Omitted: no rewind.
    */
   viewTick?: number | undefined;
+  /**
+   * A shot the client fired (and already shows) in this step: its own id, 1–2³²−1, echoed as
+   * `shotId` in the server's `shot` event so the client can match its predicted projectile. The
+   * server fires it when energy and the shot interval allow; a refused shot has no `shot` event.
+   */
+  shot?: number | undefined;
 }
 
 /**

@@ -76,6 +76,14 @@ export const InputFrameSchema = z.object(
     aimY: numberIn(-1e6, 1e6),
     shoot: z.boolean({ error: 'must be a boolean' }),
     viewTick: z.optional(numberIn(0, 0xffffffff)),
+    shot: z.optional(
+      z
+        .int({ error: 'must be a whole number' })
+        .check(
+          z.gte(1, { error: 'must be within [1, 4294967295]' }),
+          z.lte(0xffffffff, { error: 'must be within [1, 4294967295]' }),
+        ),
+    ),
   },
   { error: 'input must be an object' },
 ) satisfies z.ZodMiniType<InputFrame>;

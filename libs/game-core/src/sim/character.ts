@@ -80,6 +80,8 @@ export interface PlayerInput {
    * lag compensation; omitted: no rewind.
    */
   readonly viewTick?: number | undefined;
+  /** The client's id of a shot it fired (predicted) with this input: fire once, tagged with it. */
+  readonly shot?: number | undefined;
 }
 
 /** Mutable character state owned by the simulation. */
@@ -113,6 +115,8 @@ export class Character implements CharacterView {
   shotCooldown = 0;
   /** Ticks this player's view lagged behind the server at its last input; its shots rewind that far. */
   rewindTicks = 0;
+  /** Client id of the shot requested by the last input, fired at the next allowed step (0: none). */
+  pendingShotId = 0;
   /** Nearby planets cached around (queryX, queryY); refreshed when the character leaves the box. */
   readonly nearby: Planet[] = [];
   queryX = Number.POSITIVE_INFINITY;

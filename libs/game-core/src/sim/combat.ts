@@ -49,7 +49,10 @@ export function stepShooting(sim: CombatState, ch: Character, dt: number): void 
   if (ch.shotCooldown > 0) ch.shotCooldown -= dt;
   if (!(ch.shoot || ch.shootOnce) || ch.shotCooldown > 0) return;
   ch.shootOnce = false;
+  const shotId = ch.pendingShotId;
+  ch.pendingShotId = 0;
   const strength = Math.min(MAX_SHOT_STRENGTH, ch.energy * SHOT_ENERGY_FRACTION);
+  // Refused (no energy): a requested shot gets no `shot` event; its client drops the prediction.
   if (strength < MIN_SHOT_STRENGTH) return;
   ch.energy -= strength;
   ch.shotCooldown = SHOT_INTERVAL;
@@ -67,8 +70,18 @@ export function stepShooting(sim: CombatState, ch: Character, dt: number): void 
     strength,
   );
   p.rewind = ch.rewindTicks;
+  p.shotId = shotId;
   sim.projectiles.push(p);
-  sim.emit({ type: 'shot', tick: sim.tick, shooterId: ch.id, projectileId: p.id, x: p.x, y: p.y, strength });
+  sim.emit({
+    type: 'shot',
+    tick: sim.tick,
+    shooterId: ch.id,
+    projectileId: p.id,
+    x: p.x,
+    y: p.y,
+    strength,
+    ...(shotId > 0 ? { shotId } : {}),
+  });
 }
 
 const past = new Float64Array(6);

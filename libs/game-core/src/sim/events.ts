@@ -9,6 +9,8 @@ export interface ShotEvent {
   readonly x: number;
   readonly y: number;
   readonly strength: number;
+  /** The shooter's client id of the shot, when it predicted it (see `InputFrame.shot`). */
+  readonly shotId?: number;
 }
 
 /** A projectile hit an enemy; `damage` is the projectile's remaining strength. */

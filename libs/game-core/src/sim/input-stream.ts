@@ -84,12 +84,14 @@ export class InputStream {
     let trigger: InputFrame | null = null;
     while (this.pending.length > this.maxBacklog + 1) {
       const old = this.pending.shift() as InputFrame;
-      if (old.shoot && trigger === null) trigger = old;
+      if ((old.shoot || old.shot !== undefined) && trigger === null) trigger = old;
       this.skipped++;
     }
     let frame = this.pending.shift();
     if (frame === undefined) return null;
-    if (trigger !== null && !frame.shoot) frame = { ...frame, shoot: true, viewTick: trigger.viewTick };
+    if (trigger !== null && frame.shot === undefined && !frame.shoot) {
+      frame = { ...frame, shoot: trigger.shoot, shot: trigger.shot, viewTick: trigger.viewTick };
+    }
     this.lastSeq = frame.seq;
     return frame;
   }

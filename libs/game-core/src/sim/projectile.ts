@@ -22,6 +22,8 @@ export class Projectile implements ProjectileView {
   alive = true;
   /** Ticks into the past its targets are tested at (its shooter's view lag, lag compensation). */
   rewind = 0;
+  /** The shooter's client id of this shot (its prediction), or 0. */
+  shotId = 0;
   readonly nearby: Planet[] = [];
   queryX = Number.POSITIVE_INFINITY;
   queryY = Number.POSITIVE_INFINITY;

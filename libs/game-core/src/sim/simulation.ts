@@ -182,6 +182,10 @@ export class Simulation {
     const view = input.viewTick;
     const lag = view !== undefined && Number.isFinite(view) ? Math.round(this.tick - view) : 0;
     ch.rewindTicks = Math.min(this.maxRewindTicks, Math.max(0, lag));
+    if (input.shot !== undefined && input.shot > 0) {
+      ch.pendingShotId = input.shot;
+      ch.shootOnce = true;
+    }
   }
 
   /** Read-only lookup. */

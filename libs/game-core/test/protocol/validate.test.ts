@@ -134,6 +134,17 @@ describe('validateInput', () => {
     });
   });
 
+  it('takes an optional view tick and a whole, positive shot id', () => {
+    const frame = { ...goodInput, viewTick: 1234.5, shot: 9 };
+    expect(validateInput(frame)).toEqual({ ok: true, value: { frames: [frame] } });
+    expect(validateInput({ ...goodInput, shot: 0 })).toEqual({
+      ok: false,
+      error: 'shot must be within [1, 4294967295]',
+    });
+    expect(validateInput({ ...goodInput, shot: 1.5 }).ok).toBe(false);
+    expect(validateInput({ ...goodInput, viewTick: -1 }).ok).toBe(false);
+  });
+
   it('accepts 1–3 frames per message and names the bad frame', () => {
     const frames = [goodInput, { ...goodInput, seq: 2 }, { ...goodInput, seq: 3 }];
     expect(validateInput({ frames })).toEqual({ ok: true, value: { frames } });
