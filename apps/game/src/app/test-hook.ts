@@ -6,7 +6,7 @@ export const renderStats = {
   frames: 0,
   lastFrameMs: 0,
   frameTimes: [] as number[],
-  /** Server-confirmed shots fired by the own character, hits it took and landed. */
+  /** Shots the own character fired (predicted: counted when drawn), hits it took and landed. */
   shotsFired: 0,
   hitsTaken: 0,
   hitsLanded: 0,
