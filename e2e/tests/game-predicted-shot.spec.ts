@@ -70,7 +70,17 @@ test('with 150 ms of latency the own shot is drawn in the frame after the click,
     const framesBefore = await page.evaluate(
       () => (window as unknown as { __game: { stats: { frames: number } } }).__game.stats.frames,
     );
+    await page.evaluate(() => {
+      const w = window as unknown as { pressed: boolean };
+      w.pressed = false;
+      addEventListener('pointerdown', () => (w.pressed = true), { capture: true });
+    });
     await page.mouse.down();
+    // Input reaches the page with a real frame; wait (in real time) until it has, then run one.
+    for (let i = 0; i < 100; i++) {
+      if (await page.evaluate(() => (window as unknown as { pressed: boolean }).pressed)) break;
+      await page.waitForTimeout(10);
+    }
     await page.clock.runFor(17);
     const after = await readPixels(canvas);
     // Time is stopped: a second screenshot is the same frame, kept for people to look at.
@@ -104,9 +114,14 @@ test('with 150 ms of latency the own shot is drawn in the frame after the click,
     );
     expect(state.frames - framesBefore).toBeLessThanOrEqual(2);
     expect(state.own).toBe(1);
-    // The frame's own shot sits at the muzzle: 71 units from the head centre, along the aim (+x).
-    expect((state.shot?.x ?? 0) - (state.head?.x ?? 0)).toBeGreaterThan(60);
-    expect((state.shot?.x ?? 0) - (state.head?.x ?? 0)).toBeLessThan(130);
+    // The frame's own shot sits at the muzzle: about 71 units from the drawn head centre (the head
+    // springs and the body's drawn correction fades, so give it ±30).
+    const fromHead = Math.hypot(
+      (state.shot?.x ?? 0) - (state.head?.x ?? 0),
+      (state.shot?.y ?? 0) - (state.head?.y ?? 0),
+    );
+    expect(fromHead).toBeGreaterThan(40);
+    expect(fromHead).toBeLessThan(130);
     expect(atMuzzle).toBeGreaterThan(4);
     expect(atMuzzle).toBeGreaterThan(elsewhere * 3);
   } finally {

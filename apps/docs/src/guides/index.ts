@@ -3,6 +3,7 @@ import gettingStartedReact from './getting-started-react.md';
 import gettingStartedThree from './getting-started-three.md';
 import hosting from './hosting.md';
 import lights from './lights.md';
+import netcode from './netcode.md';
 import performance from './performance.md';
 
 /** A Markdown guide, rendered to HTML at build time. */
@@ -19,4 +20,5 @@ export const guides: readonly Guide[] = [
   { id: 'custom', title: 'Custom shapes and lights', html: customShapes },
   { id: 'performance', title: 'Performance tuning', html: performance },
   { id: 'hosting', title: 'Hosting the game server', html: hosting },
+  { id: 'netcode', title: 'Netcode', html: netcode },
 ];

@@ -75,20 +75,26 @@ export class ShotPredictor {
     selfId: string,
     team: number,
     rttMs: number,
+    drawnOffset: { x: number; y: number } = { x: 0, y: 0 },
   ): ShotEvent[] {
     const fresh = source?.newShots() ?? [];
-    const events = fresh.length > 0 ? this.fired(now, fresh, selfId, team) : [];
+    const events = fresh.length > 0 ? this.fired(now, fresh, selfId, team, drawnOffset) : [];
     this.update(now, Number.isNaN(this.lastUpdate) ? 0 : now - this.lastUpdate, rttMs);
     this.lastUpdate = now;
     return events;
   }
 
-  /** Takes the projectiles the own character just fired; returns their `shot` events (sound). */
+  /**
+   * Takes the projectiles the own character just fired; returns their `shot` events (sound).
+   * `drawnOffset` is how far the own character is drawn from its simulated body (the predictor's
+   * fading correction): the shot leaves the drawn muzzle and the difference fades with it.
+   */
   fired(
     now: number,
     projectiles: readonly { projectile: Projectile; tick: number }[],
     selfId: string,
     team: number,
+    drawnOffset: { x: number; y: number } = { x: 0, y: 0 },
   ): ShotEvent[] {
     const events: ShotEvent[] = [];
     for (const { projectile: p, tick: localTick } of projectiles) {
@@ -104,8 +110,8 @@ export class ShotPredictor {
         serverTick: 0,
         lastX: Number.NaN,
         lastY: Number.NaN,
-        offsetX: 0,
-        offsetY: 0,
+        offsetX: drawnOffset.x,
+        offsetY: drawnOffset.y,
       });
       events.push({
         type: 'shot',
