@@ -10,6 +10,10 @@ export interface ShapeColorOptions {
   opacity?: number;
   /** Palette entry to use instead of `color`; −1 means "use `color`". @defaultValue −1 */
   paletteIndex?: number;
+  /** Light the shape gives off in GI mode (linear RGB, see `settings.globalIllumination`). @defaultValue black */
+  emission?: ColorRepresentation;
+  /** Multiplier of `emission` (radiance = emission × intensity). @defaultValue 1 */
+  emissionIntensity?: number;
   /** 2.5D shading from the field: `'none'`, `'dome'` or `{ kind: 'bevel', width }`. @defaultValue `'none'` */
   relief?: Relief;
   /** Occluder height (world units) for lights with a `height`; `Infinity`: endless shadows. @defaultValue Infinity */
@@ -28,6 +32,10 @@ export abstract class Shape {
   opacity: number;
   /** Palette entry (0 … paletteSize − 1), or −1 for the fixed `color`. */
   paletteIndex: number;
+  /** Light given off in GI mode (linear RGB); black: none. Ignored by smooth-union types. */
+  emission: Color;
+  /** Multiplier of {@link emission}. */
+  emissionIntensity: number;
   /** Hidden shapes are skipped on the CPU. */
   visible = true;
   /**
@@ -47,6 +55,8 @@ export abstract class Shape {
     this.color = new Color(options.color ?? 0xffffff);
     this.opacity = options.opacity ?? 1;
     this.paletteIndex = options.paletteIndex ?? -1;
+    this.emission = new Color(options.emission ?? 0x000000);
+    this.emissionIntensity = options.emissionIntensity ?? 1;
     this.relief = options.relief ?? 'none';
     this.height = options.height ?? Number.POSITIVE_INFINITY;
   }

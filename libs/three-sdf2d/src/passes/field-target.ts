@@ -38,9 +38,11 @@ export class FieldTarget {
   constructor(
     /** Distance stored as companded 8-bit (no float render targets). */
     readonly byteField: boolean,
+    /** A third attachment holds the nearest object's emission (GI mode; RGBA16F). */
+    readonly withEmission = false,
   ) {
     this.target = new WebGLRenderTarget(1, 1, {
-      count: 3,
+      count: withEmission ? 4 : 3,
       depthBuffer: true,
       minFilter: LinearFilter,
       magFilter: LinearFilter,
@@ -54,6 +56,11 @@ export class FieldTarget {
     const relief = this.target.textures[2]!;
     relief.type = byteField ? UnsignedByteType : HalfFloatType;
     relief.name = 'three-sdf2d.relief';
+    const emission = this.target.textures[3];
+    if (emission) {
+      emission.type = HalfFloatType;
+      emission.name = 'three-sdf2d.emission';
+    }
   }
 
   get color() {
@@ -62,6 +69,11 @@ export class FieldTarget {
 
   get distance() {
     return this.target.textures[1]!;
+  }
+
+  /** The emission attachment, or null when the field was built without it. */
+  get emission() {
+    return this.target.textures[3] ?? null;
   }
 
   get relief() {
