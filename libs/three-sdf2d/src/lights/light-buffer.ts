@@ -1,12 +1,4 @@
-import {
-  DataTexture,
-  FloatType,
-  NearestFilter,
-  type PixelFormat,
-  RedFormat,
-  RGBAFormat,
-  RGFormat,
-} from 'three';
+import { DataTexture, FloatType, NearestFilter, type PixelFormat, RGBAFormat, RGFormat } from 'three';
 import type { ViewTransform } from '../coordinates.js';
 import { distanceToRect, lightFade, packProperties } from '../pack.js';
 import type { Light, LightDescriptor } from './descriptor.js';
@@ -48,7 +40,7 @@ function floatTexture(width: number, height: number, format: PixelFormat, channe
 export class LightBuffer {
   /** RGBA32F, `stride` texels per light: header (type + fade / 2, height, reach, flags), then properties. */
   data: DataTexture;
-  /** R32F light indices, one run per leaf tile. */
+  /** RGBA32F (light index, view-space centre and radius of a circle holding its reach), one run per leaf tile. */
   list: DataTexture;
   /** RG32F (offset, count) per finest tile. */
   tiles: DataTexture;
@@ -63,7 +55,7 @@ export class LightBuffer {
   constructor(readonly types: readonly LightDescriptor[]) {
     this.stride = lightStride(types);
     this.data = floatTexture(LIGHT_TEXTURE_WIDTH, 1, RGBAFormat, 4, 'three-sdf2d.lightData');
-    this.list = floatTexture(LIGHT_TEXTURE_WIDTH, 1, RedFormat, 1, 'three-sdf2d.lightList');
+    this.list = floatTexture(LIGHT_TEXTURE_WIDTH, 1, RGBAFormat, 4, 'three-sdf2d.lightList');
     this.tiles = floatTexture(1, 1, RGFormat, 2, 'three-sdf2d.lightTiles');
   }
 
@@ -128,12 +120,31 @@ export class LightBuffer {
       this.list = floatTexture(
         LIGHT_TEXTURE_WIDTH,
         2 ** Math.ceil(Math.log2(rows)),
-        RedFormat,
-        1,
+        RGBAFormat,
+        4,
         'three-sdf2d.lightList',
       );
     }
-    (this.list.image.data as Float32Array).set(t.list.subarray(0, t.length));
+    // Each entry: (light index, view-space centre and radius of a circle holding its reach; −1:
+    // unbounded), so the shaders skip lights that miss a pixel with one read of the list.
+    const out = this.list.image.data as Float32Array;
+    const cx = 0.5 * (this.view.x0 + this.view.x1);
+    const cy = 0.5 * (this.view.y0 + this.view.y1);
+    for (let k = 0; k < t.length; k++) {
+      const index = t.list[k]!;
+      const r = this.reaches[index]!;
+      const o = 4 * k;
+      out[o] = index;
+      if (r.kind === 'capsule') {
+        out[o + 1] = 0.5 * (r.x + r.x2) - cx;
+        out[o + 2] = 0.5 * (r.y + r.y2) - cy;
+        out[o + 3] = r.radius + 0.5 * Math.hypot(r.x2 - r.x, r.y2 - r.y);
+      } else {
+        out[o + 1] = r.x - cx;
+        out[o + 2] = r.y - cy;
+        out[o + 3] = r.kind === 'everywhere' || !Number.isFinite(r.radius) ? -1 : r.radius;
+      }
+    }
     this.list.needsUpdate = true;
     if (this.tiles.image.width !== t.grid) {
       this.tiles.dispose();

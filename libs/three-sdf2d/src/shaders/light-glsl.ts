@@ -106,7 +106,7 @@ uniform float u_inverted;
 uniform vec2 u_viewSize;
 uniform float u_texelWorld; // world size of one light texel
 uniform sampler2D u_lightData; // RGBA32F, ${stride} texels per light
-uniform sampler2D u_lightList; // R32F light indices, one run per tile
+uniform sampler2D u_lightList; // RGBA32F (index, bound centre, bound radius), one run per tile
 uniform sampler2D u_lightTiles; // RG32F (offset, count) per finest tile
 uniform float u_lightGrid; // finest tiles per side
 layout(location = 0) out vec4 outShadowed;
@@ -143,7 +143,10 @@ void main() {
   vec3 unshadowed = vec3(0.0);
   for (int i = 0; i < count; i++) {
     int k = offset + i;
-    int index = int(texelFetch(u_lightList, ivec2(k % ${LIGHT_TEXTURE_WIDTH}, k / ${LIGHT_TEXTURE_WIDTH}), 0).r);
+    vec4 entry = texelFetch(u_lightList, ivec2(k % ${LIGHT_TEXTURE_WIDTH}, k / ${LIGHT_TEXTURE_WIDTH}), 0);
+    // Outside the circle that holds the light's reach it adds nothing: skip its data reads.
+    if (entry.w >= 0.0 && distance(q, entry.yz) > entry.w) continue;
+    int index = int(entry.x);
     int base = index * ${stride};
     vec4 header = lightTexel(base); // type + fade / 2, height, reach, flags
     int type = int(header.x);

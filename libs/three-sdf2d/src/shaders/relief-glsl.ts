@@ -69,7 +69,10 @@ vec3 sdfReliefLight(vec2 q, vec3 n) {
   vec3 sum = vec3(0.0);
   for (int i = 0; i < count; i++) {
     int k = offset + i;
-    int index = int(texelFetch(u_lightList, ivec2(k % ${LIGHT_TEXTURE_WIDTH}, k / ${LIGHT_TEXTURE_WIDTH}), 0).r);
+    vec4 entry = texelFetch(u_lightList, ivec2(k % ${LIGHT_TEXTURE_WIDTH}, k / ${LIGHT_TEXTURE_WIDTH}), 0);
+    // Outside the circle that holds the light's reach it adds nothing: skip its data reads.
+    if (entry.w >= 0.0 && distance(q, entry.yz) > entry.w) continue;
+    int index = int(entry.x);
     int base = index * ${stride};
     vec4 header = lightTexel(base); // type + fade / 2, height, reach, flags
     int type = int(header.x);
