@@ -12,6 +12,8 @@ const DEMOS = [
   'thousand-lights',
   'neon',
   'relief',
+  'gi-cave',
+  'gi-neon-city',
   'custom-light',
   'react',
 ];

@@ -104,6 +104,26 @@ export const demos: readonly DemoEntry[] = [
     source: () => import('./relief.ts?raw'),
   },
   {
+    id: 'gi-cave',
+    title: 'GI: lantern cave',
+    file: 'gi-cave.ts',
+    summary:
+      'Global illumination with radiance cascades: a swinging lantern and glowing crystals light a cave with soft shadows and warm light bounced off the rock. There are no light sources, only emissive shapes.',
+    beyond: true,
+    load: () => import('./gi-cave.js'),
+    source: () => import('./gi-cave.ts?raw'),
+  },
+  {
+    id: 'gi-neon-city',
+    title: 'GI: neon city',
+    file: 'gi-neon-city.ts',
+    summary:
+      'Three hundred and thirty-six emissive neon signs light a night street through the cascades, blinking freely: the frame costs the same as with ten.',
+    beyond: true,
+    load: () => import('./gi-neon-city.js'),
+    source: () => import('./gi-neon-city.ts?raw'),
+  },
+  {
     id: 'custom-light',
     title: 'Custom light and shape',
     file: 'custom-light.ts',
