@@ -1,6 +1,6 @@
 import type { Page, TestInfo } from '@playwright/test';
-import { PNG } from 'pngjs';
 import type { SdfFrameStats, SdfSettings } from 'three-sdf2d';
+import { scenePng } from './sdf-scenes.js';
 
 /** What the sdf-gi page returns (RGBA, top row first; floats when `linear`). */
 export interface GiImage {
@@ -61,16 +61,7 @@ export function meanDifference(a: GiImage, b: GiImage): number {
 
 /** Attaches a 4× PNG of an sRGB image to the test (and writes it to the output folder to look at). */
 export async function saveGi(info: TestInfo, name: string, image: GiImage, scale = 4): Promise<void> {
-  const png = new PNG({ width: image.width * scale, height: image.height * scale });
-  for (let y = 0; y < png.height; y++) {
-    for (let x = 0; x < png.width; x++) {
-      const from = (Math.floor(y / scale) * image.width + Math.floor(x / scale)) * 4;
-      const to = (y * png.width + x) * 4;
-      for (let c = 0; c < 3; c++) png.data[to + c] = image.data[from + c]!;
-      png.data[to + 3] = 255;
-    }
-  }
-  const body = PNG.sync.write(png);
+  const body = scenePng(image, scale);
   await info.attach(name, { body, contentType: 'image/png' });
   const { writeFile, mkdir } = await import('node:fs/promises');
   await mkdir(info.outputDir, { recursive: true });

@@ -58,7 +58,7 @@ export function compareImages(a: SceneImage, b: SceneImage, tolerance = 2): { ma
 }
 
 /** Encodes a scene image as PNG (to attach to a test and look at). */
-export function scenePng(image: SceneImage, scale = 1): Buffer {
+export function scenePng(image: Pick<SceneImage, 'width' | 'height' | 'data'>, scale = 1): Buffer {
   const png = new PNG({ width: image.width * scale, height: image.height * scale });
   for (let y = 0; y < png.height; y++) {
     for (let x = 0; x < png.width; x++) {

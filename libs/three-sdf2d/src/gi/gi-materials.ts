@@ -1,4 +1,5 @@
 import { GLSL3, type IUniform, RawShaderMaterial, type Texture, Vector2 } from 'three';
+import { fieldReadUniforms, setFieldReadUniforms } from '../materials/field-uniforms.js';
 import type { FieldTextures } from '../materials/light-material.js';
 import { fullScreenVertexShader } from '../shaders/lights-glsl.js';
 import { cascadeFragmentShader, gatherFragmentShader } from './cascade-glsl.js';
@@ -7,11 +8,7 @@ import type { CascadeLayout } from './layout.js';
 /** Uniforms of the field reads both GI shaders share (see `fieldChunk`). */
 function fieldUniforms() {
   return {
-    u_distanceField: { value: null as Texture | null },
-    u_fieldUvScale: { value: new Vector2(1, 1) },
-    u_fieldUvClamp: { value: new Vector2(1, 1) },
-    u_fieldUnscale: { value: 1 },
-    u_inverted: { value: 1 },
+    ...fieldReadUniforms(),
     u_viewSize: { value: new Vector2(1, 1) },
     u_probes0: { value: new Vector2(1, 1) },
     u_spacing0: { value: 1 },
@@ -21,11 +18,7 @@ function fieldUniforms() {
 type FieldUniforms = ReturnType<typeof fieldUniforms>;
 
 function setFieldUniforms(u: FieldUniforms, f: FieldTextures, layout: CascadeLayout): void {
-  u.u_distanceField.value = f.distance;
-  u.u_fieldUvScale.value.set(f.used.x / f.size.x, f.used.y / f.size.y);
-  u.u_fieldUvClamp.value.set((f.used.x - 0.5) / f.size.x, (f.used.y - 0.5) / f.size.y);
-  u.u_fieldUnscale.value = f.decodeScale;
-  u.u_inverted.value = f.inverted ? -1 : 1;
+  setFieldReadUniforms(u, f);
   u.u_viewSize.value.copy(f.viewSize);
   u.u_probes0.value.set(layout.probesX, layout.probesY);
   u.u_spacing0.value = layout.spacing0;

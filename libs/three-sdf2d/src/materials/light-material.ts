@@ -3,6 +3,7 @@ import type { LightDescriptor } from '../lights/descriptor.js';
 import type { LightBuffer } from '../lights/light-buffer.js';
 import { lightFragmentShader } from '../shaders/light-glsl.js';
 import { fullScreenVertexShader } from '../shaders/lights-glsl.js';
+import { fieldReadUniforms, setFieldReadUniforms } from './field-uniforms.js';
 
 /** The memoised field as the lighting materials read it. */
 export interface FieldTextures {
@@ -39,11 +40,7 @@ export interface LightMaterialParameters {
  */
 export class LightMaterial extends RawShaderMaterial {
   private readonly u = {
-    u_distanceField: { value: null as Texture | null },
-    u_fieldUvScale: { value: new Vector2(1, 1) },
-    u_fieldUvClamp: { value: new Vector2(1, 1) },
-    u_fieldUnscale: { value: 1 },
-    u_inverted: { value: 1 },
+    ...fieldReadUniforms(),
     u_viewSize: { value: new Vector2(1, 1) },
     u_texelWorld: { value: 1 },
     u_fieldUsed: { value: new Vector2(1, 1) },
@@ -96,11 +93,7 @@ export class LightMaterial extends RawShaderMaterial {
   /** Points the trace at the memoised field. */
   setField(f: FieldTextures): void {
     const u = this.u;
-    u.u_distanceField.value = f.distance;
-    u.u_fieldUvScale.value.set(f.used.x / f.size.x, f.used.y / f.size.y);
-    u.u_fieldUvClamp.value.set((f.used.x - 0.5) / f.size.x, (f.used.y - 0.5) / f.size.y);
-    u.u_fieldUnscale.value = f.decodeScale;
-    u.u_inverted.value = f.inverted ? -1 : 1;
+    setFieldReadUniforms(u, f);
     u.u_viewSize.value.copy(f.viewSize);
     u.u_fieldUsed.value.copy(f.used);
     u.u_fieldClamp.value = f.clampDistance;

@@ -4,6 +4,7 @@ import type { LightDescriptor } from '../lights/descriptor.js';
 import type { LightBuffer } from '../lights/light-buffer.js';
 import { fullScreenVertexShader, shadingFragmentShader } from '../shaders/lights-glsl.js';
 import { reliefChunk } from '../shaders/relief-glsl.js';
+import { fieldReadUniforms, setFieldReadUniforms } from './field-uniforms.js';
 import type { FieldTextures } from './light-material.js';
 
 /** The light pass's two sums and the part of their target in use. */
@@ -30,11 +31,7 @@ export interface ShadingLook {
 export class ShadingMaterial extends RawShaderMaterial {
   private readonly u = {
     u_colorField: { value: null as Texture | null },
-    u_distanceField: { value: null as Texture | null },
-    u_fieldUvScale: { value: new Vector2(1, 1) },
-    u_fieldUvClamp: { value: new Vector2(1, 1) },
-    u_fieldUnscale: { value: 1 },
-    u_inverted: { value: 1 },
+    ...fieldReadUniforms(),
     u_shadowed: { value: null as Texture | null },
     u_unshadowed: { value: null as Texture | null },
     u_lightUvScale: { value: new Vector2(1, 1) },
@@ -88,11 +85,7 @@ export class ShadingMaterial extends RawShaderMaterial {
   setField(f: FieldTextures): void {
     const u = this.u;
     u.u_colorField.value = f.color;
-    u.u_distanceField.value = f.distance;
-    u.u_fieldUvScale.value.set(f.used.x / f.size.x, f.used.y / f.size.y);
-    u.u_fieldUvClamp.value.set((f.used.x - 0.5) / f.size.x, (f.used.y - 0.5) / f.size.y);
-    u.u_fieldUnscale.value = f.decodeScale;
-    u.u_inverted.value = f.inverted ? -1 : 1;
+    setFieldReadUniforms(u, f);
     u.u_fieldTexel.value.set(1 / f.size.x, 1 / f.size.y);
     u.u_fieldClamp.value = f.clampDistance;
     u.u_reliefField.value = f.relief;

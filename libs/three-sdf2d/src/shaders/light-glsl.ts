@@ -65,6 +65,30 @@ function shadowBranch(type: LightDescriptor, index: number): string {
 }
 
 /** Light data reads and the reach window, shared by the light pass and relief shading. */
+/**
+ * The run of the pixel's light tile (view-space point `q`): `offset` and `count` into the light
+ * list. The light and relief shaders both loop over it.
+ */
+export const tileRunChunk = /* glsl */ `ivec2 cell = clamp(ivec2(floor((q / u_viewSize + 0.5) * u_lightGrid)), ivec2(0), ivec2(int(u_lightGrid) - 1));
+  vec2 run = texelFetch(u_lightTiles, cell, 0).rg;
+  int offset = int(run.x);
+  int count = int(run.y);`;
+
+/**
+ * Body head of the loop over a tile's run (index `i`): skips lights whose reach circle misses `q`,
+ * then reads the light's header (`type`, `flags`) and its data texels `L1…`.
+ */
+export const tileLightChunk = (stride: number) => /* glsl */ `int k = offset + i;
+    vec4 entry = texelFetch(u_lightList, ivec2(k % ${LIGHT_TEXTURE_WIDTH}, k / ${LIGHT_TEXTURE_WIDTH}), 0);
+    // Outside the circle that holds the light's reach it adds nothing: skip its data reads.
+    if (entry.w >= 0.0 && distance(q, entry.yz) > entry.w) continue;
+    int index = int(entry.x);
+    int base = index * ${stride};
+    vec4 header = lightTexel(base); // type + fade / 2, height, reach, flags
+    int type = int(header.x);
+    int flags = int(header.w);
+    ${Array.from({ length: stride - 1 }, (_, k) => `vec4 L${k + 1} = lightTexel(base + ${k + 1});`).join(' ')}`;
+
 export const lightDataChunk = /* glsl */ `
 vec4 lightTexel(int k) { return texelFetch(u_lightData, ivec2(k % ${LIGHT_TEXTURE_WIDTH}, k / ${LIGHT_TEXTURE_WIDTH}), 0); }
 // Window at the reach: 1: 1 − smoothstep(0.8 R, R, d) (falloff tail below an 8-bit step); 2:
@@ -135,23 +159,11 @@ void main() {
     q += normalize(g + 1e-6) * (-d + 0.5 * u_texelWorld);
   }
   // The tile of the (moved) point: its run lists every light that reaches it.
-  ivec2 cell = clamp(ivec2(floor((q / u_viewSize + 0.5) * u_lightGrid)), ivec2(0), ivec2(int(u_lightGrid) - 1));
-  vec2 run = texelFetch(u_lightTiles, cell, 0).rg;
-  int offset = int(run.x);
-  int count = int(run.y);
+  ${tileRunChunk}
   vec3 shadowed = vec3(0.0);
   vec3 unshadowed = vec3(0.0);
   for (int i = 0; i < count; i++) {
-    int k = offset + i;
-    vec4 entry = texelFetch(u_lightList, ivec2(k % ${LIGHT_TEXTURE_WIDTH}, k / ${LIGHT_TEXTURE_WIDTH}), 0);
-    // Outside the circle that holds the light's reach it adds nothing: skip its data reads.
-    if (entry.w >= 0.0 && distance(q, entry.yz) > entry.w) continue;
-    int index = int(entry.x);
-    int base = index * ${stride};
-    vec4 header = lightTexel(base); // type + fade / 2, height, reach, flags
-    int type = int(header.x);
-    int flags = int(header.w);
-    ${Array.from({ length: stride - 1 }, (_, k) => `vec4 L${k + 1} = lightTexel(base + ${k + 1});`).join(' ')}
+    ${tileLightChunk(stride)}
     vec3 radiance = vec3(0.0);
     vec2 center = vec2(0.0);
     ${types.map((t, i) => radianceBranch(t, i)).join(' else ')}

@@ -1,6 +1,13 @@
 import type { LightDescriptor } from '../lights/descriptor.js';
 import { LIGHT_TEXTURE_WIDTH, lightStride } from '../lights/texture-layout.js';
-import { centerOf, lightDataChunk, lightSnippets, texelArguments } from './light-glsl.js';
+import {
+  centerOf,
+  lightDataChunk,
+  lightSnippets,
+  texelArguments,
+  tileLightChunk,
+  tileRunChunk,
+} from './light-glsl.js';
 
 /** One branch of the relief dispatch: radiance, centre and the point the light comes from. */
 function reliefBranch(type: LightDescriptor, index: number): string {
@@ -62,22 +69,10 @@ vec3 sdfReliefNormal(vec2 uv) {
 
 /** Σ radiance × normalised N·L of the lights that reach view-space point q. */
 vec3 sdfReliefLight(vec2 q, vec3 n) {
-  ivec2 cell = clamp(ivec2(floor((q / u_viewSize + 0.5) * u_lightGrid)), ivec2(0), ivec2(int(u_lightGrid) - 1));
-  vec2 run = texelFetch(u_lightTiles, cell, 0).rg;
-  int offset = int(run.x);
-  int count = int(run.y);
+  ${tileRunChunk}
   vec3 sum = vec3(0.0);
   for (int i = 0; i < count; i++) {
-    int k = offset + i;
-    vec4 entry = texelFetch(u_lightList, ivec2(k % ${LIGHT_TEXTURE_WIDTH}, k / ${LIGHT_TEXTURE_WIDTH}), 0);
-    // Outside the circle that holds the light's reach it adds nothing: skip its data reads.
-    if (entry.w >= 0.0 && distance(q, entry.yz) > entry.w) continue;
-    int index = int(entry.x);
-    int base = index * ${stride};
-    vec4 header = lightTexel(base); // type + fade / 2, height, reach, flags
-    int type = int(header.x);
-    int flags = int(header.w);
-    ${Array.from({ length: stride - 1 }, (_, k) => `vec4 L${k + 1} = lightTexel(base + ${k + 1});`).join(' ')}
+    ${tileLightChunk(stride)}
     vec3 radiance = vec3(0.0);
     vec2 center = vec2(0.0);
     vec2 from = vec2(0.0);
