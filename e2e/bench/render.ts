@@ -46,6 +46,8 @@ const { values: flags } = parseArgs({
     'lights-frames': { type: 'string', default: '5' },
     'lights-sweep': { type: 'string', default: '1,4,16,64,256,1024,4096' },
     'lights-sweep-frames': { type: 'string', default: '3' },
+    // Parts of the many-lights run: a, b, sweep (experiments time one alone).
+    'lights-parts': { type: 'string', default: 'a,b,sweep' },
     'no-lights': { type: 'boolean', default: false },
     'only-lights': { type: 'boolean', default: false },
     // GI benchmarks (bench/gi.ts): 1920×1080 by default, their own frame count.
@@ -218,16 +220,20 @@ const browser = await chromium.launch({
     '--disable-gpu-watchdog',
   ],
 });
+const alt = String(flags['tiled-alt']);
+const query = `settings=${encodeURIComponent(String(flags['tiled-settings']))}${alt ? `&alt=${encodeURIComponent(alt)}` : ''}`;
 try {
-  const giResults = flags['no-gi']
-    ? null
-    : await giBenchmarks(browser, server.url, {
-        width: num('gi-width'),
-        height: num('gi-height'),
-        frames: num('gi-frames'),
-        seed: num('seed'),
-        capture: (name, png) => writeFileSync(resolve(results, `${name}.png`), png),
-      });
+  // --only-lights skips the GI benchmarks too.
+  const giResults =
+    flags['no-gi'] || flags['only-lights']
+      ? null
+      : await giBenchmarks(browser, server.url, {
+          width: num('gi-width'),
+          height: num('gi-height'),
+          frames: num('gi-frames'),
+          seed: num('seed'),
+          capture: (name, png) => writeFileSync(resolve(results, `${name}.png`), png),
+        });
   if (flags['only-gi']) {
     writeFileSync(resolve(results, 'gi.json'), JSON.stringify(giResults, null, 2));
     console.log(JSON.stringify({ globalIllumination: giResults }));
@@ -246,6 +252,9 @@ try {
         sdf2dSweep: list('lights-sweep').filter((n) => n <= 16),
         seed: num('seed'),
         sdf2d: sdf2dConfig,
+        query,
+        alt: alt !== '',
+        parts: String(flags['lights-parts']).split(','),
       });
   if (flags['only-lights']) {
     writeFileSync(resolve(results, 'lights.json'), JSON.stringify(lightResults, null, 2));
@@ -257,8 +266,6 @@ try {
   const page = await browser.newPage({ viewport: { width, height }, deviceScaleFactor: 1 });
   page.on('pageerror', (e) => console.error('page error:', e.message));
   page.on('console', (m) => m.type() === 'error' && console.error('console:', m.text()));
-  const alt = String(flags['tiled-alt']);
-  const query = `settings=${encodeURIComponent(String(flags['tiled-settings']))}${alt ? `&alt=${encodeURIComponent(alt)}` : ''}`;
   await page.goto(`${server.url}sdf-bench/?${query}`);
   await page.waitForFunction(() => (window as unknown as W).__ready === true);
   const objects = num('objects');

@@ -17,6 +17,8 @@ export interface SceneOptions {
   paletteAfter?: [number, number, number][];
   encoding?: 'auto' | 'float' | 'byte';
   withoutFloatTargets?: boolean;
+  /** Read the frame drawn once the light program variant for the scene's light types compiled. */
+  settle?: boolean;
 }
 
 /** Renders a named scene of e2e/pages/sdf-scenes in the page and returns its pixels. */

@@ -15,6 +15,8 @@ test('4,096 lights of two types: binned per tile equals every light everywhere (
   // The reference evaluates 4,096 lights at every texel: slow on SwiftShader under load.
   test.setTimeout(240_000);
   const binned = await renderScene(page, 'manyLights');
+  // The next frames' light program has only the two types' branches (compiled in the background).
+  const variant = await renderScene(page, 'manyLights', { settle: true });
   const everywhere = await renderScene(page, 'manyLights', { settings: { lightBinning: false } });
   writeFileSync(testInfo.outputPath('many-lights.png'), scenePng(binned, 3));
   // No cap per type: every light in reach is drawn; culled are exactly the 20 out-of-reach ones.
@@ -26,6 +28,9 @@ test('4,096 lights of two types: binned per tile equals every light everywhere (
   expect(binned.stats.maxLightsPerTile).toBeLessThan(400);
   expect(everywhere.stats.maxLightsPerTile).toBe(4096);
   expect(compareImages(binned, everywhere, 1).share).toBe(0);
+  expect(binned.stats.lightProgramTypes).toBeGreaterThan(2);
+  expect(variant.stats.lightProgramTypes).toBe(2);
+  expect(compareImages(variant, everywhere, 1).share).toBe(0);
   // Lit everywhere, not black: the lattice of lights covers the view.
   expect(brightness(world(binned, 100, 150))).toBeGreaterThan(20);
 });

@@ -49,6 +49,11 @@ interface RenderOptions {
   encoding?: 'auto' | 'float' | 'byte';
   /** Render on a context without EXT_color_buffer_float. */
   withoutFloatTargets?: boolean;
+  /**
+   * Read the frame after the light program variant for the scene's light types has compiled
+   * (the first frame draws with the program for every type while it compiles).
+   */
+  settle?: boolean;
 }
 
 function withOffset(v: THREE.Vector2, offset: number) {
@@ -82,6 +87,10 @@ async function render(name: string, options: RenderOptions = {}) {
   sdf.add(...scene.drawables);
   await sdf.compile();
   sdf.render(on.target);
+  if (options.settle) {
+    await sdf.compile();
+    sdf.render(on.target);
+  }
   if (options.paletteAfter) {
     sdf.settings.palette = options.paletteAfter.map(([r, g, b]) => new THREE.Color(r, g, b));
     sdf.render(on.target);

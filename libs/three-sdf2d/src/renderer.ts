@@ -288,6 +288,7 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     stats.lightTiles = lit.tiling.leaves;
     stats.maxLightsPerTile = lit.tiling.maxPerTile;
     stats.averageLightsPerTile = lit.tiling.averagePerTile;
+    stats.lightProgramTypes = l.programTypes;
     stats.lightsWidth = l.shadingSize.x;
     stats.lightsHeight = l.shadingSize.y;
     this.gi.report(stats);

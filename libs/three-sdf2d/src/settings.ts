@@ -149,6 +149,11 @@ export interface SdfFrameStats {
   lightTiles: number;
   maxLightsPerTile: number;
   averageLightsPerTile: number;
+  /**
+   * Light types the light program of this frame handles: all of them, or only those the frame's
+   * lights use once that program variant has compiled (in the background).
+   */
+  lightProgramTypes: number;
   /** Draw calls of this frame (distance tiles + lighting + blits). */
   drawCalls: number;
   /** Compiled / still compiling distance variants. */
@@ -217,6 +222,7 @@ export function emptyStats(): SdfFrameStats {
     lightTiles: 0,
     maxLightsPerTile: 0,
     averageLightsPerTile: 0,
+    lightProgramTypes: 0,
     drawCalls: 0,
     variantsReady: 0,
     variantsPending: 0,

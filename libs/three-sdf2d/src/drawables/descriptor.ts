@@ -89,8 +89,15 @@ export interface PropertyLayout {
 /** Names of user types and their properties become GLSL identifiers: a letter, then letters and digits. */
 export const glslIdentifier = /^[A-Za-z][A-Za-z0-9]*$/;
 
-/** Packs properties into vec4 slots: vec2s never straddle a slot, floats fill gaps. */
-export function layoutProperties(properties: Readonly<Record<string, PropertySpec>>): {
+/**
+ * Packs properties into vec4 slots: vec2s never straddle a slot, floats fill gaps. A colour takes a
+ * whole slot, or with `compactColor` three floats of one (a float may fill the fourth): lights use
+ * that, so a circle light's data is two texels.
+ */
+export function layoutProperties(
+  properties: Readonly<Record<string, PropertySpec>>,
+  compactColor = false,
+): {
   layout: PropertyLayout[];
   floats: number;
 } {
@@ -106,9 +113,9 @@ export function layoutProperties(properties: Readonly<Record<string, PropertySpe
       layout.push({ name, kind, offset: cursor, count: 1, isArray: false });
       cursor += 1;
     } else if (kind === 'color') {
-      cursor = Math.ceil(cursor / 4) * 4;
+      if (!compactColor || cursor % 4 > 1) cursor = Math.ceil(cursor / 4) * 4;
       layout.push({ name, kind, offset: cursor, count: 1, isArray: false });
-      cursor += 4;
+      cursor += compactColor ? 3 : 4;
     } else {
       if (cursor % 2 === 1) cursor += 1;
       layout.push({ name, kind, offset: cursor, count, isArray });

@@ -83,7 +83,7 @@ export function defineLight<L extends Light = Light>(input: LightDescriptorInput
     throw new Error(`three-sdf2d: light "${input.name}" shadowTarget must define lightShadowTarget(...)`);
   if (input.shadowSpread !== undefined && !/\blightShadowSpread\s*\(/.test(input.shadowSpread))
     throw new Error(`three-sdf2d: light "${input.name}" shadowSpread must define lightShadowSpread(...)`);
-  const { layout, floats } = layoutProperties(input.properties);
+  const { layout, floats } = layoutProperties(input.properties, true);
   const reach = input.reach as ((light: Light, out: LightReach) => void) | undefined;
   return {
     kind: 'light',

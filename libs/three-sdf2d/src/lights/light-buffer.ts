@@ -49,11 +49,15 @@ export class LightBuffer {
   /** Lights uploaded / culled (hidden lights are neither). */
   drawn = 0;
   culled = 0;
+  /** Indices of the types the uploaded lights use, ascending (picks the light program). */
+  readonly present: number[] = [];
+  private readonly used: boolean[];
   private readonly reaches: LightReach[] = [];
   private readonly view: Rect = { x0: 0, y0: 0, x1: 0, y1: 0 };
 
   constructor(readonly types: readonly LightDescriptor[]) {
     this.stride = lightStride(types);
+    this.used = types.map(() => false);
     this.data = floatTexture(LIGHT_TEXTURE_WIDTH, 1, RGBAFormat, 4, 'three-sdf2d.lightData');
     this.list = floatTexture(LIGHT_TEXTURE_WIDTH, 1, RGBAFormat, 4, 'three-sdf2d.lightList');
     this.tiles = floatTexture(1, 1, RGFormat, 2, 'three-sdf2d.lightTiles');
@@ -68,6 +72,7 @@ export class LightBuffer {
     v.y1 = v.y0 + view.size.y;
     let drawn = 0;
     let culled = 0;
+    this.used.fill(false);
     for (const light of lights) {
       if (!light.visible) continue;
       const t = this.types.indexOf(light.descriptor);
@@ -96,8 +101,11 @@ export class LightBuffer {
       out[base + 2] = Number.isFinite(reach.radius) ? reach.radius : 0;
       out[base + 3] = (light.castShadows ? 1 : 0) | (reach.window << 1);
       packProperties(this.types[t]!.layout, light, view, out, base);
+      this.used[t] = true;
       drawn++;
     }
+    this.present.length = 0;
+    for (let t = 0; t < this.used.length; t++) if (this.used[t]) this.present.push(t);
     this.drawn = drawn;
     this.culled = culled;
     this.data.needsUpdate = true;

@@ -32,6 +32,8 @@ export interface LightMaterialParameters {
   readonly types: readonly LightDescriptor[];
   /** 8-bit targets with companded values (no float render targets). @defaultValue false */
   readonly byteField?: boolean;
+  /** Indices of the types this program handles (a frame's lights must use no other). @defaultValue all */
+  readonly present?: readonly number[];
 }
 
 /**
@@ -55,7 +57,7 @@ export class LightMaterial extends RawShaderMaterial {
     u_heightField: { value: null as Texture | null },
   };
 
-  constructor({ types, byteField = false }: LightMaterialParameters) {
+  constructor({ types, byteField = false, present }: LightMaterialParameters) {
     super({
       name: 'three-sdf2d.light',
       glslVersion: GLSL3,
@@ -63,7 +65,7 @@ export class LightMaterial extends RawShaderMaterial {
       depthTest: false,
       depthWrite: false,
     });
-    this.fragmentShader = lightFragmentShader(types, byteField);
+    this.fragmentShader = lightFragmentShader(types, byteField, present);
     this.uniforms = this.u;
     this.defines = { SHADOW_TRACE_COUNT: 16 };
   }

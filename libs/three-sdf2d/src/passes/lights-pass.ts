@@ -14,7 +14,8 @@ import type { GiLight } from '../gi/gi-pass.js';
 import type { Light, LightDescriptor } from '../lights/descriptor.js';
 import { LightBuffer, type LightBufferSettings } from '../lights/light-buffer.js';
 import { BlitMaterial } from '../materials/blit-material.js';
-import { type FieldTextures, LightMaterial } from '../materials/light-material.js';
+import type { FieldTextures } from '../materials/light-material.js';
+import { LightVariants } from '../materials/light-variants.js';
 import { type LightSums, type ShadingLook, ShadingMaterial } from '../materials/shading-material.js';
 import { compileMaterials } from './compile.js';
 import { growTo } from './grow.js';
@@ -66,7 +67,10 @@ export class LightsPass {
   readonly lightUsed = new Vector2(1, 1);
   /** Resolution the shading ran at in the last frame. */
   readonly shadingSize = new Vector2(1, 1);
-  private readonly lightMaterial: LightMaterial;
+  /** Light programs by the frame's mix of light types. */
+  private readonly programs: LightVariants;
+  /** Light types the last frame's light program handled (fewer than all: a variant). */
+  programTypes = 0;
   private readonly shading: ShadingMaterial;
   private readonly blit = new BlitMaterial();
   private readonly quad = new FullScreenQuad();
@@ -82,7 +86,7 @@ export class LightsPass {
   ) {
     const storage = byteField ? UnsignedByteType : HalfFloatType;
     this.lights = new LightBuffer(types);
-    this.lightMaterial = new LightMaterial({ types, byteField });
+    this.programs = new LightVariants(types, byteField);
     this.shading = new ShadingMaterial({ byteField, types });
     this.lightTarget = new WebGLRenderTarget(1, 1, {
       count: 2,
@@ -108,15 +112,21 @@ export class LightsPass {
     };
   }
 
-  /** Compiles the light, shading and blit programs (in parallel where the browser can). */
+  /**
+   * Compiles the light, shading and blit programs (in parallel where the browser can) and waits
+   * for the light variants started by earlier frames.
+   */
   compile(renderer: WebGLRenderer): Promise<unknown> {
-    return compileMaterials(renderer, [this.shading, this.blit, this.lightMaterial], null);
+    return Promise.all([
+      compileMaterials(renderer, [this.shading, this.blit, this.programs.all], null),
+      this.programs.settled(),
+    ]);
   }
 
   /** Sets the shadow trace's defines ahead of {@link compile} (they recompile). */
   setShadowTrace(steps: number, secondShadows: boolean): void {
-    this.lightMaterial.shadowSteps = steps;
-    this.lightMaterial.occluderNearestLight = !secondShadows;
+    this.programs.all.shadowSteps = steps;
+    this.programs.all.occluderNearestLight = !secondShadows;
   }
 
   /** Uploads and bins the lights, sums them, shades the field into `target` (null: canvas). */
@@ -124,9 +134,13 @@ export class LightsPass {
     const s = frame.settings;
     this.drawCount = 0;
     this.lights.update(frame.lights, frame.view, s);
-    const light = this.lightMaterial;
     this.setShadowTrace(s.shadowTraceCount, s.secondShadows);
+    this.programs.all.setField(frame.field);
+    const light = this.programs.select(renderer, this.lightTarget, this.lights.present);
+    light.shadowSteps = s.shadowTraceCount;
+    light.occluderNearestLight = !s.secondShadows;
     light.setField(frame.field);
+    this.programTypes = this.programs.typesIn(light);
     light.setLights(this.lights);
     this.shading.setLights(this.lights);
     this.shading.setField(frame.field);
@@ -186,7 +200,7 @@ export class LightsPass {
 
   dispose(): void {
     this.shading.dispose();
-    this.lightMaterial.dispose();
+    this.programs.dispose();
     this.blit.dispose();
     this.lightTarget.dispose();
     this.lowResolution.dispose();

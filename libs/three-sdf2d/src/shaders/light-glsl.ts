@@ -8,41 +8,61 @@ import { shadowChunk } from './shadow-glsl.js';
 
 const components = ['x', 'y', 'z', 'w'];
 
-/** Reads of one light's properties from the texels `L1`, `L2`… fetched after its header. */
+/**
+ * Reads of one light's properties from the texels `L1`, `L2`… after its header. The declarations
+ * fetch only the texels this type's layout uses (a circle light reads two, whatever the stride).
+ */
 export function texelArguments(layout: ReadonlyArray<PropertyLayout>): {
   declarations: string;
   args: string[];
 } {
   const read = (offset: number, width: number) =>
     `L${1 + Math.floor(offset / 4)}.${components.slice(offset % 4, (offset % 4) + width).join('')}`;
+  const used = new Set<number>();
   const lines: string[] = [];
   const args: string[] = [];
   for (const p of layout) {
+    const floats = p.isArray ? 2 * p.count : p.kind === 'float' ? 1 : p.kind === 'color' ? 3 : 2;
+    for (let f = p.offset; f < p.offset + floats; f++) used.add(1 + Math.floor(f / 4));
     if (p.isArray) {
       const local = `a_${p.name}`;
       lines.push(`vec2 ${local}[${p.count}];`);
       for (let k = 0; k < p.count; k++) lines.push(`${local}[${k}] = ${read(p.offset + 2 * k, 2)};`);
       args.push(local);
-    } else args.push(read(p.offset, p.kind === 'float' ? 1 : p.kind === 'color' ? 3 : 2));
+    } else args.push(read(p.offset, floats));
   }
-  return { declarations: lines.join('\n      '), args };
+  const fetches = [...used].sort((a, b) => a - b).map((t) => `vec4 L${t} = lightTexel(base + ${t});`);
+  return { declarations: [...fetches, ...lines].join('\n      '), args };
 }
 
 export const centerOf = (type: LightDescriptor, args: string[]) =>
   args[type.layout.findIndex((p) => p.name === 'center')]!;
 
-/** One branch of the radiance dispatch (the light's texels L1… are fetched already). */
-function radianceBranch(type: LightDescriptor, index: number): string {
-  const { declarations, args } = texelArguments(type.layout);
-  return `if (type == ${index}) {
-      ${declarations}
-      radiance = light_${type.name}(q, ${args.join(', ')});
-      center = ${centerOf(type, args)};
-    }`;
+/**
+ * One branch of a dispatch over the light types present (`present`: their type indices). A program
+ * made for one type has no branch at all; SwiftShader runs every branch of a chain its SIMD lanes
+ * may take, so a chain of six types costs several times one.
+ */
+export function dispatch(
+  types: readonly LightDescriptor[],
+  present: readonly number[],
+  branch: (type: LightDescriptor) => string,
+): string {
+  if (present.length === 1) return `{\n      ${branch(types[present[0]!]!)}\n    }`;
+  return present.map((i) => `if (type == ${i}) {\n      ${branch(types[i]!)}\n    }`).join(' else ');
 }
 
-/** One branch of the shadow dispatch: toward the centre or the type's target, point or area light. */
-function shadowBranch(type: LightDescriptor, index: number): string {
+/** Radiance and centre of one light type (its texels are fetched in the branch). */
+function radianceBranch(type: LightDescriptor): string {
+  const { declarations, args } = texelArguments(type.layout);
+  return `
+      ${declarations}
+      radiance = light_${type.name}(q, ${args.join(', ')});
+      center = ${centerOf(type, args)};`;
+}
+
+/** Shadow transparency of one type: toward the centre or its target, point or area light. */
+function shadowBranch(type: LightDescriptor): string {
   const { declarations, args } = texelArguments(type.layout);
   const list = args.join(', ');
   const target = type.shadowTarget ? `light_${type.name}ShadowTarget(q, ${list})` : 'center';
@@ -54,17 +74,15 @@ function shadowBranch(type: LightDescriptor, index: number): string {
   const heights = type.shadowSpread
     ? `heightAreaShadowTransparency(q, ${target}, ${spread}, header.y)`
     : `heightShadowTransparency(q, ${target}, header.y)`;
-  return `if (type == ${index}) {
-      ${declarations}
+  // A point light traces toward its centre, known already: no texel reads.
+  return `${type.shadowTarget || type.shadowSpread ? declarations : ''}
 #ifdef OCCLUDER_HEIGHTS
       transparency = ${heights};
 #else
       transparency = ${trace};
-#endif
-    }`;
+#endif`;
 }
 
-/** Light data reads and the reach window, shared by the light pass and relief shading. */
 /**
  * The run of the pixel's light tile (view-space point `q`): `offset` and `count` into the light
  * list. The light and relief shaders both loop over it.
@@ -76,7 +94,7 @@ export const tileRunChunk = /* glsl */ `ivec2 cell = clamp(ivec2(floor((q / u_vi
 
 /**
  * Body head of the loop over a tile's run (index `i`): skips lights whose reach circle misses `q`,
- * then reads the light's header (`type`, `flags`) and its data texels `L1…`.
+ * then reads the light's header (`type`, `flags`); the type's branch reads its texels `L1…`.
  */
 export const tileLightChunk = (stride: number) => /* glsl */ `int k = offset + i;
     vec4 entry = texelFetch(u_lightList, ivec2(k % ${LIGHT_TEXTURE_WIDTH}, k / ${LIGHT_TEXTURE_WIDTH}), 0);
@@ -86,9 +104,9 @@ export const tileLightChunk = (stride: number) => /* glsl */ `int k = offset + i
     int base = index * ${stride};
     vec4 header = lightTexel(base); // type + fade / 2, height, reach, flags
     int type = int(header.x);
-    int flags = int(header.w);
-    ${Array.from({ length: stride - 1 }, (_, k) => `vec4 L${k + 1} = lightTexel(base + ${k + 1});`).join(' ')}`;
+    int flags = int(header.w);`;
 
+/** Light data reads and the reach window, shared by the light pass and relief shading. */
 export const lightDataChunk = /* glsl */ `
 vec4 lightTexel(int k) { return texelFetch(u_lightData, ivec2(k % ${LIGHT_TEXTURE_WIDTH}, k / ${LIGHT_TEXTURE_WIDTH}), 0); }
 // Window at the reach: 1: 1 − smoothstep(0.8 R, R, d) (falloff tail below an 8-bit step); 2:
@@ -114,9 +132,14 @@ export const lightSnippets = (types: readonly LightDescriptor[]) =>
  * parameters live in a float texture, so the count is not bounded by uniforms. Texels just inside
  * an object trace from just outside its nearest edge, so bilinear upsampling has no halo.
  */
-export function lightFragmentShader(types: readonly LightDescriptor[], byteField: boolean): string {
+export function lightFragmentShader(
+  types: readonly LightDescriptor[],
+  byteField: boolean,
+  /** Type indices the program handles (the frame's lights use no other): default all. */
+  present: readonly number[] = types.map((_, i) => i),
+): string {
   const stride = lightStride(types);
-  const snippets = lightSnippets(types);
+  const snippets = lightSnippets(present.map((i) => types[i]!));
   return /* glsl */ `
 precision highp float;
 precision highp int;
@@ -166,13 +189,13 @@ void main() {
     ${tileLightChunk(stride)}
     vec3 radiance = vec3(0.0);
     vec2 center = vec2(0.0);
-    ${types.map((t, i) => radianceBranch(t, i)).join(' else ')}
+    ${dispatch(types, present, radianceBranch)}
     radiance *= 2.0 * fract(header.x) * lightWindow(distance(q, center), header.z, (flags >> 1) & 3);
     unshadowed += radiance;
     bool traced = (flags & 1) == 1 && !deep && max(radiance.r, max(radiance.g, radiance.b)) >= WEAK;
     float transparency = 1.0;
     if (traced) {
-      ${types.map((t, i) => shadowBranch(t, i)).join(' else ')}
+      ${dispatch(types, present, shadowBranch)}
     }
     shadowed += radiance * transparency;
   }

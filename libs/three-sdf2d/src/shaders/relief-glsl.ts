@@ -1,7 +1,8 @@
 import type { LightDescriptor } from '../lights/descriptor.js';
-import { LIGHT_TEXTURE_WIDTH, lightStride } from '../lights/texture-layout.js';
+import { lightStride } from '../lights/texture-layout.js';
 import {
   centerOf,
+  dispatch,
   lightDataChunk,
   lightSnippets,
   texelArguments,
@@ -10,17 +11,15 @@ import {
 } from './light-glsl.js';
 
 /** One branch of the relief dispatch: radiance, centre and the point the light comes from. */
-function reliefBranch(type: LightDescriptor, index: number): string {
+function reliefBranch(type: LightDescriptor): string {
   const { declarations, args } = texelArguments(type.layout);
   const list = args.join(', ');
   const center = centerOf(type, args);
   const from = type.shadowTarget ? `light_${type.name}ShadowTarget(q, ${list})` : center;
-  return `if (type == ${index}) {
-      ${declarations}
+  return `${declarations}
       radiance = light_${type.name}(q, ${list});
       center = ${center};
-      from = ${from};
-    }`;
+      from = ${from};`;
 }
 
 /**
@@ -76,7 +75,11 @@ vec3 sdfReliefLight(vec2 q, vec3 n) {
     vec3 radiance = vec3(0.0);
     vec2 center = vec2(0.0);
     vec2 from = vec2(0.0);
-    ${types.map((t, i) => reliefBranch(t, i)).join(' else ')}
+    ${dispatch(
+      types,
+      types.map((_, i) => i),
+      reliefBranch,
+    )}
     radiance *= 2.0 * fract(header.x) * lightWindow(distance(q, center), header.z, (flags >> 1) & 3);
     vec2 toward = from - q;
     float len = length(toward);
