@@ -3,9 +3,9 @@ import {
   CIRCLE_OFFSET_UNIT,
   createSimulation,
   type InputFrame,
-  PROJECTILE_RADIUS,
+  muzzleProjectile,
   PROJECTILE_SPEED,
-  Projectile,
+  type Projectile,
   Rng,
   type SimEvent,
 } from '@decla-red/game-core';
@@ -136,18 +136,7 @@ describe('lag compensation through the room', () => {
           const len = Math.hypot(hx + vx * flight - head.x, hy + vy * flight - head.y);
           aim = { x: (hx + vx * flight - head.x) / len, y: (hy + vy * flight - head.y) / len };
           trigger = { aimX: aim.x, aimY: aim.y, tick: seen.tick };
-          const gap = head.r + PROJECTILE_RADIUS + 1;
-          const p = new Projectile(
-            -1,
-            sid,
-            0,
-            head.x + aim.x * gap,
-            head.y + aim.y * gap,
-            aim.x * PROJECTILE_SPEED,
-            aim.y * PROJECTILE_SPEED,
-            PROJECTILE_RADIUS,
-            40,
-          );
+          const p = muzzleProjectile(-1, sid, 0, head, aim.x, aim.y, 40);
           screen.projectiles.push(p);
           shots.push({ p, shown: false });
         }

@@ -1,9 +1,9 @@
 import type { InputFrame } from '../src/protocol/messages.js';
-import { PROJECTILE_RADIUS, PROJECTILE_SPEED, TEAM_DECLA, TEAM_RED } from '../src/rules/constants.js';
-import { stepProjectiles } from '../src/sim/combat.js';
+import { PROJECTILE_SPEED, TEAM_DECLA, TEAM_RED } from '../src/rules/constants.js';
+import { muzzleProjectile, stepProjectiles } from '../src/sim/combat.js';
 import { InputStream, ticksPerInput } from '../src/sim/input-stream.js';
 import { Rng } from '../src/sim/prng.js';
-import { Projectile } from '../src/sim/projectile.js';
+import type { Projectile } from '../src/sim/projectile.js';
 import { createSimulation, type Simulation } from '../src/sim/simulation.js';
 import type { World } from '../src/sim/world.js';
 import { body } from './helpers.js';
@@ -182,18 +182,7 @@ export function runLagScenario(s: LagScenario): ShotOutcome[] {
       aim = { x: ax / len, y: ay / len };
       trigger = true;
       triggerView = seen.tick;
-      const gap = head.r + PROJECTILE_RADIUS + 1;
-      const p = new Projectile(
-        -1,
-        'S',
-        TEAM_DECLA,
-        head.x + aim.x * gap,
-        head.y + aim.y * gap,
-        aim.x * PROJECTILE_SPEED,
-        aim.y * PROJECTILE_SPEED,
-        PROJECTILE_RADIUS,
-        40,
-      );
+      const p = muzzleProjectile(-1, 'S', TEAM_DECLA, head, aim.x, aim.y, 40);
       screen.projectiles.push(p);
       screenShots.push({ projectile: p, shot: outcomes.length });
       outcomes.push({ at: now, screenHit: false });

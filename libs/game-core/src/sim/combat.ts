@@ -41,6 +41,34 @@ const trace: TraceResult = { x: 0, y: 0, t: 0, hit: false, nx: 0, ny: 0 };
 const CHARACTER_REACH = 200;
 
 /**
+ * The projectile a shot puts into the world: just outside the shooter's head along the (unit) aim,
+ * flying at {@link PROJECTILE_SPEED}. The one source of a shot's start, for the simulation and for
+ * anything that replays a shooter's screen (tests, harnesses, client prediction).
+ */
+export function muzzleProjectile(
+  id: number,
+  shooterId: string,
+  team: Team,
+  head: Readonly<Pick<CircleBody, 'x' | 'y' | 'r'>>,
+  aimX: number,
+  aimY: number,
+  strength: number,
+): Projectile {
+  const gap = head.r + PROJECTILE_RADIUS + 1;
+  return new Projectile(
+    id,
+    shooterId,
+    team,
+    head.x + aimX * gap,
+    head.y + aimY * gap,
+    aimX * PROJECTILE_SPEED,
+    aimY * PROJECTILE_SPEED,
+    PROJECTILE_RADIUS,
+    strength,
+  );
+}
+
+/**
  * Regenerates energy and fires when asked: a shot takes half the current energy (max 40) as its
  * strength and leaves the head along the aim at 2500 u/s.
  */
@@ -56,19 +84,7 @@ export function stepShooting(sim: CombatState, ch: Character, dt: number): void 
   if (strength < MIN_SHOT_STRENGTH) return;
   ch.energy -= strength;
   ch.shotCooldown = SHOT_INTERVAL;
-  const head: CircleBody = ch.head;
-  const gap = head.r + PROJECTILE_RADIUS + 1;
-  const p = new Projectile(
-    sim.nextProjectileId++,
-    ch.id,
-    ch.team,
-    head.x + ch.aimX * gap,
-    head.y + ch.aimY * gap,
-    ch.aimX * PROJECTILE_SPEED,
-    ch.aimY * PROJECTILE_SPEED,
-    PROJECTILE_RADIUS,
-    strength,
-  );
+  const p = muzzleProjectile(sim.nextProjectileId++, ch.id, ch.team, ch.head, ch.aimX, ch.aimY, strength);
   p.rewind = ch.rewindTicks;
   p.shotId = shotId;
   sim.projectiles.push(p);
