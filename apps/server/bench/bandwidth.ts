@@ -46,6 +46,12 @@ export interface BandwidthProfile {
   readonly caps: ViewCaps;
   /** World units per minimap coordinate step. */
   readonly minimapUnit: number;
+  /**
+   * `slim`: the room's events (room/fanout.ts: at most `MAX_NEARBY_EVENTS_PER_PATCH` nearby
+   * ones, shooter-only fields only to the shooter) and no projectiles flying away from the screen
+   * (room/visibility.ts); `full`: every nearby event with every field, every projectile in the margin.
+   */
+  readonly fanout: 'slim' | 'full';
 }
 
 /** What the room sends now (room/cadence.ts, game-core's view caps). */
@@ -54,7 +60,11 @@ export const CURRENT_PROFILE: BandwidthProfile = {
   cadence: CADENCE,
   caps: VIEW_CAPS,
   minimapUnit: MINIMAP_UNIT,
+  fanout: 'slim',
 };
+
+/** The rates on main before the event and projectile fan-out cuts (cadence as now, full fan-out). */
+export const MAIN_PROFILE: BandwidthProfile = { ...CURRENT_PROFILE, name: 'main', fanout: 'full' };
 
 /**
  * The rates before the bandwidth work: view margin 1.2 with 48 characters, arrows at 5 Hz to 24
@@ -65,7 +75,18 @@ export const BEFORE_PROFILE: BandwidthProfile = {
   cadence: { directions: 4, projectileRefresh: 4, offScreenCharacter: 1 },
   caps: { margin: 1.2, characters: 48, projectiles: 96, directionsPerTeam: 24 },
   minimapUnit: 10,
+  fanout: 'full',
 };
+
+/** Events as the room sent them before room/fanout.ts dropped the shooter-only fields for others. */
+function fullEvent(event: SimEvent): Record<string, unknown> {
+  const out: Record<string, unknown> = {};
+  for (const [key, value] of Object.entries(event)) {
+    if (key === 'tick' && event.type !== 'shot') continue;
+    out[key] = typeof value === 'number' && !Number.isInteger(value) ? Math.round(value) : value;
+  }
+  return out;
+}
 
 /** Per-client bytes per second of one profile in one room size. */
 export interface BandwidthResult {
@@ -95,18 +116,53 @@ function steer(sim: Simulation, ids: readonly string[], rng: Rng, headings: numb
   });
 }
 
+/** The stretch of game time measured, from the first step (everyone spawns then). */
+export interface ModelWindow {
+  /** Game seconds before measuring: 0–5 s is the round start, teams still in their spawn crowds. */
+  readonly warmupSeconds: number;
+  readonly seconds: number;
+  /** World seeds; the clients of every seed are pooled into one sample. */
+  readonly seeds: readonly number[];
+}
+
 /**
  * Runs a room of `characters` (`clients` humans, bots for the rest, the default scaled world) for
- * `seconds` of game time after `warmupSeconds`, and measures what each client would receive.
+ * `window.seconds` of game time after `window.warmupSeconds`, once per seed, and measures what each
+ * client would receive; mean, p95 and max are over all clients of all seeds.
  */
 export function modelBandwidth(
   profile: BandwidthProfile,
   characters: number,
   clients: number,
-  seconds: number,
-  warmupSeconds = 3,
-  seed = 1,
+  window: ModelWindow,
 ): BandwidthResult {
+  const rates: number[] = [];
+  const byKind = new Map<string, number>();
+  for (const seed of window.seeds) {
+    const run = modelRun(profile, characters, clients, window, seed);
+    rates.push(...run.rates);
+    for (const [kind, bytes] of run.byKind) byKind.set(kind, (byKind.get(kind) ?? 0) + bytes);
+  }
+  const perClientSecond = window.seconds * rates.length;
+  return {
+    profile: profile.name,
+    characters,
+    clients,
+    mean: rates.reduce((a, b) => a + b, 0) / Math.max(1, rates.length),
+    p95: percentile(rates, 95),
+    max: percentile(rates, 100),
+    byKind: Object.fromEntries([...byKind].map(([kind, bytes]) => [kind, bytes / perClientSecond])),
+  };
+}
+
+/** One seed's run: each client's bytes per second, and the bytes by kind over all clients. */
+function modelRun(
+  profile: BandwidthProfile,
+  characters: number,
+  clients: number,
+  { warmupSeconds, seconds }: ModelWindow,
+  seed: number,
+): { rates: number[]; byKind: Map<string, number> } {
   const sim = createSimulation({
     seed,
     worldSize: worldSizeFor(characters),
@@ -143,6 +199,7 @@ export function modelBandwidth(
       height: interest.height,
     });
   };
+  const slim = profile.fanout === 'slim';
   const patches = Math.round((warmupSeconds + seconds) * PATCH_HZ);
   const stepsPerPatch = PHYSICS_HZ / PATCH_HZ;
   for (let patch = 0; patch < patches; patch++) {
@@ -160,7 +217,8 @@ export function modelBandwidth(
     for (const id of ids) {
       const interest = interests.get(id) as ClientInterest;
       const seen = sim.viewFor(rects.get(id) as ViewRect, profile.caps);
-      interest.update(visibleEntities(state, seen, id));
+      const rect = slim ? rects.get(id) : undefined;
+      interest.update(visibleEntities(state, seen, id, rect, (e) => interest.sees(e)));
       offscreen.set(id, seen.offscreen);
     }
     // As SchemaSerializer.applyPatches: shared changes once, then each client's view on top.
@@ -171,9 +229,10 @@ export function modelBandwidth(
       const interest = interests.get(id) as ClientInterest;
       count(id, 'patch', encoder.encodeView(interest.view, shared, it).byteLength, measuring);
       const team = sim.character(id)?.team ?? 0;
-      const mine = eventsFor(sim, events, rects.get(id) as ViewRect, id, profile.caps.margin).map(
-        compactEvent,
-      );
+      const rect = rects.get(id) as ViewRect;
+      const mine = slim
+        ? eventsFor(sim, events, rect, id, profile.caps.margin).map((e) => compactEvent(e, id))
+        : eventsFor(sim, events, rect, id, profile.caps.margin, Infinity).map(fullEvent);
       if (mine.length > 0) count(id, 'events', messageBytes('events', mine), measuring);
       if (due.directions) {
         const message = directionsFor(offscreen.get(id) ?? [], team);
@@ -183,14 +242,5 @@ export function modelBandwidth(
     }
     encoder.discardChanges();
   }
-  const rates = [...sent.values()].map((bytes) => bytes / seconds);
-  return {
-    profile: profile.name,
-    characters,
-    clients,
-    mean: rates.reduce((a, b) => a + b, 0) / Math.max(1, rates.length),
-    p95: percentile(rates, 95),
-    max: percentile(rates, 100),
-    byKind: Object.fromEntries([...byKind].map(([kind, bytes]) => [kind, bytes / seconds / clients])),
-  };
+  return { rates: [...sent.values()].map((bytes) => bytes / seconds), byKind };
 }

@@ -27,6 +27,11 @@ export interface LoadLevel {
   /** Wall time of one room's patch (sync, views, encoding, sending), median and p99. */
   patchMedianMs: number;
   patchP99Ms: number;
+  /** Patches per second each room actually sent (20 when the machine keeps up; bytes/s scale with it). */
+  patchesPerSecond: number;
+  /** Game time of the first room when the window opened and closed, seconds since its first step. */
+  gameFromS: number;
+  gameToS: number;
   /** Server process CPU over the window, in cores (1 = one core busy). */
   cpuCores: number;
   sustained: boolean;
@@ -196,6 +201,7 @@ export async function runLevel(
   });
   const droppedSteps = live.reduce((sum, room) => sum + room.stepClock.droppedSteps, 0) - droppedBefore;
   const eventLoopP99Ms = histogram.percentile(99) / 1e6;
+  const gameTicksAfter = live[0]?.sim.tick ?? 0;
   await fleet.request({ type: 'disconnect' });
   for (const room of live) await room.disconnect().catch(() => undefined);
   const level: LoadLevel = {
@@ -216,6 +222,9 @@ export async function runLevel(
     ),
     patchMedianMs: percentile(patches, 50),
     patchP99Ms: percentile(patches, 99),
+    patchesPerSecond: patches.length / elapsedS / Math.max(1, rooms),
+    gameFromS: (ticksBefore[0] ?? 0) / (live[0]?.config.physicsRate ?? 1),
+    gameToS: gameTicksAfter / (live[0]?.config.physicsRate ?? 1),
     cpuCores,
     sustained: false,
   };

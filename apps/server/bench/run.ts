@@ -8,7 +8,14 @@ import { ROOM_NAME } from '@decla-red/game-core';
 import { createLogger, setServerLogger } from '../src/lifecycle/logger.js';
 import { GameRoom } from '../src/room/GameRoom.js';
 import { createGameServer } from '../src/server.js';
-import { type BandwidthProfile, BEFORE_PROFILE, CURRENT_PROFILE, modelBandwidth } from './bandwidth.js';
+import {
+  type BandwidthProfile,
+  BEFORE_PROFILE,
+  CURRENT_PROFILE,
+  MAIN_PROFILE,
+  type ModelWindow,
+  modelBandwidth,
+} from './bandwidth.js';
 import { ClientFleet, type LoadLevel, runLevel } from './load.js';
 import { physicsMatrix } from './physics.js';
 import { table } from './stats.js';
@@ -58,39 +65,56 @@ console.log(
 const headline = physics[0];
 if (!headline) throw new Error('no physics result');
 
-// Bandwidth model (bench/bandwidth.ts): both cadence profiles on the identical simulated game, so
-// the comparison holds however loaded the machine is.
-const modelSeconds = quick || scaleOnly ? 6 : 10;
+// Bandwidth model (bench/bandwidth.ts): every profile on the identical simulated games, so the
+// comparison holds however loaded the machine is. `steady` measures the stretch the real-socket
+// rows measure (their game-time window is printed with them); `round start` the first seconds,
+// when both teams still stand in their spawn crowds (every round starts so).
+const seeds = quick ? [1] : [1, 2, 3];
+const STEADY: ModelWindow = { warmupSeconds: 5, seconds: 8, seeds };
+const ROUND_START: ModelWindow = { warmupSeconds: 1, seconds: 4, seeds };
 console.log(
-  `\nbandwidth model: ${modelSeconds} s of simulated play after 3 s warm-up; up to 32 clients wander and shoot, bots for the rest`,
+  `\nbandwidth model: seeds ${seeds.join(', ')} pooled; steady = game seconds ${STEADY.warmupSeconds}–${STEADY.warmupSeconds + STEADY.seconds}, ` +
+    `round start = ${ROUND_START.warmupSeconds}–${ROUND_START.warmupSeconds + ROUND_START.seconds}; up to 32 clients wander and shoot, bots for the rest`,
 );
+const MODEL_RUNS = [
+  { profile: BEFORE_PROFILE, window: STEADY, phase: 'steady' },
+  { profile: MAIN_PROFILE, window: STEADY, phase: 'steady' },
+  { profile: CURRENT_PROFILE, window: STEADY, phase: 'steady' },
+  { profile: MAIN_PROFILE, window: ROUND_START, phase: 'round start' },
+  { profile: CURRENT_PROFILE, window: ROUND_START, phase: 'round start' },
+] as const;
 const modelRows = SCALE_SIZES.flatMap((size) =>
-  [BEFORE_PROFILE, CURRENT_PROFILE].map((profile) =>
-    modelBandwidth(profile, size, Math.min(32, size), modelSeconds),
-  ),
+  MODEL_RUNS.map(({ profile, window, phase }) => ({
+    phase,
+    ...modelBandwidth(profile, size, Math.min(32, size), window),
+  })),
 );
 const modelKinds = [...new Set(modelRows.flatMap((r) => Object.keys(r.byKind)))].sort();
 console.log(
   table(
-    ['characters', 'profile', 'mean B/s', 'p95 B/s', 'max B/s', 'p95 ratio', ...modelKinds],
+    ['characters', 'phase', 'profile', 'mean B/s', 'p95 B/s', 'max B/s', 'p95 / main', ...modelKinds],
     modelRows.map((r) => {
-      const before = modelRows.find(
-        (b) => b.characters === r.characters && b.profile === BEFORE_PROFILE.name,
+      const main = modelRows.find(
+        (b) => b.characters === r.characters && b.phase === r.phase && b.profile === MAIN_PROFILE.name,
       );
       return [
         r.characters,
+        r.phase,
         r.profile,
         r.mean,
         r.p95,
         r.max,
-        before ? r.p95 / before.p95 : 1,
+        main ? r.p95 / main.p95 : 1,
         ...modelKinds.map((k) => r.byKind[k] ?? 0),
       ];
     }),
   ),
 );
-const modelP95 = (size: number, profile: BandwidthProfile) =>
-  Math.round(modelRows.find((r) => r.characters === size && r.profile === profile.name)?.p95 ?? Number.NaN);
+const modelP95 = (size: number, profile: BandwidthProfile, phase = 'steady') =>
+  Math.round(
+    modelRows.find((r) => r.characters === size && r.phase === phase && r.profile === profile.name)?.p95 ??
+      Number.NaN,
+  );
 
 // Joins and leaves of hundreds of bench clients are not what is measured: warnings only.
 setServerLogger(createLogger({ level: 'warn', format: 'json' }));
@@ -168,10 +192,23 @@ for (const size of SCALE_SIZES) {
 }
 console.log(
   table(
-    ['characters', 'clients', 'B/client/s mean', 'p95', 'max', 'step med ms', 'step p99 ms', 'dropped'],
+    [
+      'characters',
+      'clients',
+      'game s',
+      'patches/s',
+      'B/client/s mean',
+      'p95',
+      'max',
+      'step med ms',
+      'step p99 ms',
+      'dropped',
+    ],
     scaleRows.map(({ size, level }) => [
       size,
       level.clients,
+      `${level.gameFromS.toFixed(1)}–${level.gameToS.toFixed(1)}`,
+      level.patchesPerSecond,
       level.bytesPerClientPerSec,
       level.bytesPerClientP95,
       level.bytesPerClientMax,
@@ -264,7 +301,13 @@ const summary = {
   modelP95: Object.fromEntries(
     SCALE_SIZES.map((size) => [
       size,
-      { before: modelP95(size, BEFORE_PROFILE), now: modelP95(size, CURRENT_PROFILE) },
+      {
+        before: modelP95(size, BEFORE_PROFILE),
+        main: modelP95(size, MAIN_PROFILE),
+        now: modelP95(size, CURRENT_PROFILE),
+        roundStartMain: modelP95(size, MAIN_PROFILE, 'round start'),
+        roundStartNow: modelP95(size, CURRENT_PROFILE, 'round start'),
+      },
     ]),
   ),
   physicsStepMedianMsAt256: Number((physics256?.medianMs ?? Number.NaN).toFixed(4)),

@@ -13,9 +13,17 @@ import {
 } from '@decla-red/game-core';
 import { describe, expect, it } from 'vitest';
 import { CADENCE, duePatchMessages, onAnyScreen } from '../src/room/cadence.js';
-import { degrees, directionsFor, eventsFor, inView } from '../src/room/fanout.js';
+import {
+  compactEvent,
+  degrees,
+  directionsFor,
+  eventsFor,
+  inView,
+  MAX_NEARBY_EVENTS_PER_PATCH,
+} from '../src/room/fanout.js';
 import { metadataChanged, roomMetadata } from '../src/room/metadata.js';
 import { StateSync, writeCharacter, writeProjectile } from '../src/room/state-sync.js';
+import { projectileWanted } from '../src/room/visibility.js';
 
 describe('StateSync', () => {
   it('writes characters on a screen every patch, the rest at the off-screen cadence', () => {
@@ -161,6 +169,72 @@ describe('fan-out', () => {
     const edge = (rect.width * VIEW_MARGIN) / 2;
     expect(inView(rect, edge - 1, 0)).toBe(true);
     expect(inView(rect, edge + 1, 0)).toBe(false);
+  });
+
+  it('keeps at most the nearest nearby events per patch, never capping own or global ones', () => {
+    const shot = (i: number, shooterId = `s${i}`) =>
+      ({ type: 'shot', tick: 1, shooterId, projectileId: i, x: i * 10, y: 0, strength: 40 }) as const;
+    const crowd = Array.from({ length: MAX_NEARBY_EVENTS_PER_PATCH + 5 }, (_, i) => shot(i + 1));
+    const own = shot(400, 'me');
+    const kill = { type: 'kill', tick: 1, killerId: 'x', victimId: 'y', team: 0 } as const;
+    const kept = eventsFor(sim, [...crowd.reverse(), own, kill], rect, 'me');
+    const nearby = kept.filter((e) => e.type === 'shot' && e.shooterId !== 'me');
+    expect(nearby).toHaveLength(MAX_NEARBY_EVENTS_PER_PATCH);
+    // The nearest to the view centre (x = 10, 20, ...), in their original order.
+    expect(nearby.map((e) => (e as { x: number }).x)).toEqual(
+      Array.from({ length: MAX_NEARBY_EVENTS_PER_PATCH }, (_, i) => (MAX_NEARBY_EVENTS_PER_PATCH - i) * 10),
+    );
+    expect(kept).toContain(own);
+    expect(kept).toContain(kill);
+  });
+
+  it('sends shooter-only fields to the shooter alone', () => {
+    const shot = {
+      type: 'shot',
+      tick: 9,
+      shooterId: 'me',
+      projectileId: 4,
+      x: 1.4,
+      y: 2,
+      strength: 40,
+      shotId: 7,
+    } as const;
+    const hit = {
+      type: 'hit',
+      tick: 9,
+      projectileId: 4,
+      shooterId: 'me',
+      targetId: 'you',
+      damage: 30.6,
+      x: 1,
+      y: 2,
+    } as const;
+    expect(compactEvent(shot, 'me')).toEqual({ ...shot, x: 1 });
+    expect(compactEvent(shot, 'other')).toEqual({ type: 'shot', shooterId: 'me', x: 1, y: 2, strength: 40 });
+    const { tick: _t, ...ownHit } = hit;
+    expect(compactEvent(hit, 'me')).toEqual({ ...ownHit, damage: 31 });
+    expect(compactEvent(hit, 'you')).toEqual({
+      type: 'hit',
+      shooterId: 'me',
+      targetId: 'you',
+      damage: 31,
+      x: 1,
+      y: 2,
+    });
+  });
+
+  it('sends a projectile in the view margin only while it flies towards the screen', () => {
+    const screen = { x: 0, y: 0, width: 1000, height: 800 };
+    const p = (x: number, y: number, vx: number, vy: number) =>
+      ({ id: 1, ownerId: 'x', team: 0, x, y, vx, vy, r: 20, strength: 30, bounces: 0 }) as const;
+    expect(projectileWanted(screen, p(0, 0, 2500, 0), false)).toBe(true);
+    expect(projectileWanted(screen, p(540, 0, 2500, 0), false)).toBe(false);
+    expect(projectileWanted(screen, p(540, 0, -2500, 0), false)).toBe(true);
+    expect(projectileWanted(screen, p(-540, 0, -10, 0), false)).toBe(false);
+    expect(projectileWanted(screen, p(0, 430, 0, 2500), false)).toBe(false);
+    expect(projectileWanted(screen, p(0, -430, 0, 2500), false)).toBe(true);
+    // Already sent: kept until it leaves the margin, so it never blinks out mid-flight.
+    expect(projectileWanted(screen, p(540, 0, 2500, 0), true)).toBe(true);
   });
 
   it('splits off-screen directions into allies and enemies in whole degrees', () => {

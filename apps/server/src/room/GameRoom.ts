@@ -250,7 +250,7 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
       // `joinOrCreate` resolves still see it.
       if (session.needsWelcome) this.welcome(session);
       const { rect, offscreen } = this.updateInterest(session);
-      const mine = eventsFor(this.sim, events, rect, session.id).map(compactEvent);
+      const mine = eventsFor(this.sim, events, rect, session.id).map((e) => compactEvent(e, session.id));
       if (mine.length > 0) session.client.send(ServerMessage.events, mine);
       if (due.directions) {
         const team = this.sim.character(session.id)?.team ?? 0;
@@ -299,7 +299,9 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
   private updateInterest(session: Session) {
     const rect = this.viewRectOf(session);
     const seen = this.sim.viewFor(rect);
-    session.interest.update(visibleEntities(this.state, seen, session.id));
+    session.interest.update(
+      visibleEntities(this.state, seen, session.id, rect, (e) => session.interest.sees(e)),
+    );
     return { rect, offscreen: seen.offscreen };
   }
 

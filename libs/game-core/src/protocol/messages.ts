@@ -36,7 +36,10 @@ export const ServerMessage = {
   directions: 'directions',
   /**
    * Game events since the last patch, as an array of game-core `SimEvent`s: those near you (shot,
-   * hit, respawn, point) and those of global interest (kill, captured, roundEnd, roundStart).
+   * hit, respawn, point; at most the 6 nearest per patch), every one about you, and those of global
+   * interest (kill, captured, roundEnd, roundStart). Amounts and coordinates are whole numbers and
+   * `tick` is left out, except on your own shots; others' `shot` and `hit` events come without
+   * `projectileId` and `shotId`, which only their shooter matches.
    */
   events: 'events',
   /** Planet owners and your allies' positions for the minimap, once a second. */
