@@ -1,8 +1,5 @@
-import { type Client, CloseCode, ErrorCode, Room, type RoomException, ServerError } from '@colyseus/core';
-import { Encoder } from '@colyseus/schema';
+import { type Client, ErrorCode, Room, type RoomException, ServerError } from '@colyseus/core';
 import {
-  ClientMessage,
-  clampViewArea,
   createSimulation,
   GameState,
   SelfState,
@@ -12,8 +9,6 @@ import {
   type Simulation,
   type ViewRect,
   validateJoinOptions,
-  viewFocus,
-  type WelcomeMessage,
 } from '@decla-red/game-core';
 import {
   type GameRoomOptions,
@@ -22,30 +17,26 @@ import {
 } from '../config/room-options.js';
 import { gameMetrics } from '../http/metrics.js';
 import { serverLogger } from '../lifecycle/logger.js';
-import { duePatchMessages, phaseOf } from './cadence.js';
-import { compactEvent, directionsFor, eventsFor } from './fanout.js';
+import { phasedPatchTimer } from './cadence.js';
+import {
+  type ClientsContext,
+  patchClients,
+  sentBytesByKind,
+  sentBytesBySession,
+  updateInterest,
+  viewRectOf,
+} from './clients.js';
 import { FaultLog } from './faults.js';
-import { type InboxType, receive, strike } from './inbox.js';
+import { listenToClients } from './inbox.js';
 import { applyInputSteps } from './input-steps.js';
-import { metadataChanged, type RoomMetadata, roomMetadata } from './metadata.js';
-import { minimapFor } from './minimap.js';
+import { RoomListing } from './listing.js';
+import type { RoomMetadata } from './metadata.js';
+import { keepsSeat, markAway, markBack } from './presence.js';
 import { MAX_MESSAGES_PER_SECOND } from './rate-limit.js';
 import { serverSideOptions } from './server-options.js';
 import { Session } from './session.js';
 import { SimClock } from './sim-clock.js';
 import { StateSync } from './state-sync.js';
-import { visibleEntities } from './visibility.js';
-
-/**
- * Close codes after which a dropped client gets no reconnection window: 4002 is how Colyseus and
- * this room drop floods and invalid frames; 4001 is a server shutdown (the room is going away). (An oversized frame shows up as 1006, like a network
- * loss, so it keeps its window; it can do nothing with it but come back politely.)
- */
-const NO_RECONNECT_CODES = new Set<number>([CloseCode.WITH_ERROR, CloseCode.SERVER_SHUTDOWN]);
-
-// A 256-player room's first full state (every PlayerInfo) outgrows schema's 8 KB default encode
-// buffer; raise it once (only ever upwards, so a host's own larger setting stays).
-Encoder.BUFFER_SIZE = Math.max(Encoder.BUFFER_SIZE, 64 * 1024);
 
 /**
  * The decla.red room: thin glue between Colyseus and the game-core {@link Simulation}. The
@@ -70,12 +61,16 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
   /** Timing of the fixed steps (for metrics and the benchmark). */
   readonly stepClock = new SimClock();
   private sync!: StateSync;
+  /** What the per-client patch work reads (clients.ts). */
+  private ctx!: ClientsContext;
   private readonly sessions = new Map<string, Session>();
   private pending: SimEvent[] = [];
   private patches = 0;
   private readonly metrics = gameMetrics();
-  private lastMetadata: RoomMetadata | undefined;
-  private lastBots = 0;
+  // Redis may be away; the listing is re-registered when it is back (see lifecycle/redis.ts).
+  private readonly listing = new RoomListing(this.metrics, (next) =>
+    this.setMetadata(next).catch((error: unknown) => this.faults.report('setMetadata', error)),
+  );
   private patchPhase: NodeJS.Timeout | undefined;
   private log = serverLogger();
   private faults = new FaultLog(this.log);
@@ -90,36 +85,28 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     this.faults = new FaultLog(this.log);
     const { seed, worldSize, scoreLimit, botCount, physicsRate, patchRate } = this.config;
     this.maxClients = this.config.playerLimit;
-    // Rooms created together would otherwise encode their patches in the same instant: start each
-    // room's patch timer at its own phase so one process's patches spread over the interval.
-    const patchMs = 1000 / patchRate;
     this.patchRate = null;
-    this.patchPhase = setTimeout(
-      () => {
-        try {
-          this.patchRate = patchMs;
-        } catch (error) {
-          this.faults.report('patch timer', error);
-        }
+    this.patchPhase = phasedPatchTimer(
+      this.roomId,
+      patchRate,
+      (ms) => {
+        this.patchRate = ms;
       },
-      phaseOf(this.roomId, patchMs),
+      (error) => this.faults.report('patch timer', error),
     );
     this.maxMessagesPerSecond = MAX_MESSAGES_PER_SECOND;
     this.sim = createSimulation({ seed, worldSize, scoreLimit, botCount, stepHz: physicsRate });
     applyInputSteps(this.sim, this.sessions);
     this.sync = new StateSync(this.state, this.sim);
+    this.ctx = { sim: this.sim, state: this.state, config: this.config };
     this.sync.sync();
     this.metrics.rooms.inc();
     this.refreshMetadata();
     // The timer only decides how many fixed steps are due; never less often than the patch rate.
     const tickMs = Math.min(1000 / 60, 1000 / patchRate);
     this.setSimulationInterval((deltaMs) => this.tick(deltaMs), tickMs);
-    this.onMessage(ClientMessage.input, (client, message) => this.handle(client, 'input', message));
-    this.onMessage(ClientMessage.view, (client, message) => this.handle(client, 'view', message));
-    this.onMessage(ClientMessage.clientStats, (client, message) =>
-      this.handle(client, 'clientStats', message),
-    );
-    this.onMessage('*', (client, type) => this.reject(client, String(type), 'unknown message type'));
+    // Every message type, and any unknown one, goes through the inbox's checks (inbox.ts).
+    listenToClients(this, { sim: this.sim, metrics: this.metrics }, this.sessions);
   }
 
   override onJoin(client: Client, options: unknown): void {
@@ -136,7 +123,7 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     this.sessions.set(client.sessionId, session);
     this.metrics.clients.inc();
     this.sync.sync();
-    this.updateInterest(session);
+    updateInterest(this.ctx, session);
     this.refreshMetadata();
     this.log.info({ sessionId: client.sessionId, name: join.value.playerName }, 'player joined');
   }
@@ -144,30 +131,21 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
   override onDrop(client: Client, code?: number): void {
     const session = this.sessions.get(client.sessionId);
     if (!session) return;
-    session.connected = false;
+    markAway(this.sim, this.state, session);
     this.metrics.clients.dec();
-    // Stand still while away; the character stays in the world and keeps team and score.
-    session.inputs.clear();
-    this.sim.setInput(session.id, { move: { x: 0, y: 0 }, aim: { x: 0, y: 0 }, shoot: false });
-    const player = this.state.players.get(session.id);
-    if (player) player.connected = false;
     this.log.info({ sessionId: client.sessionId, code }, 'player dropped');
-    // Dropped for abuse, or the server is going away: no seat kept for a comeback.
-    if (code !== undefined && NO_RECONNECT_CODES.has(code)) return;
-    if (this.config.reconnectSeconds > 0) {
-      // Rejects when the window ends or the room is disposing; either way the seat is simply gone.
-      this.allowReconnection(client, this.config.reconnectSeconds).catch(() => {});
-    }
+    // Dropped for abuse, or the server is going away: no seat kept for a comeback (presence.ts).
+    if (!keepsSeat(code) || this.config.reconnectSeconds <= 0) return;
+    // Rejects when the window ends or the room is disposing; either way the seat is simply gone.
+    this.allowReconnection(client, this.config.reconnectSeconds).catch(() => {});
   }
 
   override onReconnect(client: Client): void {
     const session = this.sessions.get(client.sessionId);
     if (!session) return;
-    session.bind(client);
+    markBack(this.state, session, client);
     this.metrics.clients.inc();
-    const player = this.state.players.get(session.id);
-    if (player) player.connected = true;
-    this.updateInterest(session);
+    updateInterest(this.ctx, session);
   }
 
   override onLeave(client: Client): void {
@@ -195,7 +173,7 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     // onCreate refused (bad options or the room limit): nothing was counted.
     if (!this.sim) return;
     this.metrics.rooms.dec();
-    this.metrics.bots.dec(this.lastBots);
+    this.listing.release();
     for (const session of this.sessions.values()) {
       if (session.connected) this.metrics.clients.dec();
       session.interest.dispose();
@@ -230,7 +208,7 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     for (const event of events) this.pending.push(event);
   }
 
-  /** Patch-rate work: mirror the simulation, move each view, fan out events and directions. */
+  /** Patch-rate work: mirror the simulation, then each client's view, events and messages (clients.ts). */
   override onBeforePatch(): void {
     const screens: ViewRect[] = [];
     for (const s of this.sessions.values()) if (s.connected) screens.push(this.viewRectOf(s));
@@ -239,26 +217,7 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     this.state.tick = this.sim.tick;
     const events = this.pending;
     this.pending = [];
-    // Arrows and minimap at their own rates (room/cadence.ts).
-    const due = duePatchMessages(this.patches++, this.config.patchRate);
-    const minimap = due.minimap ? minimapFor(this.sim) : null;
-    for (const session of this.sessions.values()) {
-      if (!session.connected) continue;
-      const info = this.state.players.get(session.id);
-      if (info && info.ping !== session.ping) info.ping = Math.min(65535, session.ping);
-      // Sent with the first patch, not in onJoin, so a client's handlers registered right after
-      // `joinOrCreate` resolves still see it.
-      if (session.needsWelcome) this.welcome(session);
-      const { rect, offscreen } = this.updateInterest(session);
-      const mine = eventsFor(this.sim, events, rect, session.id).map((e) => compactEvent(e, session.id));
-      if (mine.length > 0) session.client.send(ServerMessage.events, mine);
-      if (due.directions) {
-        const team = this.sim.character(session.id)?.team ?? 0;
-        session.client.send(ServerMessage.directions, directionsFor(offscreen, team));
-      }
-      if (minimap)
-        session.client.send(ServerMessage.minimap, minimap[this.sim.character(session.id)?.team ?? 0]);
-    }
+    patchClients(this.ctx, this.sessions.values(), events, this.patches++);
     this.refreshMetadata();
   }
 
@@ -269,86 +228,21 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
 
   /** Bytes sent so far to each connected client by session id (per-client percentiles in tools). */
   sentBytesBySession(): Map<string, number> {
-    const out = new Map<string, number>();
-    for (const [id, s] of this.sessions) if (s.connected) out.set(id, s.sent.patch + s.sent.message);
-    return out;
+    return sentBytesBySession(this.sessions);
   }
 
   /** Bytes sent so far to connected clients, summed by kind (state patches vs messages). */
   sentBytesByKind(): { patch: number; message: number } {
-    const out = { patch: 0, message: 0 };
-    for (const s of this.sessions.values()) {
-      if (!s.connected) continue;
-      out.patch += s.sent.patch;
-      out.message += s.sent.message;
-    }
-    return out;
+    return sentBytesByKind(this.sessions.values());
   }
 
-  /** The client's view rectangle: its bounded size around its own character. */
+  /** The client's view rectangle: its bounded size around its own character (or its killer's). */
   viewRectOf(session: Session): ViewRect {
-    const focus = viewFocus(this.sim, session.id);
-    return clampViewArea({
-      x: focus?.x ?? 0,
-      y: focus?.y ?? 0,
-      width: session.interest.width,
-      height: session.interest.height,
-    });
+    return viewRectOf(this.sim, session);
   }
 
-  private updateInterest(session: Session) {
-    const rect = this.viewRectOf(session);
-    const seen = this.sim.viewFor(rect);
-    session.interest.update(
-      visibleEntities(this.state, seen, session.id, rect, (e) => session.interest.sees(e)),
-    );
-    return { rect, offscreen: seen.offscreen };
-  }
-
-  private welcome(session: Session): void {
-    session.needsWelcome = false;
-    const rect = this.viewRectOf(session);
-    const message: WelcomeMessage = {
-      characterId: session.id,
-      team: this.sim.character(session.id)?.team ?? 0,
-      viewWidth: rect.width,
-      viewHeight: rect.height,
-      physicsRate: this.config.physicsRate,
-      patchRate: this.config.patchRate,
-    };
-    session.client.send(ServerMessage.welcome, message);
-  }
-
-  /** Validates and applies one client message (inbox.ts); anything wrong is a strike, never thrown. */
-  private handle(client: Client, type: InboxType, message: unknown): void {
-    const session = this.sessions.get(client.sessionId);
-    if (!session) return;
-    const problem = receive({ sim: this.sim, metrics: this.metrics }, session, type, message, Date.now());
-    if (problem !== null) this.reject(client, type, problem);
-  }
-
-  /** An invalid message: a strike (inbox.ts), which closes the client with 4002 once they overflow. */
-  private reject(client: Client, type: string, reason: string): void {
-    const session = this.sessions.get(client.sessionId);
-    strike({ sim: this.sim, metrics: this.metrics }, session, type, reason, Date.now());
-  }
-
-  /** Persists the lobby listing when something shown there changed. */
+  /** Persists the lobby listing when something shown there changed (listing.ts). */
   private refreshMetadata(): void {
-    const bots = this.sim.characters.filter((c) => c.isBot).length;
-    this.metrics.bots.inc(bots - this.lastBots);
-    this.lastBots = bots;
-    const next = roomMetadata({
-      name: this.config.name,
-      bots,
-      round: this.sim.round.number,
-      phase: this.sim.round.phase,
-      scores: this.sim.scores,
-      scoreLimit: this.config.scoreLimit,
-    });
-    if (!metadataChanged(this.lastMetadata, next)) return;
-    this.lastMetadata = next;
-    // Redis may be away; the listing is re-registered when it is back (see lifecycle/redis.ts).
-    this.setMetadata(next).catch((error: unknown) => this.faults.report('setMetadata', error));
+    this.listing.refresh(this.sim, this.config.name, this.config.scoreLimit);
   }
 }

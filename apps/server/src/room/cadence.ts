@@ -61,3 +61,28 @@ export function phaseOf(roomId: string, periodMs: number): number {
   for (let i = 0; i < roomId.length; i++) hash = (hash * 31 + roomId.charCodeAt(i)) >>> 0;
   return hash % Math.max(1, Math.floor(periodMs));
 }
+
+/**
+ * Starts a room's patch timer at its own phase: rooms created together would otherwise encode
+ * their patches in the same instant, so each waits {@link phaseOf} its id before `start(periodMs)`
+ * (which sets Colyseus' patch rate). `report` gets anything `start` throws (a timer callback must
+ * not throw into the process).
+ */
+export function phasedPatchTimer(
+  roomId: string,
+  patchRate: number,
+  start: (periodMs: number) => void,
+  report: (error: unknown) => void,
+): NodeJS.Timeout {
+  const periodMs = 1000 / patchRate;
+  return setTimeout(
+    () => {
+      try {
+        start(periodMs);
+      } catch (error) {
+        report(error);
+      }
+    },
+    phaseOf(roomId, periodMs),
+  );
+}

@@ -1,5 +1,6 @@
-import { CloseCode } from '@colyseus/core';
+import { type Client, CloseCode, type Room } from '@colyseus/core';
 import {
+  ClientMessage,
   ClientMessageSchemas,
   clampViewArea,
   ServerMessage,
@@ -99,4 +100,27 @@ function validated(
     ctx.metrics.clientDistanceScale.observe(distanceScale);
     ctx.metrics.clientLightsScale.observe(lightsScale);
   };
+}
+
+/**
+ * Registers the room's message handlers: each known type is validated and applied ({@link
+ * receive}), anything invalid or of an unknown type is a strike ({@link strike}); never throws.
+ */
+export function listenToClients(
+  room: Pick<Room, 'onMessage'>,
+  ctx: InboxContext,
+  sessions: ReadonlyMap<string, Session>,
+): void {
+  const reject = (client: Client, type: string, reason: string) =>
+    strike(ctx, sessions.get(client.sessionId), type, reason, Date.now());
+  const handle = (type: InboxType) => (client: Client, message: unknown) => {
+    const session = sessions.get(client.sessionId);
+    if (!session) return;
+    const problem = receive(ctx, session, type, message, Date.now());
+    if (problem !== null) reject(client, type, problem);
+  };
+  room.onMessage(ClientMessage.input, handle('input'));
+  room.onMessage(ClientMessage.view, handle('view'));
+  room.onMessage(ClientMessage.clientStats, handle('clientStats'));
+  room.onMessage('*', (client, type) => reject(client, String(type), 'unknown message type'));
 }

@@ -1,3 +1,4 @@
+import { Encoder } from '@colyseus/schema';
 import {
   ANGLE_SCALE,
   CharacterState,
@@ -15,6 +16,10 @@ import {
   type ViewRect,
 } from '@decla-red/game-core';
 import { CADENCE, type Cadence, onAnyScreen } from './cadence.js';
+
+// A 256-player room's first full state (every PlayerInfo) outgrows schema's 8 KB default encode
+// buffer; raise it once (only ever upwards, so a host's own larger setting stays).
+Encoder.BUFFER_SIZE = Math.max(Encoder.BUFFER_SIZE, 64 * 1024);
 
 const clampInt = (value: number, min: number, max: number) => Math.max(min, Math.min(max, Math.round(value)));
 
