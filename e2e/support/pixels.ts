@@ -70,3 +70,26 @@ export function distinctColors(pixels: Pixels, step = 8): number {
   }
   return seen.size;
 }
+
+/**
+ * Mean brightness gain ((r + g + b) / 3, negative changes count as 0) from `before` to `after`
+ * inside the disc of radius `r` around (x, y), element pixels: how much a light added there.
+ */
+export function brightnessGain(before: Pixels, after: Pixels, x: number, y: number, r: number): number {
+  let sum = 0;
+  let n = 0;
+  const y0 = Math.max(0, Math.floor(y - r));
+  const y1 = Math.min(before.height - 1, Math.ceil(y + r));
+  const x0 = Math.max(0, Math.floor(x - r));
+  const x1 = Math.min(before.width - 1, Math.ceil(x + r));
+  for (let py = y0; py <= y1; py++) {
+    for (let px = x0; px <= x1; px++) {
+      if ((px + 0.5 - x) ** 2 + (py + 0.5 - y) ** 2 > r * r) continue;
+      const i = (py * before.width + px) * 4;
+      const lum = (p: Pixels) => (p.data[i]! + p.data[i + 1]! + p.data[i + 2]!) / 3;
+      sum += Math.max(0, lum(after) - lum(before));
+      n++;
+    }
+  }
+  return n > 0 ? sum / n : 0;
+}

@@ -24,6 +24,8 @@ export interface GameTestHook {
   /** Id (the shareable room code) of the joined room, or null in the lobby. */
   roomId(): string | null;
   rtt(): number;
+  /** Own shots in flight in the client's prediction, and how many the server matched or refused. */
+  predictedShots(): { inFlight: number; matched: number; refused: number };
   stats: typeof renderStats;
   /** Closes the socket like a network drop; `spoil` also breaks the reconnection token so it fails. */
   dropConnection(spoil?: boolean): void;
@@ -37,6 +39,10 @@ export function installTestHook(services: Services): void {
     selfId: () => services.session?.selfId ?? null,
     roomId: () => services.session?.room.roomId ?? null,
     rtt: () => services.session?.rtt ?? 0,
+    predictedShots: () => {
+      const shots = services.session?.shots;
+      return { inFlight: shots?.size ?? 0, matched: shots?.matched ?? 0, refused: shots?.refused ?? 0 };
+    },
     stats: renderStats,
     dropConnection: (spoil = false) => {
       const room = services.session?.room;

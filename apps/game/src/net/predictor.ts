@@ -104,6 +104,20 @@ export class Predictor {
     return { x: this.offsetX, y: this.offsetY };
   }
 
+  /**
+   * What an offset of `length` fades to over `dtMs`: exponentially over `smoothingMs`, never faster
+   * than `maxCorrectionSpeed`. Own shots carry the drawn offset they left with by the same law, so
+   * they stay at the drawn muzzle (shot-predictor.ts).
+   */
+  fadedLength(length: number, dtMs: number): number {
+    const dt = Math.max(0, dtMs);
+    const fade = Math.min(
+      length * (1 - Math.exp(-dt / this.smoothingMs)),
+      (this.maxCorrectionSpeed * dt) / 1000,
+    );
+    return length - fade;
+  }
+
   /** True once the first server state placed the body. */
   get active(): boolean {
     return this.started;
@@ -117,11 +131,7 @@ export class Predictor {
     if (dt > 0) this.stepper.advance(input, dt);
     const length = Math.hypot(this.offsetX, this.offsetY);
     if (length > 0) {
-      const fade = Math.min(
-        length * (1 - Math.exp(-dt / this.smoothingMs)),
-        (this.maxCorrectionSpeed * dt) / 1000,
-      );
-      const k = (length - fade) / length;
+      const k = this.fadedLength(length, dt) / length;
       this.offsetX *= k;
       this.offsetY *= k;
     }

@@ -191,7 +191,7 @@ export class GameSession {
     // The tick the remote characters are drawn at: the server tests our shots against that moment.
     const viewTick = this.buffer.tickAt(now);
     const stepper = predictor?.stepper as CoreStepper | undefined;
-    const fired = this.shots.step(now, stepper, this.selfId, this.team, this.rtt, predictor?.offset);
+    const fired = this.shots.step(now, stepper, this.selfId, this.team, this.rtt, predictor ?? undefined);
     for (const e of fired) if (e.shotId !== undefined) this.inputPacer.fire(e.shotId, viewTick);
     if (fired.length > 0) for (const listener of this.eventListeners) listener(fired, this.selfId);
     const message = this.inputPacer.offer(now, { ...move, shoot: false }, viewTick);

@@ -1,5 +1,6 @@
 import type { Projectile, ShotEvent, SimEvent } from '@decla-red/game-core';
 import type { ProjectileFrame } from '../world/frame.js';
+import { EnergyReconciler } from './energy-reconciler.js';
 
 /*
  * Predicted own shots. The own character fires in the client's private game-core simulation
@@ -32,6 +33,10 @@ interface OwnShot {
   serverTick: number;
   lastX: number;
   lastY: number;
+  /** The drawn character's offset at the muzzle, fading as the character's does. */
+  carryX: number;
+  carryY: number;
+  /** Corrections onto the server's path, fading over {@link SMOOTHING_MS}. */
   offsetX: number;
   offsetY: number;
 }
@@ -42,6 +47,12 @@ const SNAP = 400;
 const SMOOTHING_MS = 80;
 /** Shortest wait for the server's `shot` event before a prediction counts as refused. */
 const MIN_REFUSAL_MS = 150;
+
+/** How far the own character is drawn from its simulated body, and how that fades (a `Predictor`). */
+export interface DrawnOffset {
+  readonly offset: { readonly x: number; readonly y: number };
+  fadedLength(length: number, dtMs: number): number;
+}
 
 /** What the predictor needs of the private simulation (a `CoreStepper`). */
 export interface ShotSource {
@@ -54,7 +65,7 @@ export interface ShotSource {
 export class ShotPredictor {
   private readonly shots: OwnShot[] = [];
   private nextId = 1;
-  private readonly energy: { at: number; value: number }[] = [];
+  private readonly energy = new EnergyReconciler();
   /** Server projectile ids drawn from the prediction (left out of the remote ones). */
   readonly claimed = new Set<string>();
   /** Predictions dropped as refused and matched to the server's, for diagnostics and tests. */
@@ -64,10 +75,12 @@ export class ShotPredictor {
   lastError = 0;
 
   private lastUpdate = Number.NaN;
+  private drawn: DrawnOffset | undefined;
 
   /**
    * Per frame, after the private simulation advanced: takes the shots it fired (their `shot`
    * events are returned, for sound and for the input frame) and fades and drops as {@link update}.
+   * `drawn` is the own character's drawn offset (the predictor): shots leave the drawn muzzle.
    */
   step(
     now: number,
@@ -75,10 +88,11 @@ export class ShotPredictor {
     selfId: string,
     team: number,
     rttMs: number,
-    drawnOffset: { x: number; y: number } = { x: 0, y: 0 },
+    drawn?: DrawnOffset,
   ): ShotEvent[] {
+    this.drawn = drawn;
     const fresh = source?.newShots() ?? [];
-    const events = fresh.length > 0 ? this.fired(now, fresh, selfId, team, drawnOffset) : [];
+    const events = fresh.length > 0 ? this.fired(now, fresh, selfId, team, drawn?.offset) : [];
     this.update(now, Number.isNaN(this.lastUpdate) ? 0 : now - this.lastUpdate, rttMs);
     this.lastUpdate = now;
     return events;
@@ -87,7 +101,7 @@ export class ShotPredictor {
   /**
    * Takes the projectiles the own character just fired; returns their `shot` events (sound).
    * `drawnOffset` is how far the own character is drawn from its simulated body (the predictor's
-   * fading correction): the shot leaves the drawn muzzle and the difference fades with it.
+   * fading correction): the shot leaves the drawn muzzle and the difference fades like it.
    */
   fired(
     now: number,
@@ -110,8 +124,10 @@ export class ShotPredictor {
         serverTick: 0,
         lastX: Number.NaN,
         lastY: Number.NaN,
-        offsetX: drawnOffset.x,
-        offsetY: drawnOffset.y,
+        carryX: drawnOffset.x,
+        carryY: drawnOffset.y,
+        offsetX: 0,
+        offsetY: 0,
       });
       events.push({
         type: 'shot',
@@ -160,7 +176,7 @@ export class ShotPredictor {
   ): void {
     if (!source) return;
     this.correct(tick, source.sim.tick, source.sim.dt, server);
-    if (self) source.nudgeEnergy(this.energyCorrection(now, source.energy, self.energy, rttMs));
+    if (self) source.nudgeEnergy(this.energy.correction(now, source.energy, self.energy, rttMs));
   }
 
   /**
@@ -212,6 +228,12 @@ export class ShotPredictor {
       const shot = this.shots[i] as OwnShot;
       shot.offsetX *= fade;
       shot.offsetY *= fade;
+      const carry = Math.hypot(shot.carryX, shot.carryY);
+      if (carry > 0) {
+        const k = this.drawn ? this.drawn.fadedLength(carry, dtMs) / carry : fade;
+        shot.carryX *= k;
+        shot.carryY *= k;
+      }
       const refused = shot.serverId === null && now - shot.firedAt > deadline;
       if (refused) this.refused++;
       if (refused || !shot.projectile.alive) {
@@ -228,25 +250,11 @@ export class ShotPredictor {
       out.push({
         id: `own:${s.id}`,
         team: s.team,
-        x: p.x + s.offsetX,
-        y: p.y + s.offsetY,
+        x: p.x + s.carryX + s.offsetX,
+        y: p.y + s.carryY + s.offsetY,
         strength: p.strength,
       });
     }
-  }
-
-  /**
-   * Energy prediction, reconciled like the body: the server's energy (one round trip old) is
-   * compared with ours of that moment; 30 % of the difference is returned, to add to ours.
-   */
-  energyCorrection(now: number, predicted: number, server: number, rttMs: number): number {
-    const h = this.energy;
-    h.push({ at: now, value: predicted });
-    while (h.length > 2 && (h[0] as { at: number }).at < now - 2000) h.shift();
-    const then = now - rttMs;
-    let past = predicted;
-    for (const e of h) if (e.at <= then) past = e.value;
-    return (server - past) * 0.3;
   }
 
   /** Shots in flight (predicted, matched or not). */
