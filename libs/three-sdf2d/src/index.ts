@@ -50,6 +50,7 @@ export { Shape, type ShapeColorOptions } from './drawables/shape.js';
 export * from './effects/index.js';
 export { GI_UNAVAILABLE_WARNING } from './gi/gi-state.js';
 export { type CascadeLayout, cascadeCount, cascadeLayout, intervalStart } from './gi/layout.js';
+export { builtinLightTypes } from './lights/builtin.js';
 export { defineLight, Light, type LightDescriptor, type LightDescriptorInput } from './lights/descriptor.js';
 export { CircleLight, circleLightDescriptor, Flashlight, flashlightDescriptor } from './lights/lights.js';
 export {
@@ -61,7 +62,7 @@ export {
   spotLightDescriptor,
 } from './lights/more-lights.js';
 export { falloffOrRange, falloffReach, INVISIBLE_LEVEL, LightReach, ReachWindow } from './lights/reach.js';
-export { builtinLightTypes, type Drawable, SdfRenderer, type SdfRendererEventMap } from './renderer.js';
+export { type Drawable, SdfRenderer, type SdfRendererEventMap } from './renderer.js';
 export * from './runtime/index.js';
 export { SdfPass } from './sdf-pass.js';
 export {

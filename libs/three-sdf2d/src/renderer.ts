@@ -1,30 +1,15 @@
-import {
-  type DataTexture,
-  EventDispatcher,
-  SRGBColorSpace,
-  Vector2,
-  type WebGLRenderer,
-  type WebGLRenderTarget,
-} from 'three';
+import { EventDispatcher, SRGBColorSpace, Vector2, type WebGLRenderer, type WebGLRenderTarget } from 'three';
 import { ViewTransform } from './coordinates.js';
 import type { ShapeDescriptor } from './drawables/descriptor.js';
 import type { Shape } from './drawables/shape.js';
-import type { GiLight } from './gi/gi-pass.js';
 import { GiState } from './gi/gi-state.js';
+import { builtinLightTypes } from './lights/builtin.js';
 import type { LightDescriptor } from './lights/descriptor.js';
 import { Light } from './lights/descriptor.js';
-import { circleLightDescriptor, flashlightDescriptor } from './lights/lights.js';
-import {
-  directionalLightDescriptor,
-  lineLightDescriptor,
-  spotLightDescriptor,
-} from './lights/more-lights.js';
-import type { FieldTextures } from './materials/light-material.js';
-import type { LightSums } from './materials/shading-material.js';
-import { DistancePass } from './passes/distance-pass.js';
-import { DistancePlanner } from './passes/distance-plan.js';
-import { FieldTarget, resolveFieldEncoding } from './passes/field-target.js';
+import { FieldStage } from './passes/field-stage.js';
+import { resolveFieldEncoding } from './passes/field-target.js';
 import { LightsPass } from './passes/lights-pass.js';
+import type { Drawable, SdfRendererEventMap } from './renderer-events.js';
 import {
   defaultSettings,
   emptyStats,
@@ -33,36 +18,8 @@ import {
   type SdfRendererOptions,
   type SdfSettings,
 } from './settings.js';
-import { createPaletteTexture, createValueNoiseTexture, updatePalette } from './textures/cpu-textures.js';
 
-/** Anything `add()` accepts. */
-export type Drawable = Shape | Light;
-
-/** Events of {@link SdfRenderer}. */
-export interface SdfRendererEventMap {
-  /** Every queued shader variant finished compiling. */
-  compiled: object;
-  /** Just before a frame's GL work starts (GPU timers hook here). */
-  beforerender: object;
-  /** The distance pass was submitted and the lighting pass is next (per-pass GPU timers). */
-  afterdistance: object;
-  /** GI mode: around each cascade's draw, top cascade (`count − 1`) first (per-cascade timers). */
-  gicascade: { cascade: number; count: number; phase: 'begin' | 'end' };
-  /** A frame was submitted; `stats` is the renderer's live stats object. */
-  render: { stats: SdfFrameStats };
-}
-
-/**
- * Every built-in light type, the default of `options.lights` (one light shader handles any mix).
- * Add user types after them: `lights: [...builtinLightTypes, myLightDescriptor]`.
- */
-export const builtinLightTypes: readonly LightDescriptor[] = [
-  circleLightDescriptor,
-  flashlightDescriptor,
-  spotLightDescriptor,
-  directionalLightDescriptor,
-  lineLightDescriptor,
-];
+export type { Drawable, SdfRendererEventMap };
 
 const size = new Vector2();
 
@@ -89,19 +46,12 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
   readonly shapes = new Set<Shape>();
   readonly lights = new Set<Light>();
   private pixelRatio: number;
-  private field!: FieldTarget;
-  private distance!: DistancePass;
-  private planner!: DistancePlanner;
+  private fields!: FieldStage;
   private lighting!: LightsPass;
-  private palette!: DataTexture;
-  private noise: DataTexture | null = null;
   private readonly lightTypes: readonly LightDescriptor[];
   private readonly paletteSize: number;
   private readonly extraTypes: ShapeDescriptor[];
   private disposed = false;
-  private readonly fieldSize = new Vector2();
-  /** Some visible shape had a relief / a finite height in the last distance pass. */
-  private readonly planFlags = { relief: false, heights: false };
   /** How the field and light sums are stored (resolved from the `fieldEncoding` option). */
   readonly fieldEncoding: FieldEncoding;
   /** GI mode (built per mode; see `settings.globalIllumination`). */
@@ -130,18 +80,14 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
   private build(): void {
     const maxUniforms = this.renderer.capabilities.maxFragmentUniforms;
     const byte = this.fieldEncoding === 'byte';
-    this.field = new FieldTarget(byte, this.gi.built);
-    this.distance = new DistancePass(maxUniforms, byte, this.gi.built);
+    const types = [...this.extraTypes, ...[...this.shapes].map((s) => s.descriptor as ShapeDescriptor)];
+    const compiled = () => this.dispatchEvent({ type: 'compiled' });
+    this.fields = new FieldStage(maxUniforms, byte, this.gi.built, this.paletteSize, types, compiled);
     this.gi.create((cascade, count, phase) =>
       this.dispatchEvent({ type: 'gicascade', cascade, count, phase }),
     );
-    this.planner = new DistancePlanner(this.distance.programs);
     this.lighting = new LightsPass(this.lightTypes, byte);
     this.lighting.setShadowTrace(this.settings.shadowTraceCount, this.settings.secondShadows);
-    this.palette = createPaletteTexture(this.paletteSize);
-    this.distance.programs.frame.setPalette(this.palette, this.paletteSize);
-    for (const t of this.extraTypes) this.distance.programs.register(t);
-    for (const s of this.shapes) this.distance.programs.register(s.descriptor as ShapeDescriptor);
   }
 
   /** Shallow-merges settings (colours and textures are replaced by reference). */
@@ -176,7 +122,7 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
       if (d instanceof Light) this.lights.add(d);
       else {
         this.shapes.add(d);
-        this.distance.programs.register(d.descriptor as ShapeDescriptor);
+        this.fields.register(d.descriptor as ShapeDescriptor);
       }
     }
     return this;
@@ -198,9 +144,8 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
 
   /** Compiles every queued shader variant and the lighting shader in parallel; resolves when ready. */
   async compile(): Promise<void> {
-    const lights = this.lighting.compile(this.renderer);
-    const gi = this.gi.compile(this.renderer);
-    await Promise.all([this.distance.compile(this.renderer, this.field), lights, gi]);
+    const r = this.renderer;
+    await Promise.all([this.fields.compile(r), this.lighting.compile(r), this.gi.compile(r)]);
     this.dispatchEvent({ type: 'compiled' });
   }
 
@@ -223,13 +168,9 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
   }
 
   private disposeGpu(): void {
-    this.field.dispose();
-    this.distance.dispose();
+    this.fields.dispose();
     this.lighting.dispose();
     this.gi.dispose();
-    this.palette.dispose();
-    this.noise?.dispose();
-    this.noise = null;
   }
 
   /**
@@ -258,16 +199,17 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     const clampScale = (v: number) => Math.min(1, Math.max(0.05, v));
     const dScale = toOutput * clampScale(s.distanceScale);
     const lScale = toOutput * clampScale(s.lightsScale);
-    this.field.resize(outW * dScale, outH * dScale);
+    this.fields.field.resize(outW * dScale, outH * dScale);
 
-    this.drawDistance();
+    this.fields.draw(r, this.shapes, this.view, s, stats, this.gi.emitters);
     this.dispatchEvent({ type: 'afterdistance' });
+    const field = this.fields.textures(this.view, s);
 
     const l = this.lighting;
     l.render(
       r,
       {
-        field: this.fieldTextures(),
+        field,
         lights: this.lights,
         view: this.view,
         settings: s,
@@ -277,8 +219,7 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
         // Like three's own materials: encode for the canvas only. A render target holds linear
         // values (an sRGB8 one is encoded by the GPU on write).
         encodeSrgb: !target && r.outputColorSpace === SRGBColorSpace,
-        emission: this.field.emission,
-        globalIllumination: this.gi.pass ? (sums) => this.renderGi(sums, outW) : undefined,
+        ...this.gi.lightInputs(r, field, this.fields.field.emission, outW, s),
       },
       target,
     );
@@ -294,79 +235,8 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
 
     r.setRenderTarget(previousTarget);
     r.autoClear = previousAutoClear;
-    stats.drawCalls = this.distance.draws + l.draws + (this.gi.pass?.draws ?? 0);
+    stats.drawCalls = this.fields.draws + l.draws + this.gi.draws;
     stats.cpuMs = performance.now() - start;
     this.dispatchEvent({ type: 'render', stats });
-  }
-
-  /** The memoised field as the lighting and GI passes read it. */
-  private fieldTextures(): FieldTextures {
-    const field = this.field;
-    this.fieldSize.set(field.target.width, field.target.height);
-    return {
-      color: field.color,
-      distance: field.distance,
-      relief: field.relief,
-      hasRelief: this.planFlags.relief,
-      hasHeights: this.planFlags.heights,
-      used: field.used,
-      size: this.fieldSize,
-      decodeScale: this.distance.decodeScale,
-      viewSize: this.view.size,
-      clampDistance: this.distance.programs.frame.clamp,
-      inverted: this.settings.isWorldInverted,
-    };
-  }
-
-  /** Runs the cascades between the light sums and the shading (GI mode). */
-  private renderGi(sums: LightSums, outputWidth: number): GiLight | null {
-    const pass = this.gi.pass;
-    const emission = this.field.emission;
-    if (!pass || !emission) return null;
-    const s = this.settings;
-    return pass.render(
-      this.renderer,
-      { field: this.fieldTextures(), emission, lightSums: sums, outputWidth, settings: s },
-      s.giIntensity,
-    );
-  }
-
-  private textureFor(name: string) {
-    const given = this.settings.textures[name];
-    if (given) return given;
-    this.noise ??= createValueNoiseTexture();
-    return this.noise;
-  }
-
-  /** Plans the visible shapes into tiles and draws the field. */
-  private drawDistance(): void {
-    const frame = this.distance.programs.frame;
-    updatePalette(this.palette, this.settings.palette);
-    for (const name of frame.textureNames()) frame.setTexture(name, this.textureFor(name));
-    const emitters = this.gi.emitters;
-    emitters?.begin();
-    const plan = this.planner.plan(this.shapes, this.view, this.settings, this.field.used.x, emitters);
-    if (emitters) {
-      emitters.end();
-      frame.u_emitters.value = emitters.texture;
-    }
-    this.distance.render(this.renderer, plan, this.field);
-    this.planFlags.relief = plan.relief;
-    this.planFlags.heights = plan.heights;
-    const stats = Object.assign(this.stats, plan.stats);
-    stats.chunkedTiles = this.distance.chunkedTiles;
-    stats.distanceWidth = this.field.used.x;
-    stats.distanceHeight = this.field.used.y;
-    const programs = this.distance.programs;
-    stats.variantsPending = programs.pendingCount;
-    stats.variantsReady = programs.variants.size - stats.variantsPending;
-    if (programs.hasQueued) {
-      // Variants first needed this frame compile in the background (tiles used ready ones).
-      this.distance.compile(this.renderer, this.field).then(
-        () => this.dispatchEvent({ type: 'compiled' }),
-        // A lost context rejects pending compiles; rebuild() recompiles everything.
-        () => undefined,
-      );
-    }
   }
 }

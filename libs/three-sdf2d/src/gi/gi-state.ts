@@ -1,7 +1,15 @@
-import type { WebGLRenderer } from 'three';
+import type { Texture, WebGLRenderer } from 'three';
+import type { FieldTextures } from '../materials/light-material.js';
+import type { LightSums } from '../materials/shading-material.js';
 import type { SdfFrameStats } from '../settings.js';
 import { EmitterTable } from './emitters.js';
-import { type CascadeListener, GiPass } from './gi-pass.js';
+import { type CascadeListener, type GiLight, GiPass, type GiSettings } from './gi-pass.js';
+
+/** What the light pass takes from GI each frame (both absent when GI is off). */
+export interface GiLightInputs {
+  readonly emission: Texture | null;
+  readonly globalIllumination: ((sums: LightSums) => GiLight | null) | undefined;
+}
 
 /** Said once per renderer when GI is asked for where it cannot run. */
 export const GI_UNAVAILABLE_WARNING =
@@ -48,6 +56,38 @@ export class GiState {
 
   compile(renderer: WebGLRenderer): Promise<unknown> {
     return this.pass?.compile(renderer) ?? Promise.resolve();
+  }
+
+  /**
+   * The light pass's GI inputs for one frame: the field's emission, and a hook that runs the
+   * cascades between the light sums and the shading.
+   */
+  lightInputs(
+    renderer: WebGLRenderer,
+    field: FieldTextures,
+    emission: Texture | null,
+    outputWidth: number,
+    settings: GiSettings & { readonly giIntensity: number },
+  ): GiLightInputs {
+    const pass = this.pass;
+    return {
+      emission,
+      globalIllumination: pass
+        ? (lightSums) =>
+            emission
+              ? pass.render(
+                  renderer,
+                  { field, emission, lightSums, outputWidth, settings },
+                  settings.giIntensity,
+                )
+              : null
+        : undefined,
+    };
+  }
+
+  /** Draw calls of the last frame's GI. */
+  get draws(): number {
+    return this.pass?.draws ?? 0;
   }
 
   /** Copies the last frame's GI numbers into `stats`. */
