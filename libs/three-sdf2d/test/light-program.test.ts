@@ -1,10 +1,10 @@
 import { Color, Vector2 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { ViewTransform } from '../src/coordinates.js';
+import { builtinLightTypes } from '../src/lights/builtin.js';
 import { LightBuffer } from '../src/lights/light-buffer.js';
 import { CircleLight } from '../src/lights/lights.js';
 import { LineLight, SpotLight } from '../src/lights/more-lights.js';
-import { builtinLightTypes } from '../src/renderer.js';
 import { lightFragmentShader, texelArguments } from '../src/shaders/light-glsl.js';
 
 const circle = builtinLightTypes.findIndex((t) => t.name === 'circleLight');
