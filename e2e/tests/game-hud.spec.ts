@@ -129,6 +129,7 @@ test('a private room stays out of the lobby and a friend joins it by the invite 
   await quickPlay(page, 'Create private room');
   await page.getByRole('button', { name: 'Settings' }).click();
   await expect(page.getByTestId('private-room')).toBeVisible();
+  await expect(page.getByTestId('private-badge')).toBeVisible();
   const code = (await page.getByTestId('room-code').textContent()) ?? '';
   expect(code).toMatch(/^[A-Za-z0-9_-]{4,32}$/);
   await page.screenshot({ path: test.info().outputPath('private-room-settings.png') });
@@ -152,5 +153,11 @@ test('a private room stays out of the lobby and a friend joins it by the invite 
       timeout: 60_000,
     })
     .toContain('Host');
+  // The friend's HUD says the room is private too (the server's welcome tells everyone in it).
+  await expect(friend.page.getByTestId('private-badge')).toBeVisible();
+  await expect(friend.page.getByTestId('net-status')).toContainText(/^Private room · /);
+  await friend.page.getByRole('button', { name: 'Settings' }).click();
+  await expect(friend.page.getByTestId('private-room')).toBeVisible();
+  await friend.page.screenshot({ path: test.info().outputPath('private-room-friend.png') });
   await friend.context.close();
 });

@@ -1,5 +1,6 @@
 import { matchMaker } from '@colyseus/core';
 import { ColyseusSDK, type Room } from '@colyseus/sdk';
+import type { WelcomeMessage } from '@decla-red/game-core';
 import { afterEach, describe, expect, it } from 'vitest';
 import { listRooms } from '../src/http/routes.js';
 import { startTestGame, type TestGame, until } from './helpers.js';
@@ -43,6 +44,15 @@ describe('private rooms by code', () => {
     // The code does.
     const friend = await enter(t, hostRoom.roomId);
     expect(friend.roomId).toBe(hostRoom.roomId);
+    // The friend is told the room is private (its HUD says so), a quick player that theirs is not.
+    const welcomeOf = (room: Room) =>
+      new Promise<WelcomeMessage>((resolve) => room.onMessage('welcome', resolve));
+    const [friendWelcome, publicWelcome] = await Promise.all([
+      welcomeOf(friend),
+      welcomeOf(await enter(t, 'public')),
+    ]);
+    expect(friendWelcome.privateRoom).toBe(true);
+    expect(publicWelcome.privateRoom).toBe(false);
     await until(
       () => matchMaker.getLocalRoomById(hostRoom.roomId)?.clients.length === 2,
       3000,

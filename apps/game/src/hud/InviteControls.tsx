@@ -6,8 +6,8 @@ import { useGameStore } from '../store/context.js';
 /**
  * The room code and a button that copies the invite link (`?room=<code>`): a friend who opens it
  * lands in the lobby with "Join your friend's room" ready. Without clipboard access the link is
- * shown selected so it can be copied by hand. A room this player opened privately says so: it is
- * in no listing, so the code or the link is the only way in.
+ * shown selected so it can be copied by hand. A private room says so (to the friends who joined it
+ * too): it is in no listing, so the code or the link is the only way in.
  */
 export function InviteControls() {
   const services = useServices();

@@ -215,7 +215,7 @@ describe('HUD', () => {
     expect(screen.getAllByRole('table')).toHaveLength(2);
   });
 
-  it('reads out ping and server tick health', () => {
+  it('reads out ping, server tick health and a private room', () => {
     const store = createGameStore();
     render(
       <StoreProvider store={store}>
@@ -230,6 +230,12 @@ describe('HUD', () => {
     act(() => store.getState().netMeasured({ serverLoad: 95 }));
     expect(out.textContent).toBe('42 ms · server busy');
     expect(out.classList.contains('poor')).toBe(true);
+    // A private room says so to everyone the server welcomed into it.
+    expect(screen.queryByTestId('private-badge')).toBeNull();
+    act(() => store.getState().welcomed(true));
+    expect(out.textContent).toBe('Private room · 42 ms · server busy');
+    act(() => store.getState().welcomed(false));
+    expect(screen.queryByTestId('private-badge')).toBeNull();
   });
 });
 

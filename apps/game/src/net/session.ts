@@ -77,6 +77,7 @@ export class GameSession {
     room.onMessage(ServerMessage.welcome, (m: WelcomeMessage) => {
       this.selfId = m.characterId;
       this.team = m.team;
+      store.getState().welcomed(m.privateRoom === true);
     });
     room.onMessage(ServerMessage.directions, (m: DirectionsMessage) => {
       this.directions = m;

@@ -90,7 +90,7 @@ export interface GameStoreState {
   net: NetInfo;
   /** The scoreboard is held open (Tab) or toggled (button on phones). */
   scoreboardOpen: boolean;
-  /** This player opened the room as a private one (unlisted; friends join by its code). */
+  /** The room is private (unlisted; friends join by its code): opened so here, or told by the server. */
   privateRoom: boolean;
 }
 
@@ -103,6 +103,8 @@ export interface GameStoreActions {
   joinFailed(message: string): void;
   /** Joined a room (the session exists): the game screen mounts. */
   joined(privateRoom: boolean): void;
+  /** The server's welcome: whether the room is private, told to everyone in it (friends too). */
+  welcomed(privateRoom: boolean): void;
   /** The connection is up (first join, or a reconnection succeeded). */
   connected(): void;
   /** The socket dropped; the client is trying to reconnect. */
@@ -193,6 +195,9 @@ export function createGameStore(): GameStore {
     },
     joined(privateRoom) {
       set({ screen: 'game', privateRoom });
+    },
+    welcomed(privateRoom) {
+      set({ privateRoom });
     },
     connected() {
       set({ connection: 'connected' });

@@ -87,6 +87,10 @@ describe('store', () => {
     s().connected();
     s().joined(true);
     expect(s()).toMatchObject({ connection: 'connected', screen: 'game', privateRoom: true });
+    // A friend who joined by code learns it from the server's welcome.
+    s().joined(false);
+    s().welcomed(true);
+    expect(s().privateRoom).toBe(true);
     s().roundChanged({ ...s().round, number: 3 });
     s().selfChanged({ ...s().self, id: 'me', alive: true });
     s().killed('', 'me', 'me', 1);

@@ -76,6 +76,8 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
   private readonly metrics = gameMetrics();
   private lastMetadata: RoomMetadata | undefined;
   private lastBots = 0;
+  /** Opened privately (unlisted; set by room-limit.ts before the first join), told in `welcome`. */
+  protected privateRoom = false;
   private patchPhase: NodeJS.Timeout | undefined;
   private log = serverLogger();
   private faults = new FaultLog(this.log);
@@ -313,6 +315,7 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
       viewHeight: rect.height,
       physicsRate: this.config.physicsRate,
       patchRate: this.config.patchRate,
+      privateRoom: this.privateRoom,
     };
     session.client.send(ServerMessage.welcome, message);
   }

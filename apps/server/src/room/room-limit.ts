@@ -54,6 +54,7 @@ export function limitedGameRoom(limit: RoomLimit, seatReservationSeconds = 5): t
       if (hidden) {
         limit.privateCount++;
         this.countedPrivate = true;
+        this.privateRoom = true;
         // Before the room is first recorded, so it is never listed or matched (no persist yet).
         void this.setPrivate(true);
       }

@@ -148,6 +148,8 @@ export interface WelcomeMessage {
   viewHeight: number;
   physicsRate: number;
   patchRate: number;
+  /** The room is private (unlisted; joined by its code): every player's HUD says so. */
+  privateRoom: boolean;
 }
 
 /** Payload of {@link ServerMessage.directions}: angles in whole degrees, 0 = +x, counter-clockwise. */
