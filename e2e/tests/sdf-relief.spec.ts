@@ -47,6 +47,27 @@ for (const light of ['circle', 'flashlight', 'spot', 'directional', 'line']) {
   });
 }
 
+test("the light's height sets its elevation: overhead shades the dome almost evenly, low rakes it", async ({
+  page,
+}, testInfo) => {
+  const flat = await renderScene(page, 'flat-circle');
+  const dome = await renderScene(page, 'dome-circle'); // height 0: 45°
+  const high = await renderScene(page, 'dome-circle-high');
+  const low = await renderScene(page, 'dome-circle-low');
+  writeFileSync(testInfo.outputPath('dome-high.png'), scenePng(high, 3));
+  writeFileSync(testInfo.outputPath('dome-low.png'), scenePng(low, 3));
+  const contrast = (image: SceneImage) => mean(image, 125, 100) / Math.max(1, mean(image, 195, 100));
+  // Nearly overhead (cot 0.09–0.16): the slope term almost vanishes, close to the flat contrast.
+  expect(contrast(high)).toBeGreaterThan(contrast(flat));
+  expect(contrast(high)).toBeLessThan(1.25 * contrast(flat));
+  expect(contrast(dome)).toBeGreaterThan(1.5 * contrast(high));
+  // Low (cot ≥ 4): the slope facing the light is far brighter than at 45°, the far slope dark.
+  expect(mean(low, 125, 100)).toBeGreaterThan(mean(dome, 125, 100) + 15);
+  expect(mean(low, 195, 100)).toBeLessThan(46);
+  // The centre faces up: N·L / ẑ·L = 1 at any elevation.
+  expect(Math.abs(mean(high, 160, 100) - mean(flat, 160, 100))).toBeLessThan(6);
+});
+
 test('8-bit fallback: the dome is shaded the same way', async ({ page }) => {
   const dome = await renderScene(page, 'dome-circle', { withoutFloatTargets: true });
   const float = await renderScene(page, 'dome-circle');

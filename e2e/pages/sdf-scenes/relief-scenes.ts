@@ -57,6 +57,18 @@ reliefScenes['flat-circle-beside-dome'] = () =>
 reliefScenes['flat-circle-alone'] = () =>
   disc('none', 'circle', [new Circle(V(290, 30), 14, { color: 0xffffff })]);
 
+// The light's height sets its elevation for N·L: high (height 1000, nearly overhead) and low (20).
+for (const [name, height] of [
+  ['high', 1000],
+  ['low', 20],
+] as const) {
+  reliefScenes[`dome-circle-${name}`] = () => {
+    const scene = disc('dome', 'circle');
+    (scene.drawables[1] as Light).height = height;
+    return scene;
+  };
+}
+
 /** A box 140 × 100 at (160, 100) with a 14-unit bevel, lit from the left. */
 const box = (relief: Relief): Scene => ({
   drawables: [

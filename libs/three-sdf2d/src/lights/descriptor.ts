@@ -116,7 +116,8 @@ export abstract class Light {
    * h shadows this light only where the ray from the pixel up to the light is still below h, so
    * its shadow ends. `0` (lights in the plane) keeps every shadow endless, as do shapes of the
    * default `Infinity` height. For a DirectionalLight, `height / shadowDistance` is the tangent of
-   * the sun's elevation. @defaultValue 0
+   * the sun's elevation. Above 0 it also sets the light's elevation for relief shading (N·L;
+   * 0 shades reliefs as if from 45°). @defaultValue 0
    */
   height = 0;
   constructor(

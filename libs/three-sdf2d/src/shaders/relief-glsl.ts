@@ -30,10 +30,12 @@ function reliefBranch(type: LightDescriptor): string {
  * - N comes from the relief field: the sag s = W − z below the shape's top, N ∝ (∇s, 1) by central
  *   differences of the filtered field.
  * - L points to where each light shines from (its centre, or its shadow target: the nearest point
- *   of a line light, far against a directional light's direction), raised 45° above the plane.
- *   The factor is normalised so a level surface (N = ẑ) gets exactly the flat radiance:
- *   max(0, N·L) / (ẑ·L) = max(0, n.z + n.xy · l̂). A dome's rim facing a light is lit as the flat
- *   shape was, its slopes toward the light up to √2 brighter, the far side dark.
+ *   of a line light, far against a directional light's direction), raised above the plane by the
+ *   light's `height` (header.y) over that distance `len`, or 45° when the height is 0. The factor
+ *   is normalised so a level surface (N = ẑ) gets exactly the flat radiance:
+ *   max(0, N·L) / (ẑ·L) = max(0, n.z + (len / height) n.xy · l̂). At 45° a dome's rim facing a
+ *   light is lit as the flat shape was, its slopes toward the light up to √2 brighter, the far
+ *   side dark; a light high overhead shades it almost evenly, a low one rakes it.
  * Shadows inside shapes stay as sdf-2d has them (light penetration: unshadowed).
  */
 export function reliefChunk(types: readonly LightDescriptor[]): string {
@@ -84,7 +86,9 @@ vec3 sdfReliefLight(vec2 q, vec3 n) {
     vec2 toward = from - q;
     float len = length(toward);
     vec2 l = len > 1e-4 ? toward / len : vec2(0.0);
-    sum += radiance * max(0.0, n.z + dot(n.xy, l));
+    // Cotangent of the light's elevation: from its height, else 45°.
+    float cotElevation = header.y > 0.0 ? len / header.y : 1.0;
+    sum += radiance * max(0.0, n.z + cotElevation * dot(n.xy, l));
   }
   return sum;
 }
