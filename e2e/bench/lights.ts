@@ -226,7 +226,8 @@ async function benchmarks(page: Page, o: LightBenchOptions) {
       console.log(`${cell(r)} ${r === c.rows[0] ? `${c.ratio.toFixed(2)}× (≤ ${goal}×)` : ''} |`);
     if (c.alt) console.log(`${cell(c.alt)} alt: ${c.altRatio!.toFixed(2)}× |`);
   }
-  console.log('\n| lights | three-sdf2d ms (range 50) | sdf-2d ms (no range) |\n| ---: | ---: | ---: |');
+  if (sweep.length)
+    console.log('\n| lights | three-sdf2d ms (range 50) | sdf-2d ms (no range) |\n| ---: | ---: | ---: |');
   for (const n of sweep.length ? o.sweep : []) {
     const t = sweep.find((s) => s.lights === n && s.variant === 'tiled');
     const s = sweep.find((x) => x.lights === n && x.variant === 'sdf2d');
