@@ -4,10 +4,9 @@ import type { SimEvent } from '../src/sim/events.js';
 import { PoseHistory } from '../src/sim/history.js';
 import { Rng } from '../src/sim/prng.js';
 import { createSimulation } from '../src/sim/simulation.js';
-import { body, customWorld, regularPlanet, standOn } from './helpers.js';
-import { type Circles, type LagScenario, runLagScenario, type ShotOutcome } from './lag-harness.js';
-
-const NETWORK = { oneWayMs: 75, jitterMs: 40 } as const;
+import { body, customWorld, regularPlanet } from './helpers.js';
+import { type LagScenario, runLagScenario } from './lag-harness.js';
+import { agreement, NETWORK } from './lag-scenarios.js';
 
 describe('PoseHistory', () => {
   it('holds every living character for its capacity in ticks, and nothing older or dead', () => {
@@ -72,6 +71,35 @@ describe('rewound shots', () => {
     expect(hitsOn(sim.advance(400))).toBe(0);
   });
 
+  it('stop at cover: a rewound shot at a target behind a planet hits the planet, and hits without it', () => {
+    const shoot = (cover: boolean) => {
+      const sim = createSimulation({ seed: 4, botCount: 0, scoreLimit: 1e9 });
+      const far = regularPlanet(0, 50_000, 50_000, 500, 32);
+      sim.setWorld(customWorld(cover ? [far, regularPlanet(1, 0, 300, 120, 64)] : [far]));
+      sim.addPlayer('S', 'S', 0);
+      sim.addPlayer('T', 'T', 1);
+      body(sim, 'S').placeAt(0, 0, 0);
+      body(sim, 'T').placeAt(0, 600, 0);
+      sim.advance(20);
+      const seenAt = sim.tick;
+      sim.advance(150);
+      // Aimed at where the target stood 150 ms ago, straight through the planet when there is one.
+      const head = body(sim, 'S').head;
+      const aim = { x: -head.x, y: 600 - head.y };
+      const len = Math.hypot(aim.x, aim.y);
+      sim.setInput('S', {
+        move: { x: 0, y: 0 },
+        aim: { x: aim.x / len, y: aim.y / len },
+        shoot: true,
+        viewTick: seenAt,
+      });
+      expect(body(sim, 'S').rewindTicks).toBe(sim.tick - seenAt);
+      return hitsOn(sim.advance(400));
+    };
+    expect(shoot(true)).toBe(0);
+    expect(shoot(false)).toBeGreaterThan(0);
+  });
+
   it('rewind at most MAX_REWIND_MS, whatever the view tick claims', () => {
     const { sim } = duel();
     sim.setInput('S', { move: { x: 0, y: 0 }, aim: { x: 0, y: 1 }, shoot: true, viewTick: 0 });
@@ -112,12 +140,6 @@ function openField(seed: number, compensate = true): LagScenario {
   };
 }
 
-function agreement(outcomes: readonly ShotOutcome[]) {
-  const shown = outcomes.filter((o) => o.screenHit);
-  const agreed = shown.filter((o) => o.serverHit).length;
-  return { shots: outcomes.length, shown: shown.length, agreed, rate: agreed / Math.max(1, shown.length) };
-}
-
 describe('lag compensation at 150 ms round trip ± 40 ms jitter', () => {
   it('hits ≥ 95 % of the shots whose screen showed a hit on an interpolated enemy', () => {
     const outcomes = [1, 2, 3, 4].flatMap((seed) => runLagScenario(openField(seed)));
@@ -138,95 +160,5 @@ describe('lag compensation at 150 ms round trip ± 40 ms jitter', () => {
     const off = agreement(outcomes);
     console.info(`without compensation: ${off.agreed}/${off.shown} (${(off.rate * 100).toFixed(1)} %)`);
     expect(off.rate).toBeLessThan(0.8);
-  });
-});
-
-/**
- * Both stand on a planet of radius 600: the shooter on top, the target a little down the slope in
- * view. The target then walks down and around, over the horizon (the planet itself is the cover),
- * and stays there. The shooter keeps shooting at it as drawn.
- */
-const COVER = { x: 0, y: 0, r: 600 };
-
-/** Distance from point (px, py) to the segment (ax, ay)–(bx, by). */
-function segmentDistance(px: number, py: number, ax: number, ay: number, bx: number, by: number): number {
-  const dx = bx - ax;
-  const dy = by - ay;
-  const f = Math.max(0, Math.min(1, ((px - ax) * dx + (py - ay) * dy) / (dx * dx + dy * dy)));
-  return Math.hypot(ax + dx * f - px, ay + dy * f - py);
-}
-
-function coverRun(seed: number, phase: number): LagScenario {
-  const shots: number[] = [];
-  for (let t = 1200 + phase; t < 4000; t += 160) shots.push(t);
-  const planet = regularPlanet(0, COVER.x, COVER.y, COVER.r, 64);
-  return {
-    world: customWorld([planet]),
-    shooterAt: { x: 0, y: 0 },
-    targetAt: { x: 0, y: 0 },
-    setup: (server) => {
-      standOn(body(server, 'S'), planet, Math.PI / 2);
-      standOn(body(server, 'T'), planet, (75 * Math.PI) / 180);
-    },
-    // Still until 1.6 s, then down the slope (clockwise) until well over the horizon.
-    targetMove: (ms, at) => {
-      const a = Math.atan2(at.y, at.x);
-      if (ms < 1600 || a < (20 * Math.PI) / 180) return { x: 0, y: 0 };
-      return { x: Math.sin(a), y: -Math.cos(a) };
-    },
-    // In cover: every line from the shooter's head to any part of the target (grown by the
-    // projectile's radius) crosses the planet, taken slightly smaller than its 64-gon.
-    hidden: (target: Circles, from) =>
-      target.every(([x, y, r]) => {
-        const d = Math.hypot(x - from.x, y - from.y);
-        const nx = (-(y - from.y) / d) * (r + 20);
-        const ny = ((x - from.x) / d) * (r + 20);
-        return [-1, 0, 1].every(
-          (k) => segmentDistance(COVER.x, COVER.y, from.x, from.y, x + nx * k, y + ny * k) < COVER.r * 0.98,
-        );
-      }),
-    shots,
-    seed,
-    durationMs: 5000,
-    ...NETWORK,
-  };
-}
-
-function coverFigures(oneWayMs: number) {
-  const outcomes: ShotOutcome[] = [];
-  for (let seed = 1; seed <= 16; seed++)
-    outcomes.push(...runLagScenario({ ...coverRun(seed, (seed * 10) % 160), oneWayMs }));
-  const longHidden = outcomes.filter((o) => o.hiddenMs > MAX_REWIND_MS);
-  const justHidden = outcomes.filter((o) => o.hiddenMs > 0 && o.hiddenMs <= MAX_REWIND_MS);
-  const figures = {
-    longHidden: longHidden.length,
-    longHiddenHits: longHidden.filter((o) => o.serverHit).length,
-    longHiddenShown: longHidden.filter((o) => o.screenHit).length,
-    justHidden: justHidden.length,
-    justHiddenHits: justHidden.filter((o) => o.serverHit).length,
-    open: agreement(outcomes.filter((o) => o.hiddenMs === 0)),
-  };
-  console.info(
-    `lag compensation, cover at ${oneWayMs * 2} ms RTT ± 40: ${figures.longHiddenHits}/${figures.longHidden} hits on ` +
-      `targets in cover > ${MAX_REWIND_MS} ms on the server (${figures.longHiddenShown} of them shown as hits on ` +
-      `the shooter's screen); in cover ≤ ${MAX_REWIND_MS} ms: ${figures.justHiddenHits}/${figures.justHidden} hit; ` +
-      `in the open: ${figures.open.agreed}/${figures.open.shown} shown hits confirmed`,
-  );
-  return figures;
-}
-
-describe('cover: dodging over the horizon of a planet', () => {
-  it('at 150 ms RTT ± 40 ms: no hit on a target in cover on the server longer than the bound', () => {
-    const f = coverFigures(75);
-    expect(f.longHidden).toBeGreaterThan(100);
-    expect(f.longHiddenHits).toBe(0);
-    expect(f.open.shown).toBeGreaterThan(50);
-    expect(f.open.rate).toBeGreaterThan(0.85);
-  });
-
-  it('at 400 ms RTT (beyond the bound) as well', () => {
-    const f = coverFigures(200);
-    expect(f.longHidden).toBeGreaterThan(100);
-    expect(f.longHiddenHits).toBe(0);
   });
 });

@@ -1,5 +1,5 @@
 import type { InputFrame } from '../src/protocol/messages.js';
-import { PROJECTILE_SPEED, TEAM_DECLA, TEAM_RED } from '../src/rules/constants.js';
+import { MAX_REWIND_MS, PROJECTILE_SPEED, TEAM_DECLA, TEAM_RED } from '../src/rules/constants.js';
 import { muzzleProjectile, stepProjectiles } from '../src/sim/combat.js';
 import { InputStream, ticksPerInput } from '../src/sim/input-stream.js';
 import { Rng } from '../src/sim/prng.js';
@@ -37,6 +37,15 @@ export interface LagScenario {
   hidden?: (target: Circles, from: { x: number; y: number }) => boolean;
   /** Send `viewTick` (lag compensation on). @defaultValue true */
   compensate?: boolean;
+  /**
+   * Extra age of the drawn view (ms): a client that interpolates further back than the game's
+   * 100 ms, or claims older views than it draws. @defaultValue 0
+   */
+  viewDelayMs?: number;
+  /** Keep the shooter where it was placed (in open space near a planet it would fall). */
+  holdShooter?: boolean;
+  /** The server's rewind bound (the simulation's `maxRewindMs`). @defaultValue MAX_REWIND_MS */
+  maxRewindMs?: number;
   durationMs?: number;
 }
 
@@ -65,9 +74,13 @@ function circlesOf(sim: Simulation, id: string): Circles {
   return body(sim, id).circles.map((c) => [c.x, c.y, c.r]);
 }
 
-/** The target as drawn at client time `now`: interpolated `INTERP_MS` in the past. */
-function view(patches: readonly Patch[], now: number): { tick: number; circles: Circles } | null {
-  const t = now - INTERP_MS;
+/** The target as drawn at client time `now`: interpolated `INTERP_MS` (+ `extraMs`) in the past. */
+function view(
+  patches: readonly Patch[],
+  now: number,
+  extraMs = 0,
+): { tick: number; circles: Circles } | null {
+  const t = now - INTERP_MS - extraMs;
   if (patches.length === 0) return null;
   let i = patches.length - 1;
   while (i > 0 && (patches[i] as Patch).stamp > t) i--;
@@ -88,7 +101,12 @@ function view(patches: readonly Patch[], now: number): { tick: number; circles: 
 export function runLagScenario(s: LagScenario): ShotOutcome[] {
   const rng = new Rng(s.seed);
   const delay = () => s.oneWayMs + (rng.next() * 2 - 1) * s.jitterMs;
-  const server = createSimulation({ seed: 1, botCount: 0, scoreLimit: 1e9 });
+  const server = createSimulation({
+    seed: 1,
+    botCount: 0,
+    scoreLimit: 1e9,
+    maxRewindMs: s.maxRewindMs ?? MAX_REWIND_MS,
+  });
   server.setWorld(s.world);
   server.addPlayer('S', 'S', TEAM_DECLA);
   server.addPlayer('T', 'T', TEAM_RED);
@@ -133,6 +151,7 @@ export function runLagScenario(s: LagScenario): ShotOutcome[] {
   for (let now = 0; now <= duration; now++) {
     // Server: deliver inputs, move the target, step 1 ms, patch every 50 ms.
     while (up.length > 0 && (up[0]?.at ?? 0) <= now) stream.offer(up.shift()?.frames ?? []);
+    if (s.holdShooter) body(server, 'S').placeAt(s.shooterAt.x, s.shooterAt.y, 0);
     const t = body(server, 'T');
     const move = s.targetMove(now, t);
     server.setInput('T', { move, aim: { x: 1, y: 0 }, shoot: false });
@@ -165,10 +184,11 @@ export function runLagScenario(s: LagScenario): ShotOutcome[] {
       }
       patches.push({ stamp, tick: d.tick, circles: d.circles });
     }
-    const seen = view(patches, now);
+    const extra = s.viewDelayMs ?? 0;
+    const seen = view(patches, now, extra);
     // Trigger pulled: aim at the drawn target's head, leading it by its drawn velocity.
     if (seen && nextShot < s.shots.length && now >= (s.shots[nextShot] ?? 0)) {
-      const before = view(patches, now - 50) ?? seen;
+      const before = view(patches, now - 50, extra) ?? seen;
       const head = body(server, 'S').head;
       const [hx, hy] = seen.circles[0] as [number, number, number];
       const vx = (hx - (before.circles[0]?.[0] ?? hx)) / 0.05;

@@ -48,6 +48,11 @@ export interface SimulationOptions {
    * @defaultValue Infinity (no limit)
    */
   maxCatchUpMs?: number;
+  /**
+   * Longest rewind of a lag-compensated shot (its shooter's view age is clamped to this). Tests
+   * raise it to show what an unbounded rewind would allow. @defaultValue {@link MAX_REWIND_MS}
+   */
+  maxRewindMs?: number;
 }
 
 /** Round progress. */
@@ -85,7 +90,7 @@ export class Simulation {
   beforeStep: ((tick: number) => void) | null = null;
   /** Seconds per step. */
   readonly dt: number;
-  /** Most ticks a shot is rewound ({@link MAX_REWIND_MS}). */
+  /** Most ticks a shot is rewound (`maxRewindMs`, {@link MAX_REWIND_MS} by default). */
   readonly maxRewindTicks: number;
   /** Where the characters were over the last {@link maxRewindTicks} (lag compensation). */
   readonly history: PoseHistory;
@@ -106,11 +111,12 @@ export class Simulation {
       endCardSeconds: options.endCardSeconds ?? END_CARD_SECONDS,
       respawnSeconds: options.respawnSeconds ?? RESPAWN_SECONDS,
       maxCatchUpMs: options.maxCatchUpMs ?? Number.POSITIVE_INFINITY,
+      maxRewindMs: options.maxRewindMs ?? MAX_REWIND_MS,
     };
     this.rng = new Rng(this.options.seed);
     this.stepNs = Math.round(1e9 / this.options.stepHz);
     this.dt = this.stepNs / 1e9;
-    this.maxRewindTicks = Math.round((MAX_REWIND_MS / 1000) * this.options.stepHz);
+    this.maxRewindTicks = Math.round((this.options.maxRewindMs / 1000) * this.options.stepHz);
     this.history = new PoseHistory(this.maxRewindTicks + 2);
     this.pointSteps = Math.max(1, Math.round(POINT_INTERVAL / this.dt));
     const worldSeed = this.rng.nextUint32();
