@@ -71,6 +71,8 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
   private readonly listing = new RoomListing(this.metrics, (next) =>
     this.setMetadata(next).catch((error: unknown) => this.faults.report('setMetadata', error)),
   );
+  /** Opened privately (unlisted; room-limit.ts sets it before onCreate), told in `welcome`. */
+  protected privateRoom = false;
   private patchPhase: NodeJS.Timeout | undefined;
   private log = serverLogger();
   private faults = new FaultLog(this.log);
@@ -98,7 +100,7 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     this.sim = createSimulation({ seed, worldSize, scoreLimit, botCount, stepHz: physicsRate });
     applyInputSteps(this.sim, this.sessions);
     this.sync = new StateSync(this.state, this.sim);
-    this.ctx = { sim: this.sim, state: this.state, config: this.config };
+    this.ctx = { sim: this.sim, state: this.state, config: this.config, privateRoom: this.privateRoom };
     this.sync.sync();
     this.metrics.rooms.inc();
     this.refreshMetadata();

@@ -21,6 +21,8 @@ export interface ClientsContext {
   readonly sim: Simulation;
   readonly state: GameState;
   readonly config: Pick<ResolvedRoomOptions, 'physicsRate' | 'patchRate'>;
+  /** The room was opened privately (every player's welcome says so). */
+  readonly privateRoom: boolean;
 }
 
 /** A client's view rectangle: its bounded size around the character it watches (`viewFocus`). */
@@ -58,6 +60,7 @@ export function sendWelcome(ctx: ClientsContext, session: Session): void {
     viewHeight: rect.height,
     physicsRate: ctx.config.physicsRate,
     patchRate: ctx.config.patchRate,
+    privateRoom: ctx.privateRoom,
   };
   session.client.send(ServerMessage.welcome, message);
 }
