@@ -51,7 +51,8 @@ export class RoomPipeline {
     this.sync = new StateSync(this.state, this.sim);
     this.sync.sync();
     this.encoder = new Encoder(this.state);
-    this.ctx = { sim: this.sim, state: this.state, config: { physicsRate: 200, patchRate: 20 } };
+    const config = { physicsRate: 200, patchRate: 20 };
+    this.ctx = { sim: this.sim, state: this.state, config, privateRoom: false };
   }
 
   /** A player joins (teams alternate, as `joinHuman` balances them). */
