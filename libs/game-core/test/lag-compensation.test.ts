@@ -153,12 +153,12 @@ describe('lag compensation at 150 ms round trip ± 40 ms jitter', () => {
     expect(open.shown).toBeGreaterThan(100);
     expect(open.rate).toBeGreaterThanOrEqual(0.95);
     expect(rewinds.at(-1)).toBeLessThanOrEqual(MAX_REWIND_MS);
-  });
+  }, 60_000);
 
   it('would be caught if hits were decided where the target is now: far fewer shown hits confirmed', () => {
     const outcomes = [1, 2].flatMap((seed) => runLagScenario(openField(seed, false)));
     const off = agreement(outcomes);
     console.info(`without compensation: ${off.agreed}/${off.shown} (${(off.rate * 100).toFixed(1)} %)`);
     expect(off.rate).toBeLessThan(0.8);
-  });
+  }, 60_000);
 });

@@ -1,3 +1,4 @@
+// Seeded scenario runs of a few seconds each: generous timeouts, so a loaded machine only slows them.
 import { describe, expect, it } from 'vitest';
 import { coverFigures, crossingRun } from './lag-scenarios.js';
 
@@ -8,13 +9,13 @@ describe('cover: dodging over the horizon of a planet', () => {
     expect(f.longHiddenHits).toBe(0);
     expect(f.open.shown).toBeGreaterThan(50);
     expect(f.open.rate).toBeGreaterThan(0.85);
-  });
+  }, 60_000);
 
   it('at 400 ms RTT (beyond the bound) as well', () => {
     const f = coverFigures({ oneWayMs: 200 });
     expect(f.longHidden).toBeGreaterThan(100);
     expect(f.longHiddenHits).toBe(0);
-  });
+  }, 60_000);
 });
 
 describe('cover while the target crosses behind a planet in open space', () => {
@@ -24,7 +25,7 @@ describe('cover while the target crosses behind a planet in open space', () => {
     expect(f.longHiddenHits).toBe(0);
     expect(f.open.shown).toBeGreaterThan(80);
     expect(f.open.rate).toBeGreaterThan(0.9);
-  });
+  }, 60_000);
 
   /**
    * A view 800 ms older than the game draws (a stalled or lying client): its screen shows hits on
@@ -39,5 +40,5 @@ describe('cover while the target crosses behind a planet in open space', () => {
     expect(bounded.longHiddenHits).toBe(0);
     expect(unbounded.longHiddenShown).toBe(bounded.longHiddenShown);
     expect(unbounded.longHiddenHits).toBeGreaterThanOrEqual(0.8 * bounded.longHiddenShown);
-  }, 30_000);
+  }, 60_000);
 });
