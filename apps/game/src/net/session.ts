@@ -6,9 +6,7 @@ import {
   type JoinOptions,
   type MinimapMessage,
   ROOM_NAME,
-  ServerMessage,
   type SimEvent,
-  type WelcomeMessage,
   type World,
 } from '@decla-red/game-core';
 import type { ControlInput } from '../controls/control-input.js';
@@ -19,17 +17,11 @@ import { CoreStepper } from './core-stepper.js';
 import { leaveMessage } from './leave-message.js';
 import { InputPacer, ViewDebouncer } from './pacing.js';
 import { Predictor } from './predictor.js';
+import { RemoteProjectiles } from './remote-projectiles.js';
+import { listenToRoom, type MessageTarget } from './room-listeners.js';
 import { ShotPredictor } from './shot-predictor.js';
 import { SnapshotBuffer } from './snapshot-buffer.js';
-import {
-  characterSample,
-  playersRecord,
-  projectileSample,
-  roundInfo,
-  STEP_KEYS,
-  sameRound,
-  sameSelf,
-} from './state-reader.js';
+import { characterSample, publishPatch, STEP_KEYS } from './state-reader.js';
 import { WorldModel } from './world-model.js';
 
 /** Receives game events (sound, vibration, pop-ups). */
@@ -37,10 +29,12 @@ export type EventListener = (events: readonly SimEvent[], selfId: string) => voi
 
 /**
  * One joined room: Colyseus connection, automatic reconnection, snapshot buffer for remote
- * entities, prediction for the own character, and the store updates the HUD reads. Rendering code
- * calls {@link update} once per animation frame and draws {@link frame}.
+ * characters, other players' projectiles flown with game-core's rules (remote-projectiles.ts),
+ * prediction for the own character and its shots, and the store updates the HUD reads (through
+ * state-reader.ts; the messages' handlers are in room-listeners.ts). Rendering code calls
+ * {@link update} once per animation frame and draws {@link frame}.
  */
-export class GameSession {
+export class GameSession implements MessageTarget {
   readonly buffer = new SnapshotBuffer({ stepKeys: STEP_KEYS });
   readonly world = new WorldModel();
   readonly frame: FrameState = emptyFrame();
@@ -51,9 +45,12 @@ export class GameSession {
   predictor: Predictor | null = null;
   /** Own shots, predicted and matched to the server's (shot-predictor.ts). */
   readonly shots = new ShotPredictor();
+  /** Other players' projectiles, flown between the server's refreshes (null before the world). */
+  remote: RemoteProjectiles | null = null;
   private stepperKey = '';
   private readonly eventListeners = new Set<EventListener>();
-  private directions: DirectionsMessage = { allies: [], enemies: [] };
+  directions: DirectionsMessage = { allies: [], enemies: [] };
+  private lastFrame = Number.NaN;
   private timers: ReturnType<typeof setInterval>[] = [];
   private readonly inputPacer = new InputPacer();
   private readonly viewDebouncer = new ViewDebouncer();
@@ -74,42 +71,7 @@ export class GameSession {
     room.reconnection.maxRetries = 8;
     room.reconnection.maxDelay = 3000;
     room.onStateChange((state) => this.onPatch(state));
-    room.onMessage(ServerMessage.welcome, (m: WelcomeMessage) => {
-      this.selfId = m.characterId;
-      this.team = m.team;
-      store.getState().welcomed(m.privateRoom === true);
-    });
-    room.onMessage(ServerMessage.directions, (m: DirectionsMessage) => {
-      this.directions = m;
-    });
-    room.onMessage(ServerMessage.events, (events: SimEvent[]) => {
-      if (!Array.isArray(events)) return;
-      for (const e of events) {
-        if (e.type === 'kill' && e.victimId === this.selfId && e.killerId !== this.selfId)
-          this.killerId = e.killerId;
-        if (e.type === 'respawn' && e.id === this.selfId) this.killerId = null;
-      }
-      // Own shots were played when fired (predicted): their server events only match them up.
-      const rest = this.shots.onEvents(events, this.selfId);
-      for (const listener of this.eventListeners) listener(rest, this.selfId);
-    });
-    room.onMessage(ServerMessage.minimap, (m: MinimapMessage) => {
-      if (m && Array.isArray(m.owners) && Array.isArray(m.allies)) this.minimap = m;
-    });
-    room.onMessage(ServerMessage.rejected, () => {
-      // Rejections are counted by the server; nothing for the player to do.
-    });
-    // The room closes (4001) right after this; the banner says why until it does.
-    room.onMessage(ServerMessage.shutdown, () => store.getState().restarting());
-    room.onDrop(() => store.getState().dropped());
-    room.onReconnect(() => {
-      this.buffer.clear();
-      this.predictor?.stop();
-      this.shots.clear();
-      this.viewDebouncer.reset();
-      this.inputPacer.reset();
-      store.getState().connected();
-    });
+    listenToRoom(room, store, this);
     room.onLeave((code) => this.onLeave(code));
     this.timers.push(setInterval(() => this.measureRtt(), 2000));
     this.measureRtt();
@@ -142,6 +104,19 @@ export class GameSession {
         .joinFailed(`Could not join: ${error instanceof Error ? error.message : String(error)}`);
       throw error;
     }
+  }
+
+  emit(events: readonly SimEvent[]): void {
+    for (const listener of this.eventListeners) listener(events, this.selfId);
+  }
+
+  reconnected(): void {
+    this.buffer.clear();
+    this.remote?.clear();
+    this.predictor?.stop();
+    this.shots.clear();
+    this.viewDebouncer.reset();
+    this.inputPacer.reset();
   }
 
   /** Subscribes to game events; returns the unsubscribe function. */
@@ -191,10 +166,12 @@ export class GameSession {
     predictor?.advance(now, { ...move, shoot: input.shoot && predictor.active });
     // The tick the remote characters are drawn at: the server tests our shots against that moment.
     const viewTick = this.buffer.tickAt(now);
+    this.remote?.advance(viewTick, Number.isNaN(this.lastFrame) ? 0 : now - this.lastFrame);
+    this.lastFrame = now;
     const stepper = predictor?.stepper as CoreStepper | undefined;
     const fired = this.shots.step(now, stepper, this.selfId, this.team, this.rtt, predictor ?? undefined);
     for (const e of fired) if (e.shotId !== undefined) this.inputPacer.fire(e.shotId, viewTick);
-    if (fired.length > 0) for (const listener of this.eventListeners) listener(fired, this.selfId);
+    if (fired.length > 0) this.emit(fired);
     const message = this.inputPacer.offer(now, { ...move, shoot: false }, viewTick);
     if (message) this.room.send(ClientMessage.input, message);
     return buildFrame(this, now, viewWidth, viewHeight, this.directions, this.lastAim);
@@ -202,48 +179,32 @@ export class GameSession {
 
   private onPatch(state: GameState): void {
     const now = performance.now();
-    const store = this.store.getState();
     const remote = new Map<string, Record<string, number>>();
     let self: (typeof state.characters extends { get(k: string): infer V } ? V : never) | undefined;
     state.characters.forEach((c, id) => {
       if (id === this.selfId) self = c;
       else remote.set(`c:${id}`, characterSample(c));
     });
-    state.projectiles.forEach((p, id) => {
-      remote.set(`p:${id}`, projectileSample(p));
-    });
     this.buffer.push(now, remote, state.tick);
-    const stepper = this.predictor?.active ? (this.predictor.stepper as CoreStepper) : undefined;
-    this.shots.onPatch(now, state.tick, stepper, state.projectiles, state.self.get(this.selfId), this.rtt);
-    this.world.update(state.planets.values(), state.lamps.values());
-
     const round = state.round;
     const key = `${round.seed}:${round.worldSize}:${this.team}`;
     if (key !== this.stepperKey && round.seed !== 0) {
       this.stepperKey = key;
       const team = this.team === 1 ? 1 : 0;
-      this.predictor = new Predictor(new CoreStepper(round.seed, round.worldSize, team));
+      const stepper = new CoreStepper(round.seed, round.worldSize, team);
+      this.predictor = new Predictor(stepper);
+      this.remote = new RemoteProjectiles(stepper.world);
       this.shots.clear();
     }
+    this.remote?.onPatch(state.tick, state.projectiles.entries());
+    const stepper = this.predictor?.active ? (this.predictor.stepper as CoreStepper) : undefined;
+    this.shots.onPatch(now, state.tick, stepper, state.projectiles, state.self.get(this.selfId), this.rtt);
+    this.world.update(state.planets.values(), state.lamps.values());
     if (self && this.predictor) {
       if (self.alive) this.predictor.reconcile(now, self, this.rtt);
       else this.predictor.stop();
     }
-
-    store.netMeasured({ serverLoad: state.tickLoad });
-    const nextRound = roundInfo(round);
-    if (!sameRound(store.round, nextRound)) store.roundChanged(nextRound);
-    const players = playersRecord(store.players, state.players.values());
-    if (players !== store.players) store.playersChanged(players);
-    const nextSelf = {
-      id: this.selfId,
-      team: self?.team ?? this.team,
-      alive: self?.alive ?? false,
-      health: self?.health ?? 0,
-      respawnIn: self?.respawnIn ?? 0,
-      watching: self?.alive ? null : this.killerId,
-    };
-    if (!sameSelf(store.self, nextSelf)) store.selfChanged(nextSelf);
+    publishPatch(this.store, state, self, this.selfId, this.team, this.killerId);
   }
 
   /** This round's world as the client generates it from the seed, or null before the first patch. */

@@ -1,4 +1,4 @@
-import type { PlayerEntry, RoundInfo, SelfInfo } from '../store/game-store.js';
+import type { GameStore, PlayerEntry, RoundInfo, SelfInfo } from '../store/game-store.js';
 import type { Sample } from './snapshot-buffer.js';
 
 /** The fields of the schema's CharacterState this reads (structural, so tests need no Colyseus). */
@@ -19,16 +19,6 @@ export interface CharacterEntry {
   readonly c2x: number;
   readonly c2y: number;
   readonly respawnIn: number;
-}
-
-export interface ProjectileEntry {
-  readonly id: string;
-  readonly team: number;
-  readonly x: number;
-  readonly y: number;
-  readonly vx: number;
-  readonly vy: number;
-  readonly strength: number;
 }
 
 /** A player as the state reader sees it: the scoreboard line. */
@@ -64,12 +54,8 @@ export function characterSample(c: CharacterEntry): Sample {
   };
 }
 
-export function projectileSample(p: ProjectileEntry): Sample {
-  return { team: p.team, x: p.x, y: p.y, vx: p.vx, vy: p.vy, strength: p.strength };
-}
-
 /** Fields of a sample that step instead of blending. */
-export const STEP_KEYS = ['team', 'alive', 'health', 'strength'] as const;
+export const STEP_KEYS = ['team', 'alive', 'health'] as const;
 
 export function roundInfo(r: RoundEntry): RoundInfo {
   return {
@@ -138,4 +124,40 @@ export function playersRecord(
   }
   if (!changed && count === Object.keys(previous).length) return previous;
   return next;
+}
+
+/** What a patch tells the HUD (structural: the schema's `GameState` is one). */
+export interface PatchSummary {
+  readonly tickLoad: number;
+  readonly round: RoundEntry;
+  readonly players: { values(): Iterable<PlayerInfoEntry> };
+}
+
+/**
+ * Publishes a patch to the store through its named actions, only what changed (the HUD's
+ * selectors keep their references otherwise): server load, round, scoreboard lines, own status.
+ */
+export function publishPatch(
+  store: GameStore,
+  state: PatchSummary,
+  self: Pick<CharacterEntry, 'team' | 'alive' | 'health' | 'respawnIn'> | undefined,
+  selfId: string,
+  team: number,
+  killerId: string | null,
+): void {
+  const s = store.getState();
+  s.netMeasured({ serverLoad: state.tickLoad });
+  const nextRound = roundInfo(state.round);
+  if (!sameRound(s.round, nextRound)) s.roundChanged(nextRound);
+  const players = playersRecord(s.players, state.players.values());
+  if (players !== s.players) s.playersChanged(players);
+  const nextSelf = {
+    id: selfId,
+    team: self?.team ?? team,
+    alive: self?.alive ?? false,
+    health: self?.health ?? 0,
+    respawnIn: self?.respawnIn ?? 0,
+    watching: self?.alive ? null : killerId,
+  };
+  if (!sameSelf(s.self, nextSelf)) s.selfChanged(nextSelf);
 }

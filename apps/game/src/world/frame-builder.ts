@@ -1,6 +1,7 @@
 import type { DirectionsMessage } from '@decla-red/game-core';
 import type { CoreStepper } from '../net/core-stepper.js';
 import type { Predictor } from '../net/predictor.js';
+import type { RemoteProjectiles } from '../net/remote-projectiles.js';
 import type { ShotPredictor } from '../net/shot-predictor.js';
 import type { Sample, SnapshotBuffer } from '../net/snapshot-buffer.js';
 import type { WorldModel } from '../net/world-model.js';
@@ -16,6 +17,8 @@ export interface FrameSource {
   readonly predictor: Predictor | null;
   /** Own predicted shots (drawn instead of the server's copies of them). */
   readonly shots?: ShotPredictor;
+  /** Other players' projectiles, flown up to the drawn tick (remote-projectiles.ts). */
+  readonly remote?: RemoteProjectiles | null;
   /** Who killed you, while you wait to respawn (null otherwise). */
   readonly killerId: string | null;
   serverSelf(): { x: number; y: number; alive: boolean; team: number; health: number } | undefined;
@@ -55,7 +58,8 @@ function remoteCharacter(id: string, s: Sample): CharacterFrame {
 }
 
 /**
- * Rebuilds `source.frame` for time `now`: remote entities from the snapshot buffer, the own
+ * Rebuilds `source.frame` for time `now`: remote characters from the snapshot buffer, other
+ * players' projectiles from their local flight, the own
  * character from the predictor (or the server while dead), the camera following it, and the fair
  * view for a canvas of `canvasWidth`×`canvasHeight` world units.
  */
@@ -74,19 +78,11 @@ export function buildFrame(
   frame.projectiles.length = 0;
   source.buffer.sample(now, samples);
   for (const [key, s] of samples) {
-    if (key.startsWith('c:')) {
-      const c = remoteCharacter(key.slice(2), s);
-      if (c.alive) frame.characters.push(c);
-    } else if (!source.shots?.claimed.has(key.slice(2))) {
-      frame.projectiles.push({
-        id: key.slice(2),
-        team: s['team'] ?? 0,
-        x: s['x'] ?? 0,
-        y: s['y'] ?? 0,
-        strength: s['strength'] ?? 0,
-      });
-    }
+    if (!key.startsWith('c:')) continue;
+    const c = remoteCharacter(key.slice(2), s);
+    if (c.alive) frame.characters.push(c);
   }
+  source.remote?.draw(frame.projectiles, source.shots?.claimed);
   source.shots?.draw(frame.projectiles);
   const server = source.serverSelf();
   let focusX = server?.x ?? 0;

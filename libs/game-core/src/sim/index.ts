@@ -1,7 +1,7 @@
 export * from './bench.js';
 export * from './bots.js';
 export { Character, type CharacterView, CircleBody, type CircleView, type PlayerInput } from './character.js';
-export { muzzleProjectile } from './combat.js';
+export { type CombatState, muzzleProjectile, stepProjectiles } from './combat.js';
 export * from './conquest.js';
 export * from './events.js';
 export * from './history.js';
