@@ -26,6 +26,8 @@ export interface GameTestHook {
   rtt(): number;
   /** Own shots in flight in the client's prediction, and how many the server matched or refused. */
   predictedShots(): { inFlight: number; matched: number; refused: number };
+  /** Projectiles in the received state, and other players' ones the client flies (remote-projectiles.ts). */
+  projectiles(): { schema: number; flown: number };
   stats: typeof renderStats;
   /** Closes the socket like a network drop; `spoil` also breaks the reconnection token so it fails. */
   dropConnection(spoil?: boolean): void;
@@ -43,6 +45,10 @@ export function installTestHook(services: Services): void {
       const shots = services.session?.shots;
       return { inFlight: shots?.size ?? 0, matched: shots?.matched ?? 0, refused: shots?.refused ?? 0 };
     },
+    projectiles: () => ({
+      schema: services.session?.room.state?.projectiles?.size ?? 0,
+      flown: services.session?.remote?.size ?? 0,
+    }),
     stats: renderStats,
     dropConnection: (spoil = false) => {
       const room = services.session?.room;
