@@ -2,12 +2,19 @@
 // the direct path; (b) GI with 1000 emissive circles against 10; (c) per-cascade times. Frames of
 // compared cases are interleaved so a changing machine load hits both alike.
 import type { Browser, Page } from '@playwright/test';
+import { cpuMs, findGpuProcess } from './gpu-cpu.ts';
 
 /** The part of e2e/pages/gi-bench's window API used here. */
 interface GiBenchApi {
   setup(key: string, c: object): Promise<boolean>;
   run(key: string, frames: number): number[];
-  profile(key: string): { readBackMs: number[]; gpuMs: (number | null)[]; shadingGpuMs: number | null };
+  profile(key: string): {
+    readBackMs: number[];
+    gpuMs: (number | null)[];
+    shadingGpuMs: number | null;
+    distanceGpuMs: number | null;
+    lightsGpuMs: number | null;
+  };
   info(key: string): { stats: Record<string, number>; timerQueries: boolean };
   capture(key: string): string;
   teardown(key?: string): void;
@@ -60,22 +67,43 @@ const median = (xs: number[]) => {
   return s.length % 2 ? s[m]! : (s[m - 1]! + s[m]!) / 2;
 };
 
+/** Per case: median wall ms per frame, median GPU-process CPU ms per frame (null: not measurable). */
+interface Timed {
+  ms: number;
+  times: number[];
+  cpuMs: number | null;
+  cpuTimes: number[];
+  stats: Record<string, number>;
+}
+
 async function interleaved(page: Page, cases: Record<string, object>, frames: number) {
   for (const [key, c] of Object.entries(cases))
     await page.evaluate(([k, x]) => (window as unknown as W).giBench.setup(k, x), [key, c] as const);
   const run = (k: string, n: number) =>
     page.evaluate(([key, count]) => (window as unknown as W).giBench.run(key, count), [k, n] as const);
   for (const key of Object.keys(cases)) await run(key, 1);
+  const gpu = findGpuProcess();
   const times = new Map(Object.keys(cases).map((k) => [k, [] as number[]]));
+  const cpu = new Map(Object.keys(cases).map((k) => [k, [] as number[]]));
+  // Alternate the order every round so a drifting load favours no case.
   for (let i = 0; i < frames; i++)
-    for (const key of Object.keys(cases)) times.get(key)!.push(...(await run(key, 1)));
-  const out: Record<string, { ms: number; times: number[]; stats: Record<string, number> }> = {};
+    for (const key of i % 2 ? Object.keys(cases).reverse() : Object.keys(cases)) {
+      const before = cpuMs(gpu);
+      times.get(key)!.push(...(await run(key, 1)));
+      const after = cpuMs(gpu);
+      if (before !== null && after !== null) cpu.get(key)!.push(after - before);
+    }
+  const out: Record<string, Timed> = {};
   for (const key of Object.keys(cases)) {
     const { stats } = await page.evaluate((k) => (window as unknown as W).giBench.info(k), key);
-    out[key] = { ms: median(times.get(key)!), times: times.get(key)!, stats };
+    const cpuTimes = cpu.get(key)!;
+    const cpuMedian = cpuTimes.length === frames ? median(cpuTimes) : null;
+    out[key] = { ms: median(times.get(key)!), times: times.get(key)!, cpuMs: cpuMedian, cpuTimes, stats };
   }
   return out;
 }
+
+const ratio = (a: number | null, b: number | null) => (a !== null && b !== null && b > 0 ? a / b : null);
 
 /** Runs (a)–(c) on a page of their own, prints tables and returns the figures for the JSON. */
 export async function giBenchmarks(browser: Browser, baseUrl: string, o: GiBenchOptions) {
@@ -110,41 +138,60 @@ export async function giBenchmarks(browser: Browser, baseUrl: string, o: GiBench
     const b = await interleaved(
       page,
       { many: denseCase(o, 1000, 0, true), few: denseCase(o, 10, 0, true) },
-      o.frames,
+      // A 10 % goal needs more rounds than the 2× one.
+      2 * o.frames,
     );
     await teardown();
+    const [direct, gi, many, few] = [a['direct']!, a['gi']!, b['many']!, b['few']!];
     const result = {
       width: o.width,
       height: o.height,
-      cascades: a['gi']!.stats['giCascades'] ?? 0,
-      probes: [a['gi']!.stats['giProbesX'] ?? 0, a['gi']!.stats['giProbesY'] ?? 0],
-      directMs: a['direct']!.ms,
-      giMs: a['gi']!.ms,
-      giOverDirect: a['gi']!.ms / a['direct']!.ms,
-      emitters1000Ms: b['many']!.ms,
-      emitters10Ms: b['few']!.ms,
-      emitters1000Over10: b['many']!.ms / b['few']!.ms,
+      cascades: gi.stats['giCascades'] ?? 0,
+      probes: [gi.stats['giProbesX'] ?? 0, gi.stats['giProbesY'] ?? 0],
+      probeSpacing: gi.stats['giProbesX'] ? o.width / gi.stats['giProbesX'] : 0,
+      // Wall ms per frame (median of interleaved frames) and the GPU process's CPU ms per frame.
+      directMs: direct.ms,
+      giMs: gi.ms,
+      giOverDirect: gi.ms / direct.ms,
+      directCpuMs: direct.cpuMs,
+      giCpuMs: gi.cpuMs,
+      giOverDirectCpu: ratio(gi.cpuMs, direct.cpuMs),
+      emitters1000Ms: many.ms,
+      emitters10Ms: few.ms,
+      emitters1000Over10: many.ms / few.ms,
+      emitters1000CpuMs: many.cpuMs,
+      emitters10CpuMs: few.cpuMs,
+      emitters1000Over10Cpu: ratio(many.cpuMs, few.cpuMs),
+      frames: { direct: direct.times, gi: gi.times, many: many.times, few: few.times },
+      cpuFrames: { direct: direct.cpuTimes, gi: gi.cpuTimes, many: many.cpuTimes, few: few.cpuTimes },
       // Index = cascade (0 finest): read-back synchronised, and RendererInsights' timer queries.
       cascadeMs,
       cascadeGpuMs: last.gpuMs,
       shadingAfterGiGpuMs: last.shadingGpuMs,
+      distanceGpuMs: last.distanceGpuMs,
+      lightSumsGpuMs: last.lightsGpuMs,
       timerQueriesAvailable: timerQueries,
     };
-    console.log(`\n| GI benchmark (${o.width}×${o.height}, dense scene) | ms | ratio (goal) |`);
+    const fmt = (x: number | null | undefined, digits = 1) =>
+      typeof x === 'number' ? x.toFixed(digits) : 'n/a';
+    console.log(
+      `\n| GI benchmark (${o.width}×${o.height}, dense scene) | wall ms | ratio | GPU-process CPU ms | ratio | goal |`,
+    );
+    console.log('| --- | ---: | ---: | ---: | ---: | ---: |');
+    console.log(`| direct path, 8 lights | ${fmt(direct.ms)} | | ${fmt(direct.cpuMs)} | | |`);
+    console.log(
+      `| GI (${result.cascades} cascades, ${result.probes.join('×')} probes), 8 lights + 10 emitters | ${fmt(gi.ms)} | ${fmt(result.giOverDirect, 2)}× | ${fmt(gi.cpuMs)} | ${fmt(result.giOverDirectCpu, 2)}× | ≤ 2× |`,
+    );
+    console.log(`| GI, 10 emitters | ${fmt(few.ms)} | | ${fmt(few.cpuMs)} | | |`);
+    console.log(
+      `| GI, 1000 emitters | ${fmt(many.ms)} | ${fmt(result.emitters1000Over10, 2)}× | ${fmt(many.cpuMs)} | ${fmt(result.emitters1000Over10Cpu, 2)}× | ≤ 1.1× |`,
+    );
+    console.log('\n| GI pass | ms (read-back synchronised) | GPU ms (RendererInsights timer queries) |');
     console.log('| --- | ---: | ---: |');
-    console.log(`| direct path, 8 lights | ${result.directMs.toFixed(1)} | |`);
-    console.log(
-      `| GI (${result.cascades} cascades, ${result.probes.join('×')} probes), 8 lights + 10 emitters | ${result.giMs.toFixed(1)} | ${result.giOverDirect.toFixed(2)}× (≤ 2×) |`,
-    );
-    console.log(`| GI, 10 emitters | ${result.emitters10Ms.toFixed(1)} | |`);
-    console.log(
-      `| GI, 1000 emitters | ${result.emitters1000Ms.toFixed(1)} | ${result.emitters1000Over10.toFixed(2)}× (≤ 1.1×) |`,
-    );
-    const fmt = (x: number | null | undefined) => (typeof x === 'number' ? x.toFixed(1) : 'n/a');
-    console.log('\n| cascade | ms (read-back synchronised) | GPU ms (RendererInsights timer queries) |');
-    console.log('| ---: | ---: | ---: |');
+    console.log(`| distance (with emission) | | ${fmt(last.distanceGpuMs)} |`);
+    console.log(`| light sums | | ${fmt(last.lightsGpuMs)} |`);
     for (const [i, ms] of cascadeMs.entries())
-      console.log(`| ${i} | ${ms.toFixed(1)} | ${fmt(last.gpuMs[i])} |`);
+      console.log(`| cascade ${i} | ${ms.toFixed(1)} | ${fmt(last.gpuMs[i])} |`);
     console.log(`| gather + shading | | ${fmt(last.shadingGpuMs)} |`);
     if (!timerQueries) console.log('EXT_disjoint_timer_query_webgl2 is missing here: GPU ms are n/a.');
     return result;

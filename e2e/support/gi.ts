@@ -1,29 +1,10 @@
 import type { Page, TestInfo } from '@playwright/test';
-import type { SdfFrameStats, SdfSettings } from 'three-sdf2d';
+import type { GiImage, GiRenderOptions } from '../pages/sdf-gi/api.js';
 import { scenePng } from './sdf-scenes.js';
 
-/** What the sdf-gi page returns (RGBA, top row first; floats when `linear`). */
-export interface GiImage {
-  width: number;
-  height: number;
-  data: number[];
-  stats: SdfFrameStats;
-  warnings: string[];
-  giAvailable: boolean;
-  restores: number;
-}
-
-export interface GiOptions {
-  settings?: Partial<Record<keyof SdfSettings, unknown>>;
-  intensity?: number;
-  frames?: number;
-  width?: number;
-  height?: number;
-  linear?: boolean;
-  withoutFloatTargets?: boolean;
-  resizeTo?: [number, number];
-  loseContext?: boolean;
-}
+export type { GiImage };
+/** Options of {@link renderGi}: the page's own type. */
+export type GiOptions = GiRenderOptions;
 
 /** Renders a named scene of e2e/pages/sdf-gi (settings may hold plain values only). */
 export function renderGi(page: Page, name: string, options: GiOptions = {}): Promise<GiImage> {

@@ -57,4 +57,26 @@ test('a closed room stays dark with a bright emitter outside, and a scene withou
   expect(Math.max(...dark.data.filter((_, i) => i % 4 !== 3))).toBeLessThan(3);
 });
 
+test('melted MetaCircles emit like other shapes: their blob glows and lights the scene', async ({
+  page,
+}, info) => {
+  const meta = await renderGi(page, 'meta', { linear: true });
+  const dull = await renderGi(page, 'meta', { linear: true, intensity: 0 });
+  const disc = await renderGi(page, 'occluder', { linear: true });
+  await saveGi(info, 'meta', await renderGi(page, 'meta'));
+  const lit = luminance(linearAt(meta, 70, 50));
+  // Three r = 5 discs melted together (the smooth union swells them to a blob ~30 units across)
+  // against one r = 8 disc: the same order of light, more for the larger emitter.
+  const reference = luminance(linearAt(disc, 70, 50));
+  expect(lit).toBeGreaterThan(reference);
+  expect(lit).toBeLessThan(8 * reference);
+  expect(luminance(linearAt(meta, 100, 50))).toBeLessThan(lit * 0.25); // the bar's shadow
+  // The blob glows all along, also where its members melt into each other.
+  for (const x of [20, 22.5, 25, 27.5, 30])
+    expect(luminance(linearAt(meta, x, 50)), `x=${x}`).toBeGreaterThan(0.5);
+  // Intensity 0: nothing emits, the scene is black.
+  expect(luminance(linearAt(dull, 70, 50))).toBeLessThan(1e-3);
+  expect(luminance(linearAt(dull, 25, 50))).toBeLessThan(1e-3);
+});
+
 export type { GiImage };

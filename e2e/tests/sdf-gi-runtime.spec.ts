@@ -1,5 +1,5 @@
 import { expect, test, waitForReady } from '../support/fixtures.js';
-import { meanDifference, renderGi, rgbAt, saveGi } from '../support/gi.js';
+import { linearAt, meanDifference, renderGi, rgbAt, saveGi } from '../support/gi.js';
 
 // GI over frames and GPU lifetimes: bounce light, context loss, resize, and the 8-bit fallback.
 
@@ -72,4 +72,22 @@ test('without float render targets GI is reported unavailable with a warning and
   const gi = await renderGi(page, 'lamp');
   expect(gi.stats.giCascades).toBeGreaterThan(0);
   expect(rgbAt(gi, 30, 30)[1]).toBeGreaterThan(rgbAt(direct, 30, 30)[1] + 20);
+});
+
+test('GI works through SdfPass in three’s EffectComposer, like drawing the renderer directly', async ({
+  page,
+}) => {
+  const direct = await renderGi(page, 'occluder', { linear: true, settings: { giBounce: 0.5 }, frames: 3 });
+  const composed = await renderGi(page, 'occluder', {
+    linear: true,
+    composer: true,
+    settings: { giBounce: 0.5 },
+    frames: 3,
+  });
+  expect(composed.stats.giCascades).toBeGreaterThanOrEqual(3);
+  const lit = luminance(linearAt(composed, 70, 50));
+  expect(lit).toBeGreaterThan(0.005);
+  expect(luminance(linearAt(composed, 100, 50))).toBeLessThan(lit * 0.25);
+  // Same frames, same light: the composer's buffers change nothing (linear values).
+  expect(meanDifference(composed, direct)).toBeLessThan(0.002);
 });

@@ -111,6 +111,8 @@ function profile(key: string): {
   readBackMs: number[];
   gpuMs: (number | null)[];
   shadingGpuMs: number | null;
+  distanceGpuMs: number | null;
+  lightsGpuMs: number | null;
 } {
   const a = get(key);
   a.profile = true;
@@ -120,8 +122,15 @@ function profile(key: string): {
   a.profile = false;
   const readBackMs = [...a.cascadeMs];
   for (let i = 0; i < 4; i++) run(key, 1);
-  const gi = a.insights.get()?.gi;
-  return { readBackMs, gpuMs: [...(gi?.cascadeGpuMs ?? [])], shadingGpuMs: gi?.shadingGpuMs ?? null };
+  const insights = a.insights.get();
+  const gi = insights?.gi;
+  return {
+    readBackMs,
+    gpuMs: [...(gi?.cascadeGpuMs ?? [])],
+    shadingGpuMs: gi?.shadingGpuMs ?? null,
+    distanceGpuMs: insights?.distance.gpuMs ?? null,
+    lightsGpuMs: insights?.lights.gpuMs ?? null,
+  };
 }
 
 function info(key: string) {

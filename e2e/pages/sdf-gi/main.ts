@@ -1,7 +1,9 @@
 // Renders the GI scenes with three-sdf2d and reads them back; tests drive it via window.giTest.
 import * as THREE from 'three';
-import { ContextLossHandler, type SdfFrameStats, SdfRenderer, type SdfSettings } from 'three-sdf2d';
-import { type SceneParameters, scenes } from './scenes.js';
+import { EffectComposer } from 'three/examples/jsm/postprocessing/EffectComposer.js';
+import { ContextLossHandler, SdfPass, SdfRenderer, type SdfSettings } from 'three-sdf2d';
+import type { GiImage, GiRenderOptions } from './api.js';
+import { scenes } from './scenes.js';
 
 const WORLD = new THREE.Vector2(160, 100);
 
@@ -31,32 +33,6 @@ const rendererFor = (noFloat: boolean) => {
   return r;
 };
 
-interface RenderOptions extends SceneParameters {
-  settings?: Partial<SdfSettings>;
-  /** Renders before reading back (bounce light builds up over frames). */
-  frames?: number;
-  width?: number;
-  height?: number;
-  /** Read linear light from a float target instead of sRGB bytes. */
-  linear?: boolean;
-  withoutFloatTargets?: boolean;
-  /** After `frames`, resize the output to this and render `frames` more. */
-  resizeTo?: [number, number];
-  /** Lose and restore the context after the first frames, then render `frames` more. */
-  loseContext?: boolean;
-}
-
-interface Image {
-  width: number;
-  height: number;
-  /** RGBA, top row first: sRGB bytes, or linear floats with `linear`. */
-  data: number[];
-  stats: SdfFrameStats;
-  warnings: string[];
-  giAvailable: boolean;
-  restores: number;
-}
-
 function read(r: THREE.WebGLRenderer, target: THREE.WebGLRenderTarget, linear: boolean): number[] {
   const { width, height } = target;
   const data = linear ? new Float32Array(width * height * 4) : new Uint8Array(width * height * 4);
@@ -67,7 +43,7 @@ function read(r: THREE.WebGLRenderer, target: THREE.WebGLRenderTarget, linear: b
   return rows;
 }
 
-async function render(name: string, o: RenderOptions = {}): Promise<Image> {
+async function render(name: string, o: GiRenderOptions = {}): Promise<GiImage> {
   const make = scenes[name];
   if (!make) throw new Error(`unknown scene ${name}`);
   const scene = make(o);
@@ -101,7 +77,7 @@ async function render(name: string, o: RenderOptions = {}): Promise<Image> {
       // Small canvases: probes every 2 px keep the test scenes' walls and shadows resolved.
       giProbeSpacing: 2,
       ...scene.settings,
-      ...o.settings,
+      ...(o.settings as Partial<SdfSettings>),
     },
   });
   const context = new ContextLossHandler(r).add(sdf);
@@ -109,8 +85,14 @@ async function render(name: string, o: RenderOptions = {}): Promise<Image> {
   sdf.add(...scene.drawables);
   await sdf.compile();
   const frames = Math.max(1, o.frames ?? 1);
+  // Through EffectComposer the SdfPass draws into the composer's own clone of the target.
+  const composer = o.composer ? new EffectComposer(r, target.clone()) : null;
+  if (composer) {
+    composer.renderToScreen = false;
+    composer.addPass(new SdfPass(sdf));
+  }
   const run = () => {
-    for (let i = 0; i < frames; i++) context.guard(() => sdf.render(target));
+    for (let i = 0; i < frames; i++) context.guard(() => (composer ? composer.render() : sdf.render(target)));
   };
   run();
   if (o.resizeTo) {
@@ -139,7 +121,7 @@ async function render(name: string, o: RenderOptions = {}): Promise<Image> {
     target = makeTarget();
     run();
   }
-  const data = read(r, target, o.linear ?? false);
+  const data = read(r, composer ? composer.readBuffer : target, o.linear ?? false);
   const image = {
     width,
     height,
@@ -151,6 +133,7 @@ async function render(name: string, o: RenderOptions = {}): Promise<Image> {
   };
   console.warn = warn;
   context.dispose();
+  composer?.dispose();
   sdf.dispose();
   target.dispose();
   return image;

@@ -1,6 +1,13 @@
 // GI test scenes in a 160×100 world (y-up), drawn 1:1.
 import { Color, Vector2 } from 'three';
-import { Circle, CircleLight, type Drawable, RotatedRectangle, type SdfSettings } from 'three-sdf2d';
+import {
+  Circle,
+  CircleLight,
+  type Drawable,
+  MetaCircle,
+  RotatedRectangle,
+  type SdfSettings,
+} from 'three-sdf2d';
 
 export interface GiScene {
   drawables: Drawable[];
@@ -36,6 +43,20 @@ export const scenes: Record<string, (p: SceneParameters) => GiScene> = {
       wall(100, 18, 64, 4),
       wall(70, 50, 4, 68),
       wall(130, 50, 4, 68),
+    ],
+  }),
+  // The occluder scene with its emitter made of three melted MetaCircles (a smooth union).
+  meta: ({ intensity = 1 }) => ({
+    drawables: [
+      ...[20, 25, 30].map(
+        (x) =>
+          new MetaCircle(new Vector2(x, 50), 5, {
+            color: 0xffffff,
+            emission: new Color(1, 0.8, 0.5),
+            emissionIntensity: intensity,
+          }),
+      ),
+      wall(85, 50, 8, 60),
     ],
   }),
   // Nothing emits: only darkness.

@@ -86,7 +86,8 @@ export interface SdfSettings {
   globalIllumination: boolean;
   /**
    * Cascade-0 probe spacing in output pixels; cost falls with its square, sharpness of GI shadows
-   * with it (the autoscaler's GI lever). @defaultValue 4
+   * with it (the autoscaler's GI lever). 6 keeps a 1920×1080 GI frame near 2× the direct path's
+   * on a software renderer; 2–4 for sharper GI shadows where the GPU allows. @defaultValue 6
    */
   giProbeSpacing: number;
   /** Share of last frame's GI light that lit surfaces reflect back (one bounce per frame, 0–1). @defaultValue 0.5 */
@@ -194,7 +195,7 @@ export function defaultSettings(): SdfSettings {
     lightTileSplitThreshold: 16,
     maxLightTileSplits: 3,
     globalIllumination: false,
-    giProbeSpacing: 4,
+    giProbeSpacing: 6,
     giBounce: 0.5,
     giLightInjection: 1,
     giIntensity: 1,

@@ -12,9 +12,23 @@ describe('cascade layout', () => {
       expect(l.count).toBeGreaterThanOrEqual(6);
       expect(l.count).toBeLessThanOrEqual(7);
       const diagonal = Math.hypot(1920, 1080);
-      expect(intervalStart(l, l.count)).toBeGreaterThanOrEqual(diagonal);
+      expect(intervalStart(l, l.count)).toBeGreaterThanOrEqual(diagonal - 1e-6);
       expect(intervalStart(l, l.count - 1)).toBeLessThan(diagonal);
     }
+  });
+
+  it('stretches cascade 0 up to two spacings when that saves a cascade, and still reaches the diagonal', () => {
+    const diagonal = Math.hypot(1920, 1080);
+    // 6 px: 6 cascades of interval 6 would overshoot; 5 of interval ≈ 6.46 end at the diagonal.
+    const l = cascadeLayout(1920, 1080, 1920, 6);
+    expect(l.count).toBe(5);
+    expect(l.interval0).toBeGreaterThan(l.spacing0);
+    expect(l.interval0).toBeLessThanOrEqual(2 * l.spacing0);
+    expect(intervalStart(l, l.count)).toBeGreaterThanOrEqual(diagonal - 1e-6);
+    // 2 px: one cascade fewer would need an interval of 3.2 spacings, so none is saved.
+    const fine = cascadeLayout(1920, 1080, 1920, 2);
+    expect(fine.interval0).toBe(fine.spacing0);
+    expect(fine.count).toBe(cascadeCount(diagonal, 2));
   });
 
   it('makes probe grids whose blocks are whole at every cascade and cover the view', () => {

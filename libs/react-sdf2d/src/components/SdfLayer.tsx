@@ -1,6 +1,6 @@
 import { useFrame, useThree } from '@react-three/fiber';
 import { type ReactNode, useEffect, useLayoutEffect, useRef, useState } from 'react';
-import type { SdfRenderer } from 'three-sdf2d';
+import { defaultSettings, type SdfRenderer } from 'three-sdf2d';
 import { SdfLayerContext } from '../context.js';
 import { SdfLayerController, type SdfLayerControllerOptions } from '../layer/controller.js';
 import type { SdfViewArea } from '../layer/view-area.js';
@@ -83,7 +83,12 @@ export function SdfLayer(props: SdfLayerProps): ReactNode {
       ...(autoscale !== undefined ? { autoscale } : {}),
       // GI at mount picks the autoscaler's ladder (it also scales the cascades).
       ...(settings?.globalIllumination
-        ? { settings: { globalIllumination: true, giProbeSpacing: settings.giProbeSpacing ?? 4 } }
+        ? {
+            settings: {
+              globalIllumination: true,
+              giProbeSpacing: settings.giProbeSpacing ?? defaultSettings().giProbeSpacing,
+            },
+          }
         : {}),
       invalidate: () => invalidate(),
     });

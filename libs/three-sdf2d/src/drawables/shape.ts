@@ -32,7 +32,7 @@ export abstract class Shape {
   opacity: number;
   /** Palette entry (0 … paletteSize − 1), or −1 for the fixed `color`. */
   paletteIndex: number;
-  /** Light given off in GI mode (linear RGB); black: none. Ignored by smooth-union types. */
+  /** Light given off in GI mode (linear RGB); black: none. Smooth-union types (`MetaCircle`) blend their members' emission like their colours. */
   emission: Color;
   /** Multiplier of {@link emission}. */
   emissionIntensity: number;

@@ -50,6 +50,8 @@ uniform float u_bounce;
 uniform float u_inject;
 out vec4 outRadiance;
 
+#define GI_MERGE_STEPS 4
+
 const float TAU = 6.283185307;
 
 vec3 surfaceRadiance(vec2 x) {
@@ -78,20 +80,28 @@ vec4 march(vec2 from, vec2 dir, float len) {
   return vec4(0.0, 0.0, 0.0, 1.0);
 }
 
-/** True when a trace from a to b meets no surface (merge clamping). */
-bool reaches(vec2 a, vec2 b) {
+/**
+ * True when nothing lies between a (field value da there) and b (merge clamping). The clear discs
+ * around both ends covering the segment settles most cases with one fetch; otherwise a short
+ * trace, and a segment it cannot cross in a few steps counts as blocked (never a leak).
+ */
+bool reaches(vec2 a, float da, vec2 b) {
+  if (da < 0.0) return false;
+  float db = field(b);
+  if (db < 0.0) return false;
   vec2 ab = b - a;
   float len = length(ab);
-  if (len < 1e-6) return field(a) >= 0.0;
+  if (da + db >= len) return true;
   vec2 dir = ab / len;
-  float t = 0.0;
-  for (int s = 0; s < 8; s++) {
+  float t = da;
+  for (int s = 0; s < GI_MERGE_STEPS; s++) {
+    t += u_minStep;
     float d = field(a + dir * t);
     if (d < 0.0) return false;
-    t += max(d, u_minStep);
-    if (t >= len) return field(b) >= 0.0;
+    t += d;
+    if (t + db >= len) return true;
   }
-  return true;
+  return false;
 }
 
 void main() {
@@ -154,7 +164,7 @@ void main() {
       float total = 0.0;
       for (int k = 0; k < 4; k++) {
         if (w[k] <= 0.0) continue;
-        if (clear < length(Q[k] - P) && !reaches(end, Q[k] + dir * t1)) continue;
+        if (clear < length(Q[k] - P) && !reaches(end, clear, Q[k] + dir * t1)) continue;
         upper += w[k] * texelFetch(u_upper, upperOrigin + q[k], 0).rgb;
         total += w[k];
       }

@@ -11,13 +11,17 @@
  * and the merge interpolates between them with a single bilinear fetch.
  */
 export interface CascadeLayout {
-  /** Number of cascades (the last one's interval reaches past the view diagonal). */
+  /** Number of cascades (the last one's interval reaches the view diagonal). */
   readonly count: number;
   /** Probes of cascade 0 per axis; multiples of 2^(count − 1), so every block is whole. */
   readonly probesX: number;
   readonly probesY: number;
-  /** World distance between cascade-0 probes, and the length of cascade 0's interval. */
+  /** World distance between cascade-0 probes. */
   readonly spacing0: number;
+  /**
+   * Length of cascade 0's interval: the spacing, or up to {@link MAX_INTERVAL_STRETCH} spacings
+   * when that lets one cascade fewer reach the diagonal.
+   */
   readonly interval0: number;
 }
 
@@ -32,6 +36,9 @@ export function cascadeCount(diagonal: number, interval0: number): number {
   // interval0 · (4^n − 1) / 3 ≥ diagonal
   return Math.max(1, Math.ceil(Math.log(1 + (3 * diagonal) / interval0) / Math.log(4) - 1e-9));
 }
+
+/** Longest cascade-0 interval, in probe spacings, before another cascade is added instead. */
+export const MAX_INTERVAL_STRETCH = 2;
 
 /** Largest cascade-0 probe grid per axis: bounds the targets whatever the spacing asked for. */
 export const MAX_PROBES = 2048;
@@ -48,13 +55,22 @@ export function cascadeLayout(
 ): CascadeLayout {
   if (!(viewWidth > 0) || !(viewHeight > 0) || !(outputWidth > 0))
     throw new Error('three-sdf2d: the GI cascade layout needs a non-empty view');
-  const pixels = Math.max(0.5, Number.isFinite(probeSpacing) ? probeSpacing : 4);
+  const pixels = Math.max(0.5, Number.isFinite(probeSpacing) ? probeSpacing : 6);
   let spacing0 = (pixels * viewWidth) / outputWidth;
   // Never more probes than MAX_PROBES on the long axis.
   spacing0 = Math.max(spacing0, Math.max(viewWidth, viewHeight) / MAX_PROBES);
-  const count = cascadeCount(Math.hypot(viewWidth, viewHeight), spacing0);
+  const diagonal = Math.hypot(viewWidth, viewHeight);
+  let count = cascadeCount(diagonal, spacing0);
+  let interval0 = spacing0;
+  // One cascade fewer when cascade 0's interval may stretch to reach the diagonal: a longer
+  // first interval than the probe spacing keeps the penumbrae right and saves a whole cascade.
+  const stretched = (3 * diagonal) / (4 ** (count - 1) - 1);
+  if (count > 1 && stretched <= MAX_INTERVAL_STRETCH * spacing0) {
+    count--;
+    interval0 = stretched;
+  }
   const block = 2 ** (count - 1);
   const probesX = Math.ceil(viewWidth / spacing0 / block) * block;
   const probesY = Math.ceil(viewHeight / spacing0 / block) * block;
-  return { count, probesX, probesY, spacing0, interval0: spacing0 };
+  return { count, probesX, probesY, spacing0, interval0 };
 }

@@ -43,7 +43,7 @@ function loop(part: VariantPart): string {
   if (combine === 'union') {
     return `{
   ${head}
-    if (di < d) { d = di; color = ${arr}[b]; }
+    if (di < d) { d = di; color = ${arr}[b]; SDF_UNBLEND }
   }
 }`;
   }
@@ -53,20 +53,21 @@ function loop(part: VariantPart): string {
   ${head}
     if (di < m) { m = di; mc = ${arr}[b]; }
   }
-  if (-m < d) { d = -m; color = mc; }
+  if (-m < d) { d = -m; color = mc; SDF_UNBLEND }
 }`;
   }
   const k = combine.smoothing.toFixed(6);
   return `{
-  float sum = 0.0; vec4 csum = vec4(0.0); vec2 asum = vec2(0.0);
+  float sum = 0.0; vec4 csum = vec4(0.0); vec2 asum = vec2(0.0); vec3 esum = vec3(0.0);
   ${head}
     float w = exp2(-di / ${k});
     sum += w; csum += w * sdfColor(${arr}[b]);
     asum += w * vec2(sdfReliefWidth(${arr}[b]), sdfHeightCode(${arr}[b]));
+    SDF_BLEND_EMISSION(esum, w, ${arr}[b])
   }
   // The blend is packed again (RGB to 8 bits, as the colour target stores it) with its members'
-  // mean relief width and height.
-  if (sum > 0.0) { float ds = -${k} * log2(sum); if (ds < d) { d = ds; color = sdfPackColor(csum / sum, asum / sum); } }
+  // mean relief width and height; GI: its emission is the members' blended emission too.
+  if (sum > 0.0) { float ds = -${k} * log2(sum); if (ds < d) { d = ds; color = sdfPackColor(csum / sum, asum / sum); SDF_BLENDED(esum / sum) } }
 }`;
 }
 
@@ -106,6 +107,17 @@ layout(location = 0) out vec4 outColor;
 layout(location = 1) out vec4 outDistance;
 layout(location = 2) out vec4 outRelief;
 ${emission ? `#define SDF_EMISSION\nlayout(location = 3) out vec4 outEmission;\n${emitterGlsl}` : ''}
+#ifdef SDF_EMISSION
+// A smooth union's blend has no emitter entry of its own: its emission is kept aside until a
+// nearer object replaces the blend.
+#define SDF_UNBLEND blended = false;
+#define SDF_BLEND_EMISSION(sum, w, c) sum += (w) * sdfEmission(sdfEmitterOf(c));
+#define SDF_BLENDED(e) blended = true; blendEmission = (e);
+#else
+#define SDF_UNBLEND
+#define SDF_BLEND_EMISSION(sum, w, c)
+#define SDF_BLENDED(e)
+#endif
 
 vec2 worldPosition(vec2 p) { return p + u_viewCenter; }
 // Slot 0 of an object: (RGB as r + 256 g + 65536 b in bytes | palette index, opacity | −1, relief width, height | −1).
@@ -135,10 +147,15 @@ void main() {
   // Colours stay packed (palette index or RGBA) until the nearest object is known: one look-up per pixel.
   // Far from everything the field is the clamp value and the colour the wall colour (inverted worlds).
   vec4 color = u_solidColor;
+#ifdef SDF_EMISSION
+  bool blended = false;
+  vec3 blendEmission = vec3(0.0);
+#endif
   ${parts.map(loop).join('\n  ')}
 #ifdef SDF_EMISSION
-  // GI: the nearest object's radiance, carried in its packed opacity (see EmitterTable).
-  outEmission = vec4(sdfEmission(sdfEmitterOf(color)), 1.0);
+  // GI: the nearest object's radiance, carried in its packed opacity (see EmitterTable), or the
+  // blend's when a smooth union was nearest.
+  outEmission = vec4(blended ? blendEmission : sdfEmission(sdfEmitterOf(color)), 1.0);
   color = sdfStripEmitter(color);
 #endif
   outColor = sdfColor(color);
