@@ -77,6 +77,7 @@ export class GameSession {
     room.onMessage(ServerMessage.welcome, (m: WelcomeMessage) => {
       this.selfId = m.characterId;
       this.team = m.team;
+      store.getState().welcomed(m.privateRoom === true);
     });
     room.onMessage(ServerMessage.directions, (m: DirectionsMessage) => {
       this.directions = m;
@@ -191,7 +192,7 @@ export class GameSession {
     // The tick the remote characters are drawn at: the server tests our shots against that moment.
     const viewTick = this.buffer.tickAt(now);
     const stepper = predictor?.stepper as CoreStepper | undefined;
-    const fired = this.shots.step(now, stepper, this.selfId, this.team, this.rtt, predictor?.offset);
+    const fired = this.shots.step(now, stepper, this.selfId, this.team, this.rtt, predictor ?? undefined);
     for (const e of fired) if (e.shotId !== undefined) this.inputPacer.fire(e.shotId, viewTick);
     if (fired.length > 0) for (const listener of this.eventListeners) listener(fired, this.selfId);
     const message = this.inputPacer.offer(now, { ...move, shoot: false }, viewTick);

@@ -83,7 +83,7 @@ export function defineLight<L extends Light = Light>(input: LightDescriptorInput
     throw new Error(`three-sdf2d: light "${input.name}" shadowTarget must define lightShadowTarget(...)`);
   if (input.shadowSpread !== undefined && !/\blightShadowSpread\s*\(/.test(input.shadowSpread))
     throw new Error(`three-sdf2d: light "${input.name}" shadowSpread must define lightShadowSpread(...)`);
-  const { layout, floats } = layoutProperties(input.properties);
+  const { layout, floats } = layoutProperties(input.properties, true);
   const reach = input.reach as ((light: Light, out: LightReach) => void) | undefined;
   return {
     kind: 'light',
@@ -116,7 +116,8 @@ export abstract class Light {
    * h shadows this light only where the ray from the pixel up to the light is still below h, so
    * its shadow ends. `0` (lights in the plane) keeps every shadow endless, as do shapes of the
    * default `Infinity` height. For a DirectionalLight, `height / shadowDistance` is the tangent of
-   * the sun's elevation. @defaultValue 0
+   * the sun's elevation. Above 0 it also sets the light's elevation for relief shading (N·L;
+   * 0 shades reliefs as if from 45°). @defaultValue 0
    */
   height = 0;
   constructor(

@@ -1,7 +1,8 @@
 import type { LightDescriptor } from '../lights/descriptor.js';
-import { LIGHT_TEXTURE_WIDTH, lightStride } from '../lights/texture-layout.js';
+import { lightStride } from '../lights/texture-layout.js';
 import {
   centerOf,
+  dispatch,
   lightDataChunk,
   lightSnippets,
   texelArguments,
@@ -10,17 +11,15 @@ import {
 } from './light-glsl.js';
 
 /** One branch of the relief dispatch: radiance, centre and the point the light comes from. */
-function reliefBranch(type: LightDescriptor, index: number): string {
+function reliefBranch(type: LightDescriptor): string {
   const { declarations, args } = texelArguments(type.layout);
   const list = args.join(', ');
   const center = centerOf(type, args);
   const from = type.shadowTarget ? `light_${type.name}ShadowTarget(q, ${list})` : center;
-  return `if (type == ${index}) {
-      ${declarations}
+  return `${declarations}
       radiance = light_${type.name}(q, ${list});
       center = ${center};
-      from = ${from};
-    }`;
+      from = ${from};`;
 }
 
 /**
@@ -31,10 +30,12 @@ function reliefBranch(type: LightDescriptor, index: number): string {
  * - N comes from the relief field: the sag s = W − z below the shape's top, N ∝ (∇s, 1) by central
  *   differences of the filtered field.
  * - L points to where each light shines from (its centre, or its shadow target: the nearest point
- *   of a line light, far against a directional light's direction), raised 45° above the plane.
- *   The factor is normalised so a level surface (N = ẑ) gets exactly the flat radiance:
- *   max(0, N·L) / (ẑ·L) = max(0, n.z + n.xy · l̂). A dome's rim facing a light is lit as the flat
- *   shape was, its slopes toward the light up to √2 brighter, the far side dark.
+ *   of a line light, far against a directional light's direction), raised above the plane by the
+ *   light's `height` (header.y) over that distance `len`, or 45° when the height is 0. The factor
+ *   is normalised so a level surface (N = ẑ) gets exactly the flat radiance:
+ *   max(0, N·L) / (ẑ·L) = max(0, n.z + (len / height) n.xy · l̂). At 45° a dome's rim facing a
+ *   light is lit as the flat shape was, its slopes toward the light up to √2 brighter, the far
+ *   side dark; a light high overhead shades it almost evenly, a low one rakes it.
  * Shadows inside shapes stay as sdf-2d has them (light penetration: unshadowed).
  */
 export function reliefChunk(types: readonly LightDescriptor[]): string {
@@ -76,12 +77,18 @@ vec3 sdfReliefLight(vec2 q, vec3 n) {
     vec3 radiance = vec3(0.0);
     vec2 center = vec2(0.0);
     vec2 from = vec2(0.0);
-    ${types.map((t, i) => reliefBranch(t, i)).join(' else ')}
+    ${dispatch(
+      types,
+      types.map((_, i) => i),
+      reliefBranch,
+    )}
     radiance *= 2.0 * fract(header.x) * lightWindow(distance(q, center), header.z, (flags >> 1) & 3);
     vec2 toward = from - q;
     float len = length(toward);
     vec2 l = len > 1e-4 ? toward / len : vec2(0.0);
-    sum += radiance * max(0.0, n.z + dot(n.xy, l));
+    // Cotangent of the light's elevation: from its height, else 45°.
+    float cotElevation = header.y > 0.0 ? len / header.y : 1.0;
+    sum += radiance * max(0.0, n.z + cotElevation * dot(n.xy, l));
   }
   return sum;
 }
