@@ -3,6 +3,7 @@
 // compared cases are interleaved so a changing machine load hits both alike.
 import type { Browser, Page } from '@playwright/test';
 import { cpuMs, findGpuProcess } from './gpu-cpu.ts';
+import { median } from './median.ts';
 
 /** The part of e2e/pages/gi-bench's window API used here. */
 interface GiBenchApi {
@@ -60,12 +61,6 @@ function denseCase(o: GiBenchOptions, emitters: number, lights: number, gi: bool
     settings: { globalIllumination: gi, distanceScale: 1, giBounce: 0.5 },
   };
 }
-
-const median = (xs: number[]) => {
-  const s = [...xs].sort((a, b) => a - b);
-  const m = Math.floor(s.length / 2);
-  return s.length % 2 ? s[m]! : (s[m - 1]! + s[m]!) / 2;
-};
 
 /** Per case: median wall ms per frame, median GPU-process CPU ms per frame (null: not measurable). */
 interface Timed {

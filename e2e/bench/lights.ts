@@ -3,6 +3,7 @@
 // beside sdf-2d's (which has no per-tile light lists and stops at 16). Frames of the compared
 // scenes are interleaved so a changing machine load hits both alike.
 import type { Browser, Page } from '@playwright/test';
+import { median } from './median.ts';
 import type { Sdf2dConfig } from './sdf2d-configs.ts';
 
 /** The part of e2e/pages/sdf-bench's window API used here. */
@@ -92,12 +93,6 @@ function scene(width: number, height: number, objects: number, lights: number, r
     coverage: false,
   };
 }
-
-const median = (xs: number[]) => {
-  const s = [...xs].sort((a, b) => a - b);
-  const m = Math.floor(s.length / 2);
-  return s.length % 2 ? s[m]! : (s[m - 1]! + s[m]!) / 2;
-};
 
 /** Times several (variant, scene) pairs with interleaved frames; returns median ms and stats. */
 async function interleaved(

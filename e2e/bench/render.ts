@@ -3,206 +3,27 @@
 // Prints a table and, as its last line, one JSON object; writes a chart and screenshots to e2e/bench-results/.
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { parseArgs } from 'node:util';
-import { chromium, type Page } from '@playwright/test';
-import { PNG } from 'pngjs';
+import { chromium } from '@playwright/test';
 import { sweepChart } from './chart.ts';
 import { giBenchmarks } from './gi.ts';
 import { lightBenchmarks } from './lights.ts';
-import { configGrid, configLabel, fastestComplete, type Sdf2dConfig, stepsUpTo } from './sdf2d-configs.ts';
+import { median } from './median.ts';
+import { flags, height, list, num, width } from './render-flags.ts';
+import { configGrid, configLabel, fastestComplete, stepsUpTo } from './sdf2d-configs.ts';
 import { serveStatic } from './serve.ts';
-
-const { values: flags } = parseArgs({
-  options: {
-    width: { type: 'string', default: '2560' },
-    height: { type: 'string', default: '1080' },
-    objects: { type: 'string', default: '200' },
-    lights: { type: 'string', default: '2' },
-    steps: { type: 'string', default: '16' },
-    'distance-scale': { type: 'string', default: '1' },
-    frames: { type: 'string', default: '10' },
-    warmup: { type: 'string', default: '2' },
-    'naive-frames': { type: 'string', default: '3' },
-    'sweep-objects': { type: 'string', default: '50,200,500,1000,2000' },
-    'sweep-lights': { type: 'string', default: '1,2,4,8,16,32' },
-    'sweep-frames': { type: 'string', default: '5' },
-    // sdf-2d's configurations tried (tiles per side × largest step); the fastest complete one races.
-    'sdf2d-tiles': { type: 'string', default: '8,12,16,24' },
-    'sdf2d-caps': { type: 'string', default: '16,32,64' },
-    'sdf2d-grid-frames': { type: 'string', default: '3' },
-    'sweep-variants': { type: 'string', default: 'tiled,sdf2d' },
-    'no-sweep': { type: 'boolean', default: false },
-    'no-naive': { type: 'boolean', default: false },
-    // Skip (b), the memoised field as one tile: the slowest variant after naive (loaded machines).
-    'no-memoised': { type: 'boolean', default: false },
-    seed: { type: 'string', default: '1' },
-    // JSON merged into the tiled variant's settings, e.g. '{"shadowScale":0.35}' (experiments).
-    'tiled-settings': { type: 'string', default: '{}' },
-    // JSON on top of those for a second tiled variant timed in the same rounds ("before/after").
-    'tiled-alt': { type: 'string', default: '' },
-    // Many-lights benchmarks (bench/lights.ts): their own page size, frames and sweep.
-    'lights-width': { type: 'string', default: '1920' },
-    'lights-height': { type: 'string', default: '1080' },
-    'lights-frames': { type: 'string', default: '5' },
-    'lights-sweep': { type: 'string', default: '1,4,16,64,256,1024,4096' },
-    'lights-sweep-frames': { type: 'string', default: '3' },
-    // Parts of the many-lights run: a, b, sweep (experiments time one alone).
-    'lights-parts': { type: 'string', default: 'a,b,sweep' },
-    'no-lights': { type: 'boolean', default: false },
-    'only-lights': { type: 'boolean', default: false },
-    // GI benchmarks (bench/gi.ts): 1920×1080 by default, their own frame count.
-    'gi-width': { type: 'string', default: '1920' },
-    'gi-height': { type: 'string', default: '1080' },
-    'gi-frames': { type: 'string', default: '5' },
-    'no-gi': { type: 'boolean', default: false },
-    'only-gi': { type: 'boolean', default: false },
-  },
-});
-const num = (k: keyof typeof flags) => Number(flags[k]);
-const list = (k: keyof typeof flags) => String(flags[k]).split(',').map(Number);
-const width = num('width');
-const height = num('height');
-
-type Variant = 'naive' | 'memoised' | 'tiled' | 'tiledAlt' | 'sdf2d';
-
-/** What e2e/pages/sdf-bench exposes on window. */
-interface BenchApi {
-  setup(variant: Variant, scene: object, sdf2d: Sdf2dConfig): Promise<boolean>;
-  use(variant: Variant): void;
-  run(frames: number): number[];
-  coverage(scene: object): { coverage: number; extra: number };
-  capture(): string;
-  teardown(variant?: Variant): void;
-  stats(): Record<string, number>;
-}
-type W = { bench: BenchApi; __ready?: boolean };
-
-/** The thesis scene: random circles and coloured circle lights, seeded. */
-function makeScene(objects: number, lights: number, coverage = false) {
-  let s = num('seed') * 7919;
-  const rnd = () => {
-    s = (s * 16807) % 2147483647;
-    return s / 2147483647;
-  };
-  const unit = height / 1080;
-  const circles = Array.from({ length: objects }, () => [
-    rnd() * width,
-    rnd() * height,
-    (10 + rnd() * 40) * unit,
-  ]);
-  const palette = [
-    [1, 0.8, 0.6],
-    [0.6, 0.75, 1],
-    [1, 0.6, 0.9],
-    [0.7, 1, 0.7],
-  ];
-  const lightList = Array.from({ length: lights }, (_, i) => {
-    const a = (i / Math.max(1, lights)) * Math.PI * 2 + 0.5;
-    const c = palette[i % palette.length]!;
-    return [
-      width * (0.5 + 0.3 * Math.cos(a)),
-      height * (0.5 + 0.3 * Math.sin(a)),
-      c[0],
-      c[1],
-      c[2],
-      0.3 / Math.sqrt(lights / 2),
-    ];
-  });
-  return {
-    width,
-    height,
-    circles,
-    // Coverage is geometric: no lights, ambient 1, no penetration loss, so a pixel shows as object
-    // (red over blue) exactly when the renderer's coverage of it exceeds one half.
-    lights: coverage ? [] : lightList,
-    shadowTraceCount: num('steps'),
-    distanceScale: num('distance-scale'),
-    coverage,
-  };
-}
-
-const median = (xs: number[]) => {
-  const s = [...xs].sort((a, b) => a - b);
-  const m = Math.floor(s.length / 2);
-  return s.length % 2 ? s[m]! : (s[m - 1]! + s[m]!) / 2;
-};
-
-/** Largest step of the reference sdf-2d configuration (8×8 tiles), checked to drop nothing below. */
-const REFERENCE_CAP = 64;
-/** sdf-2d's configuration for every later setup (the fastest complete one once measured). */
-let sdf2dConfig: Sdf2dConfig = { tileMultiplier: 8, circleSteps: stepsUpTo(64) };
-const setup = (page: Page, variant: Variant, scene: object, sdf2d = sdf2dConfig) =>
-  page.evaluate(([v, sc, c]) => (window as unknown as W).bench.setup(v, sc, c), [
-    variant,
-    scene,
-    sdf2d,
-  ] as const);
-const runFrames = (page: Page, variant: Variant, n: number): Promise<number[]> =>
-  page.evaluate(
-    ([v, k]) => {
-      const b = (window as unknown as W).bench;
-      b.use(v);
-      return b.run(k);
-    },
-    [variant, n] as const,
-  );
-
-/**
- * Times several variants on the same scene, interleaving their frames round by round so a changing
- * machine load (SwiftShader shares the CPU) hits every variant alike. Returns median ms per variant.
- */
-async function timeInterleaved(
-  page: Page,
-  variants: Variant[],
-  scene: object,
-  frames: number,
-  warmup: number,
-) {
-  for (const v of variants) await setup(page, v, scene);
-  for (const v of variants) await runFrames(page, v, warmup);
-  const times = new Map<Variant, number[]>(variants.map((v) => [v, []]));
-  for (let i = 0; i < frames; i++)
-    for (const v of variants) times.get(v)!.push(...(await runFrames(page, v, 1)));
-  const out = new Map<Variant, { ms: number; times: number[]; stats: object }>();
-  for (const v of variants) {
-    await page.evaluate((x) => (window as unknown as W).bench.use(x), v);
-    const stats = await page.evaluate(() => (window as unknown as W).bench.stats());
-    out.set(v, { ms: median(times.get(v)!), times: times.get(v)!, stats });
-  }
-  await page.evaluate(() => (window as unknown as W).bench.teardown());
-  return out;
-}
-
-async function coverageOf(
-  page: Page,
-  variant: Variant,
-  objects: number,
-  lights: number,
-  sdf2d = sdf2dConfig,
-) {
-  const scene = makeScene(objects, lights, true);
-  await setup(page, variant, scene, sdf2d);
-  const result = (await page.evaluate((sc) => (window as unknown as W).bench.coverage(sc), scene)) as {
-    coverage: number;
-    extra: number;
-  };
-  await page.evaluate(() => (window as unknown as W).bench.teardown());
-  return result;
-}
-
-async function capture(page: Page, variant: Variant): Promise<PNG> {
-  await setup(page, variant, makeScene(num('objects'), num('lights')));
-  const url: string = await page.evaluate(() => (window as unknown as W).bench.capture());
-  await page.evaluate(() => (window as unknown as W).bench.teardown());
-  return PNG.sync.read(Buffer.from(url.split(',')[1]!, 'base64'));
-}
-
-function sideBySide(a: PNG, b: PNG): Buffer {
-  const out = new PNG({ width: a.width + b.width, height: Math.max(a.height, b.height) });
-  PNG.bitblt(a, out, 0, 0, a.width, a.height, 0, 0);
-  PNG.bitblt(b, out, 0, 0, b.width, b.height, a.width, 0);
-  return PNG.sync.write(out);
-}
+import {
+  capture,
+  coverageOf,
+  makeScene,
+  REFERENCE_CAP,
+  runFrames,
+  sdf2dChoice,
+  setup,
+  sideBySide,
+  timeInterleaved,
+  type Variant,
+  type W,
+} from './thesis-bench.ts';
 
 const results = resolve(import.meta.dirname, '../bench-results');
 mkdirSync(results, { recursive: true });
@@ -251,7 +72,7 @@ try {
         sweep: list('lights-sweep'),
         sdf2dSweep: list('lights-sweep').filter((n) => n <= 16),
         seed: num('seed'),
-        sdf2d: sdf2dConfig,
+        sdf2d: sdf2dChoice.config,
         query,
         alt: alt !== '',
         parts: String(flags['lights-parts']).split(','),
@@ -291,7 +112,7 @@ try {
     configGrid(list('sdf2d-tiles'), list('sdf2d-caps')),
     { tileMultiplier: 8, circleSteps: stepsUpTo(REFERENCE_CAP) },
     async (config) => {
-      sdf2dConfig = config;
+      sdf2dChoice.config = config;
       const t = await timeInterleaved(page, ['tiled', 'sdf2d'], thesis, gridFrames, 1);
       return { ms: t.get('sdf2d')!.ms, tiledMs: t.get('tiled')!.ms };
     },
@@ -307,9 +128,9 @@ try {
           : `${r.ms!.toFixed(0)} ms vs three-sdf2d ${r.tiledMs!.toFixed(0)} ms in the same rounds: ${r.ratio.toFixed(2)}×`
       }`,
     );
-  sdf2dConfig = grid.chosen.config;
+  sdf2dChoice.config = grid.chosen.config;
   console.log(
-    `sdf-2d fastest complete: ${configLabel(sdf2dConfig)} (reference coverage ${(100 * grid.referenceCoverage).toFixed(3)} %)`,
+    `sdf-2d fastest complete: ${configLabel(sdf2dChoice.config)} (reference coverage ${(100 * grid.referenceCoverage).toFixed(3)} %)`,
   );
   const fast: Variant[] = [
     ...(flags['no-memoised'] ? [] : (['memoised'] as const)),
@@ -379,7 +200,9 @@ try {
     );
   for (const v of ['tiled', 'tiledAlt'] as const)
     if (ms(v) && ms('sdf2d'))
-      console.log(`(c) sdf-2d (${configLabel(sdf2dConfig)}) ÷ ${v}: ${(ms('sdf2d')! / ms(v)!).toFixed(2)}×`);
+      console.log(
+        `(c) sdf-2d (${configLabel(sdf2dChoice.config)}) ÷ ${v}: ${(ms('sdf2d')! / ms(v)!).toFixed(2)}×`,
+      );
   const summary = {
     width,
     height,
@@ -393,7 +216,7 @@ try {
     sdf2dMs: ms('sdf2d'),
     naiveOverTiled: ms('naive') && ms('tiled') ? ms('naive')! / ms('tiled')! : null,
     sdf2dOverTiled: ms('sdf2d') && ms('tiled') ? ms('sdf2d')! / ms('tiled')! : null,
-    sdf2dConfig: { ...sdf2dConfig, label: configLabel(sdf2dConfig) },
+    sdf2dConfig: { ...sdf2dChoice.config, label: configLabel(sdf2dChoice.config) },
     sdf2dGrid: grid.results.map(({ label, ms, tiledMs, ratio, coverage, complete }) => ({
       label,
       ms,

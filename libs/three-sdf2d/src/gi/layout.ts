@@ -19,7 +19,7 @@ export interface CascadeLayout {
   /** World distance between cascade-0 probes. */
   readonly spacing0: number;
   /**
-   * Length of cascade 0's interval: the spacing, or up to {@link MAX_INTERVAL_STRETCH} spacings
+   * Length of cascade 0's interval: the spacing, or up to `MAX_INTERVAL_STRETCH` (2) spacings
    * when that lets one cascade fewer reach the diagonal.
    */
   readonly interval0: number;
