@@ -1,6 +1,9 @@
 import type { Projectile, ShotEvent, SimEvent } from '@decla-red/game-core';
 import type { ProjectileFrame } from '../world/frame.js';
 import { EnergyReconciler } from './energy-reconciler.js';
+import type { DrawnOffset, ServerProjectile, ShotSource } from './shot-types.js';
+
+export type { DrawnOffset, ServerProjectile, ShotSource } from './shot-types.js';
 
 /*
  * Predicted own shots. The own character fires in the client's private game-core simulation
@@ -12,14 +15,6 @@ import { EnergyReconciler } from './energy-reconciler.js';
  * a decaying offset, so the correction never shows as a jump. A shot the server refused (no event)
  * is dropped after 2 × RTT (at least 150 ms); one the server removed (hit, faded) goes with it.
  */
-
-/** Server projectile as the schema carries it (straight flight between refreshes). */
-export interface ServerProjectile {
-  readonly x: number;
-  readonly y: number;
-  readonly vx: number;
-  readonly vy: number;
-}
 
 interface OwnShot {
   readonly id: number;
@@ -47,20 +42,6 @@ const SNAP = 400;
 const SMOOTHING_MS = 80;
 /** Shortest wait for the server's `shot` event before a prediction counts as refused. */
 const MIN_REFUSAL_MS = 150;
-
-/** How far the own character is drawn from its simulated body, and how that fades (a `Predictor`). */
-export interface DrawnOffset {
-  readonly offset: { readonly x: number; readonly y: number };
-  fadedLength(length: number, dtMs: number): number;
-}
-
-/** What the predictor needs of the private simulation (a `CoreStepper`). */
-export interface ShotSource {
-  readonly sim: { readonly tick: number; readonly dt: number };
-  readonly energy: number;
-  newShots(): { projectile: Projectile; tick: number }[];
-  nudgeEnergy(delta: number): void;
-}
 
 export class ShotPredictor {
   private readonly shots: OwnShot[] = [];
