@@ -3,8 +3,8 @@ import {
   CIRCLE_OFFSET_UNIT,
   createSimulation,
   type InputFrame,
+  leadAim,
   muzzleProjectile,
-  PROJECTILE_SPEED,
   type Projectile,
   Rng,
   type SimEvent,
@@ -130,11 +130,7 @@ describe('lag compensation through the room', () => {
           const [hx, hy] = seen.circles[0] as Circle;
           const vx = (hx - (before.circles[0]?.[0] ?? hx)) / 0.05;
           const vy = (hy - (before.circles[0]?.[1] ?? hy)) / 0.05;
-          let flight = Math.hypot(hx - head.x, hy - head.y) / PROJECTILE_SPEED;
-          for (let k = 0; k < 3; k++)
-            flight = Math.hypot(hx + vx * flight - head.x, hy + vy * flight - head.y) / PROJECTILE_SPEED;
-          const len = Math.hypot(hx + vx * flight - head.x, hy + vy * flight - head.y);
-          aim = { x: (hx + vx * flight - head.x) / len, y: (hy + vy * flight - head.y) / len };
+          aim = leadAim(head, { x: hx, y: hy }, { x: vx, y: vy });
           trigger = { aimX: aim.x, aimY: aim.y, tick: seen.tick };
           const p = muzzleProjectile(-1, sid, 0, head, aim.x, aim.y, 40);
           screen.projectiles.push(p);

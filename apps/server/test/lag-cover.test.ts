@@ -1,9 +1,9 @@
 import {
   createSimulation,
   type InputFrame,
+  leadAim,
   MAX_REWIND_MS,
   muzzleProjectile,
-  PROJECTILE_SPEED,
   Rng,
 } from '@decla-red/game-core';
 import { describe, expect, it } from 'vitest';
@@ -99,11 +99,7 @@ function crossing(seed: number, viewDelayMs: number, maxRewindMs = MAX_REWIND_MS
       const [hx, hy] = seen.circles[0] as Circle;
       const vx = (hx - (before.circles[0]?.[0] ?? hx)) / 0.05;
       const vy = (hy - (before.circles[0]?.[1] ?? hy)) / 0.05;
-      let flight = Math.hypot(hx - head.x, hy - head.y) / PROJECTILE_SPEED;
-      for (let k = 0; k < 3; k++)
-        flight = Math.hypot(hx + vx * flight - head.x, hy + vy * flight - head.y) / PROJECTILE_SPEED;
-      const len = Math.hypot(hx + vx * flight - head.x, hy + vy * flight - head.y);
-      aim = { x: (hx + vx * flight - head.x) / len, y: (hy + vy * flight - head.y) / len };
+      aim = leadAim(head, { x: hx, y: hy }, { x: vx, y: vy });
       trigger = seen.tick;
       const p = muzzleProjectile(-1, 'S', 0, head, aim.x, aim.y, 40);
       screen.projectiles.push(p);

@@ -1,5 +1,6 @@
 import type { InputFrame } from '../src/protocol/messages.js';
-import { MAX_REWIND_MS, PROJECTILE_SPEED, TEAM_DECLA, TEAM_RED } from '../src/rules/constants.js';
+import { MAX_REWIND_MS, TEAM_DECLA, TEAM_RED } from '../src/rules/constants.js';
+import { leadAim } from '../src/sim/aim.js';
 import { muzzleProjectile, stepProjectiles } from '../src/sim/combat.js';
 import { InputStream, ticksPerInput } from '../src/sim/input-stream.js';
 import { Rng } from '../src/sim/prng.js';
@@ -193,13 +194,7 @@ export function runLagScenario(s: LagScenario): ShotOutcome[] {
       const [hx, hy] = seen.circles[0] as [number, number, number];
       const vx = (hx - (before.circles[0]?.[0] ?? hx)) / 0.05;
       const vy = (hy - (before.circles[0]?.[1] ?? hy)) / 0.05;
-      let flight = Math.hypot(hx - head.x, hy - head.y) / PROJECTILE_SPEED;
-      for (let k = 0; k < 3; k++)
-        flight = Math.hypot(hx + vx * flight - head.x, hy + vy * flight - head.y) / PROJECTILE_SPEED;
-      const ax = hx + vx * flight - head.x;
-      const ay = hy + vy * flight - head.y;
-      const len = Math.hypot(ax, ay);
-      aim = { x: ax / len, y: ay / len };
+      aim = leadAim(head, { x: hx, y: hy }, { x: vx, y: vy });
       trigger = true;
       triggerView = seen.tick;
       const p = muzzleProjectile(-1, 'S', TEAM_DECLA, head, aim.x, aim.y, 40);

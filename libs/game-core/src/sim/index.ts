@@ -1,3 +1,4 @@
+export { leadAim, type Vec } from './aim.js';
 export * from './bench.js';
 export * from './bots.js';
 export { Character, type CharacterView, CircleBody, type CircleView, type PlayerInput } from './character.js';
