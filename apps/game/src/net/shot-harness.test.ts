@@ -22,4 +22,15 @@ describe('predicted own shots at 150 ms round trip ± 40 ms jitter', () => {
     // The client's energy follows the server's down, so it soon stops predicting shots at all.
     expect(report.refused).toBeLessThan(report.presses - report.serverShots + 1);
   });
+
+  it('keep a held trigger (auto-fire) matched shot for shot: no fired shot dropped as refused', () => {
+    for (const seed of [5, 6, 7]) {
+      const report = runShotScenario({ oneWayMs: 75, jitterMs: 40, seed, hold: true });
+      console.info('held trigger:', JSON.stringify(report));
+      expect(report.serverShots).toBeGreaterThan(30);
+      expect(report.matched).toBe(report.serverShots);
+      expect(report.dropped).toBe(0);
+      expect(report.maxVisibleJump).toBeLessThan(2.7 * 3);
+    }
+  });
 });

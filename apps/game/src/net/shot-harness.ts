@@ -21,6 +21,8 @@ export interface ShotScenario {
   durationMs?: number;
   /** From this time on the server has no energy for the player (every shot is refused). */
   drainFromMs?: number;
+  /** Hold the trigger down (auto-fire at the shot interval) instead of tapping every 400 ms. */
+  hold?: boolean;
 }
 
 /** What the scenario measured. */
@@ -36,6 +38,10 @@ export interface ShotReport {
   /** Longest time a refused shot stayed on screen, ms, and how many there were. */
   refusedShownMs: number;
   refused: number;
+  /** Predictions the client dropped as refused, whatever the cause (a fired shot is a bug). */
+  dropped: number;
+  /** The client's refusal deadline at the end, ms. */
+  deadlineMs: number;
   /** Predicted minus server energy, a second after the last change. */
   energyError: number;
 }
@@ -107,6 +113,8 @@ export function runShotScenario(s: ShotScenario): ShotReport {
     maxVisibleJump: 0,
     refusedShownMs: 0,
     refused: 0,
+    dropped: 0,
+    deadlineMs: 0,
     energyError: 0,
   };
   const drawnBefore = new Map<string, ProjectileFrame>();
@@ -168,7 +176,8 @@ export function runShotScenario(s: ShotScenario): ShotReport {
     }
     if (now % 16 !== 0) continue;
     // A display frame: tap the trigger every 400 ms (held for one frame), aiming around.
-    const press = now % 400 === 0 && now > 500 && now < duration - 1000;
+    const firing = now > 500 && now < duration - 1000;
+    const press = firing && (s.hold === true || now % 400 === 0);
     if (press) aim = { x: Math.cos(now / 700), y: Math.sin(now / 700) };
     trigger = press;
     const canFire = stepper.energy * 0.5 >= 2;
@@ -219,6 +228,8 @@ export function runShotScenario(s: ShotScenario): ShotReport {
     }
   }
   report.matched = shots.matched;
+  report.dropped = shots.refused;
+  report.deadlineMs = shots.refusalDeadline(s.oneWayMs * 2);
   report.refused = refusedIds.size;
   report.energyError = stepper.energy - (server.character('p')?.energy ?? 0);
   return report;

@@ -1,7 +1,7 @@
 import type { Projectile, ShotEvent, SimEvent } from '@decla-red/game-core';
 import type { ProjectileFrame } from '../world/frame.js';
 import { EnergyReconciler } from './energy-reconciler.js';
-import type { DrawnOffset, ServerProjectile, ShotSource } from './shot-types.js';
+import type { DrawnOffset, OwnShot, ServerProjectile, ShotSource } from './shot-types.js';
 
 export type { DrawnOffset, ServerProjectile, ShotSource } from './shot-types.js';
 
@@ -13,28 +13,8 @@ export type { DrawnOffset, ServerProjectile, ShotSource } from './shot-types.js'
  * sample of that projectile (position, velocity at a patch tick) is compared with the local one at
  * the same age, the local projectile is moved onto the server's path and the drawn position keeps
  * a decaying offset, so the correction never shows as a jump. A shot the server refused (no event)
- * is dropped after 2 × RTT (at least 150 ms); one the server removed (hit, faded) goes with it.
+ * is dropped after 2 × RTT (at least 150 ms, longer while shots echo slower); one the server removed (hit, faded) goes with it.
  */
-
-interface OwnShot {
-  readonly id: number;
-  readonly projectile: Projectile;
-  readonly firedAt: number;
-  /** Private-simulation tick it was fired at (its age is counted from there). */
-  readonly localTick: number;
-  team: number;
-  /** The server's projectile id and fire tick, once matched. */
-  serverId: string | null;
-  serverTick: number;
-  lastX: number;
-  lastY: number;
-  /** The drawn character's offset at the muzzle, fading as the character's does. */
-  carryX: number;
-  carryY: number;
-  /** Corrections onto the server's path, fading over {@link SMOOTHING_MS}. */
-  offsetX: number;
-  offsetY: number;
-}
 
 /** Errors longer than this snap the local projectile (a bounce the two disagreed on). */
 const SNAP = 400;
@@ -42,6 +22,15 @@ const SNAP = 400;
 const SMOOTHING_MS = 80;
 /** Shortest wait for the server's `shot` event before a prediction counts as refused. */
 const MIN_REFUSAL_MS = 150;
+/**
+ * Margin over the slowest recent echo of a matched shot. A shot's echo is slower than a ping: the
+ * input waits for its 25 ms step, the server's shot interval may hold it a little (jitter bunches
+ * requests), and the event rides the next 20 Hz patch. A deadline of 2 × ping alone dropped
+ * shots the server did fire (2 of 44 with the trigger held at 150 ms ± 40 ms).
+ */
+const ECHO_MARGIN = 1.25;
+/** How fast the slowest-echo estimate forgets a spike, ms per ms. */
+const ECHO_DECAY = 0.05;
 
 export class ShotPredictor {
   private readonly shots: OwnShot[] = [];
@@ -55,6 +44,8 @@ export class ShotPredictor {
   /** Largest correction applied to a matched shot (world units). */
   lastError = 0;
 
+  /** Slowest recent echo of a matched shot (fire to the server's event), ms, decaying. */
+  private slowestEcho = 0;
   private lastUpdate = Number.NaN;
   private drawn: DrawnOffset | undefined;
 
@@ -103,6 +94,7 @@ export class ShotPredictor {
         team,
         serverId: null,
         serverTick: 0,
+        echoed: false,
         lastX: Number.NaN,
         lastY: Number.NaN,
         carryX: drawnOffset.x,
@@ -204,7 +196,13 @@ export class ShotPredictor {
   /** Per frame: fades the offsets, drops refused and finished shots. */
   update(now: number, dtMs: number, rttMs: number): void {
     const fade = Math.exp(-Math.max(0, dtMs) / SMOOTHING_MS);
-    const deadline = Math.max(MIN_REFUSAL_MS, 2 * rttMs);
+    this.slowestEcho = Math.max(0, this.slowestEcho - ECHO_DECAY * Math.max(0, dtMs));
+    for (const shot of this.shots)
+      if (shot.serverId !== null && !shot.echoed) {
+        shot.echoed = true;
+        this.slowestEcho = Math.max(this.slowestEcho, now - shot.firedAt);
+      }
+    const deadline = this.refusalDeadline(rttMs);
     for (let i = this.shots.length - 1; i >= 0; i--) {
       const shot = this.shots[i] as OwnShot;
       shot.offsetX *= fade;
@@ -222,6 +220,15 @@ export class ShotPredictor {
         this.shots.splice(i, 1);
       }
     }
+  }
+
+  /**
+   * How long a prediction waits for the server's `shot` event before it counts as refused and
+   * vanishes: 2 × RTT (at least 150 ms), or longer while matched shots have echoed slower than
+   * that ({@link ECHO_MARGIN} × the slowest recent echo).
+   */
+  refusalDeadline(rttMs: number): number {
+    return Math.max(MIN_REFUSAL_MS, 2 * rttMs, ECHO_MARGIN * this.slowestEcho);
   }
 
   /** Appends the own shots to draw. */

@@ -23,3 +23,26 @@ export interface ShotSource {
   newShots(): { projectile: Projectile; tick: number }[];
   nudgeEnergy(delta: number): void;
 }
+
+/** A predicted own shot the ShotPredictor tracks (internal). */
+export interface OwnShot {
+  readonly id: number;
+  readonly projectile: Projectile;
+  readonly firedAt: number;
+  /** Private-simulation tick it was fired at (its age is counted from there). */
+  readonly localTick: number;
+  team: number;
+  /** The server's projectile id and fire tick, once matched. */
+  serverId: string | null;
+  serverTick: number;
+  /** Its echo time has been taken into the refusal deadline. */
+  echoed: boolean;
+  lastX: number;
+  lastY: number;
+  /** The drawn character's offset at the muzzle, fading as the character's does. */
+  carryX: number;
+  carryY: number;
+  /** Corrections onto the server's path, fading over {@link SMOOTHING_MS}. */
+  offsetX: number;
+  offsetY: number;
+}
