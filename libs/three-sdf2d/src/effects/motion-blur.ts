@@ -1,13 +1,6 @@
-import {
-  HalfFloatType,
-  LinearFilter,
-  ShaderMaterial,
-  type Texture,
-  Vector2,
-  type WebGLRenderer,
-  WebGLRenderTarget,
-} from 'three';
+import { ShaderMaterial, type Texture, Vector2, type WebGLRenderer, type WebGLRenderTarget } from 'three';
 import { FullScreenQuad } from 'three/addons/postprocessing/Pass.js';
+import { halfFloatTarget } from '../textures/half-float-target.js';
 
 const vertexShader = /* glsl */ `
 varying vec2 vUv;
@@ -59,8 +52,11 @@ const size = new Vector2();
 export class MotionBlur {
   /** Weight of the previous frame, clamped to 0–1 when used. */
   amount: number;
-  private readonly input = createTarget('three-sdf2d.motionBlur.input');
-  private history = [createTarget('three-sdf2d.motionBlur.a'), createTarget('three-sdf2d.motionBlur.b')];
+  private readonly input = halfFloatTarget('three-sdf2d.motionBlur.input');
+  private history = [
+    halfFloatTarget('three-sdf2d.motionBlur.a'),
+    halfFloatTarget('three-sdf2d.motionBlur.b'),
+  ];
   private latest = 0;
   private valid = false;
   private readonly blend = new ShaderMaterial({
@@ -167,15 +163,4 @@ export class MotionBlur {
     this.quad.material = material;
     this.quad.render(this.renderer);
   }
-}
-
-function createTarget(name: string): WebGLRenderTarget {
-  const t = new WebGLRenderTarget(1, 1, {
-    type: HalfFloatType,
-    minFilter: LinearFilter,
-    magFilter: LinearFilter,
-    depthBuffer: false,
-  });
-  t.texture.name = name;
-  return t;
 }

@@ -1,18 +1,17 @@
 import {
   Color,
-  HalfFloatType,
   LinearFilter,
   NearestFilter,
   type ShaderMaterial,
   type Texture,
   Vector2,
   type WebGLRenderer,
-  WebGLRenderTarget,
 } from 'three';
 import { FullScreenQuad } from 'three/addons/postprocessing/Pass.js';
 import type { FieldTextures } from '../materials/light-material.js';
 import type { LightSums } from '../materials/shading-material.js';
 import { compileMaterials } from '../passes/compile.js';
+import { halfFloatTarget } from '../textures/half-float-target.js';
 import { CascadeMaterial, GatherMaterial } from './gi-materials.js';
 import { type CascadeLayout, cascadeLayout } from './layout.js';
 
@@ -47,17 +46,6 @@ export interface GiLight {
 export type CascadeListener = (cascade: number, count: number, phase: 'begin' | 'end') => void;
 
 const clearColor = new Color();
-
-const halfFloatTarget = (name: string, filter: typeof LinearFilter | typeof NearestFilter) => {
-  const t = new WebGLRenderTarget(1, 1, {
-    depthBuffer: false,
-    type: HalfFloatType,
-    minFilter: filter,
-    magFilter: filter,
-  });
-  t.texture.name = name;
-  return t;
-};
 
 /**
  * Global illumination by radiance cascades over the memoised field (gi/layout.ts explains the
