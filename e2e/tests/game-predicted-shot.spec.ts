@@ -104,7 +104,10 @@ test('with 150 ms of latency the own shot is drawn in the frame after the click,
     // Time stops: frames are run one by one from here. Two frames before the click: the change
     // between them is what the scene does anyway (springs, lights) at the pixels the shot lights.
     await page.clock.install();
-    await page.clock.pauseAt(Date.now() + 1000);
+    // The page's own clock after install, not the test's: on a loaded machine the two drift apart and
+    // a pause time taken from the test process can already lie in the page's past.
+    const pageNow = await page.evaluate(() => Date.now());
+    await page.clock.pauseAt(pageNow + 1000);
     await page.clock.runFor(50);
     const k = await pixelsPerUnit(page);
     const twoBefore = await readPixels(canvas);
