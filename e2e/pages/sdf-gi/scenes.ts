@@ -69,6 +69,18 @@ export const scenes: Record<string, (p: SceneParameters) => GiScene> = {
       wall(40, 30, 50, 6),
     ],
   }),
+  // A large solid block lit from its left, with a small sign on its top face: its inside must be
+  // lit smoothly (no stripes of the nearest edge's light, no ridge along its diagonals).
+  block: ({ intensity = 1 }) => ({
+    drawables: [
+      new Circle(new Vector2(22, 50), 6, { emission: new Color(1, 0.9, 0.7), emissionIntensity: intensity }),
+      new RotatedRectangle(new Vector2(110, 77), new Vector2(8, 3), 0, {
+        emission: new Color(0.2, 1, 0.4),
+        emissionIntensity: 2 * intensity,
+      }),
+      wall(100, 45, 90, 56),
+    ],
+  }),
   // Direct light only (a circle light) and a GI emitter: the fallback must still show the light.
   lamp: ({ intensity = 1 }) => ({
     drawables: [

@@ -1,7 +1,7 @@
 import { storageChunk } from '../shaders/lights-glsl.js';
 
 /** Reads of the memoised field, shared by the cascade and gather shaders (p: view-space world). */
-const fieldChunk = /* glsl */ `
+export const fieldChunk = /* glsl */ `
 uniform sampler2D u_distanceField;
 uniform vec2 u_fieldUvScale;
 uniform vec2 u_fieldUvClamp;
@@ -54,11 +54,14 @@ out vec4 outRadiance;
 
 const float TAU = 6.283185307;
 
-vec3 surfaceRadiance(vec2 x) {
+/** Radiance of the surface a ray along dir hits at x. */
+vec3 surfaceRadiance(vec2 x, vec2 dir) {
   vec2 uv = fieldUv(x);
   vec3 emitted = texture(u_emissionField, uv).rgb;
   vec3 albedo = texture(u_colorField, uv).rgb;
-  vec2 probeUv = (x - gridOrigin()) / (u_spacing0 * vec2(u_probes0));
+  // Last frame's light a probe spacing back along the ray: the side the ray came from (the
+  // probes inside the solid hold light from its other sides too, and a thin wall must not pass it).
+  vec2 probeUv = (x - dir * u_spacing0 - gridOrigin()) / (u_spacing0 * vec2(u_probes0));
   vec2 lightUv = min(max(x / u_viewSize + 0.5, 0.0) * u_lightUvScale, u_lightUvClamp);
   vec3 incoming = u_bounce * texture(u_previous, probeUv).rgb + u_inject * texture(u_light, lightUv).rgb;
   return emitted + albedo * incoming;
@@ -73,7 +76,7 @@ vec4 march(vec2 from, vec2 dir, float len) {
     // Nothing lies outside the view: a ray leaving it sees darkness.
     if (any(greaterThan(abs(x), bound))) return vec4(0.0, 0.0, 0.0, 1.0);
     float d = field(x);
-    if (d < u_hitEpsilon) return vec4(surfaceRadiance(x), 0.0);
+    if (d < u_hitEpsilon) return vec4(surfaceRadiance(x, dir), 0.0);
     t += max(d, u_minStep);
     if (t >= len) return vec4(0.0, 0.0, 0.0, 1.0);
   }
@@ -81,25 +84,33 @@ vec4 march(vec2 from, vec2 dir, float len) {
 }
 
 /**
- * True when nothing lies between a (field value da there) and b (merge clamping). The clear discs
- * around both ends covering the segment settles most cases with one fetch; otherwise a short
- * trace, and a segment it cannot cross in a few steps counts as blocked (never a leak).
+ * True when the path from a (field value da there) to b crosses no wall (merge clamping). The
+ * clear discs around both ends covering the segment settles most cases with one fetch; otherwise
+ * a short trace. An end b inside a solid (an upper ray starting in an emitter or a wall, which then
+ * sees that solid's surface at once) is reached when the trace enters a solid and stays inside to
+ * b; leaving it again first means a wall was crossed. A segment not settled in a few steps counts
+ * as blocked (never a leak).
  */
 bool reaches(vec2 a, float da, vec2 b) {
   if (da < 0.0) return false;
   float db = field(b);
-  if (db < 0.0) return false;
   vec2 ab = b - a;
   float len = length(ab);
-  if (da + db >= len) return true;
+  if (db >= 0.0 && da + db >= len) return true;
   vec2 dir = ab / len;
   float t = da;
+  bool entered = false;
   for (int s = 0; s < GI_MERGE_STEPS; s++) {
     t += u_minStep;
     float d = field(a + dir * t);
-    if (d < 0.0) return false;
-    t += d;
-    if (t + db >= len) return true;
+    if (d < 0.0) {
+      if (db >= 0.0) return false;
+      entered = true;
+    } else if (entered) {
+      return false;
+    }
+    t += abs(d);
+    if ((d < 0.0) == (db < 0.0) && t + abs(db) >= len) return true;
   }
   return false;
 }
@@ -179,9 +190,9 @@ void main() {
 
 /**
  * Final gather, one texel per cascade-0 probe: cascade 0 holds each probe's mean radiance over
- * all directions, the GI light there. Probes inside objects take it from just outside the nearest
- * edge instead (like the light pass's inside texels), so upsampling it has no dark halo and an
- * object's surface is lit by what reaches its outside.
+ * all directions, the GI light there, with weight 1 in alpha. A probe inside an object has no
+ * light of its own (its rays start in the solid): it is written with weight 0, and the fill pass
+ * (gi/fill.ts) gives it the light of the probes around the object.
  */
 export const gatherFragmentShader = /* glsl */ `
 precision highp float;
@@ -193,14 +204,6 @@ out vec4 outLight;
 
 void main() {
   vec2 P = gridOrigin() + (floor(gl_FragCoord.xy) + 0.5) * u_spacing0;
-  vec2 q = P;
-  float d = field(P);
-  if (d < 0.0) {
-    vec2 e = vec2(0.5 * u_spacing0, 0.0);
-    vec2 g = vec2(field(P + e.xy) - field(P - e.xy), field(P + e.yx) - field(P - e.yx));
-    if (dot(g, g) > 1e-12) q = P + normalize(g) * (-d + 1.5 * u_spacing0);
-  }
-  vec2 c = clamp((q - gridOrigin()) / u_spacing0, vec2(0.5), vec2(u_probes0) - 0.5);
-  outLight = vec4(texture(u_cascade0, c / vec2(u_probes0)).rgb, 1.0);
+  outLight = field(P) < 0.0 ? vec4(0.0) : vec4(texelFetch(u_cascade0, ivec2(gl_FragCoord.xy), 0).rgb, 1.0);
 }
 `;

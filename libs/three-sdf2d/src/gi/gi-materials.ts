@@ -5,8 +5,8 @@ import { fullScreenVertexShader } from '../shaders/lights-glsl.js';
 import { cascadeFragmentShader, gatherFragmentShader } from './cascade-glsl.js';
 import type { CascadeLayout } from './layout.js';
 
-/** Uniforms of the field reads both GI shaders share (see `fieldChunk`). */
-function fieldUniforms() {
+/** Uniforms of the field reads the GI shaders share (see `fieldChunk`). */
+export function fieldUniforms() {
   return {
     ...fieldReadUniforms(),
     u_viewSize: { value: new Vector2(1, 1) },
@@ -15,9 +15,9 @@ function fieldUniforms() {
   };
 }
 
-type FieldUniforms = ReturnType<typeof fieldUniforms>;
+export type FieldUniforms = ReturnType<typeof fieldUniforms>;
 
-function setFieldUniforms(u: FieldUniforms, f: FieldTextures, layout: CascadeLayout): void {
+export function setFieldUniforms(u: FieldUniforms, f: FieldTextures, layout: CascadeLayout): void {
   setFieldReadUniforms(u, f);
   u.u_viewSize.value.copy(f.viewSize);
   u.u_probes0.value.set(layout.probesX, layout.probesY);

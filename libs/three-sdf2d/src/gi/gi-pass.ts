@@ -12,6 +12,7 @@ import type { FieldTextures } from '../materials/light-material.js';
 import type { LightSums } from '../materials/shading-material.js';
 import { compileMaterials } from '../passes/compile.js';
 import { halfFloatTarget } from '../textures/half-float-target.js';
+import { FillMaterial, outsideLightTarget } from './fill.js';
 import { CascadeMaterial, GatherMaterial } from './gi-materials.js';
 import { type CascadeLayout, cascadeLayout } from './layout.js';
 
@@ -51,7 +52,7 @@ const clearColor = new Color();
  * Global illumination by radiance cascades over the memoised field (gi/layout.ts explains the
  * layout): the cascades are marched and merged from the top one down into two ping-pong
  * half-float targets, then gathered into the GI light texture the shading adds to the direct
- * light. The gathered light also feeds the next frame's cascades (one bounce per frame). Nothing
+ * light (probes inside objects filled from the light around them, gi/fill.ts). The gathered light also feeds the next frame's cascades (one bounce per frame). Nothing
  * here depends on the number of emitters: they are texels of the field's emission attachment.
  */
 export class GiPass {
@@ -65,10 +66,13 @@ export class GiPass {
     halfFloatTarget('three-sdf2d.gi.cascadeA', NearestFilter),
     halfFloatTarget('three-sdf2d.gi.cascadeB', NearestFilter),
   ];
+  /** The gather's outside light, mipmapped for the fill of the probes inside objects. */
+  private readonly outside = outsideLightTarget();
   /** The gathered GI light; read by the shading and, next frame, by the cascades (bounce). */
   private readonly gathered = halfFloatTarget('three-sdf2d.gi.light', LinearFilter);
   private readonly cascade = new CascadeMaterial();
   private readonly gather = new GatherMaterial();
+  private readonly fill = new FillMaterial();
   private readonly quad = new FullScreenQuad();
   private readonly light = {
     texture: this.gathered.texture as Texture,
@@ -80,7 +84,7 @@ export class GiPass {
 
   /** Compiles the cascade and gather programs. */
   compile(renderer: WebGLRenderer): Promise<unknown> {
-    return compileMaterials(renderer, [this.cascade, this.gather], this.gathered);
+    return compileMaterials(renderer, [this.cascade, this.gather, this.fill], this.gathered);
   }
 
   /** Runs every cascade and the gather; returns the GI light for the shading. */
@@ -117,8 +121,11 @@ export class GiPass {
       this.onCascade?.(i, layout.count, 'end');
     }
     this.gather.setFrame(f, layout, this.cascades[0]!.texture);
+    renderer.setRenderTarget(this.outside);
+    this.draw(renderer, this.gather); // three builds its mipmaps after the draw
+    this.fill.setFrame(f, layout, this.outside.texture);
     renderer.setRenderTarget(this.gathered);
-    this.draw(renderer, this.gather);
+    this.draw(renderer, this.fill);
     // vUv × viewSize / spacing0 = continuous probe coordinates; ÷ probes = uv.
     this.light.uvScale.set(
       f.viewSize.x / (layout.spacing0 * layout.probesX),
@@ -132,7 +139,7 @@ export class GiPass {
   private resize(renderer: WebGLRenderer, layout: CascadeLayout): void {
     const t = this.gathered;
     if (t.width === layout.probesX && t.height === layout.probesY) return;
-    for (const target of [...this.cascades, t]) target.setSize(layout.probesX, layout.probesY);
+    for (const target of [...this.cascades, this.outside, t]) target.setSize(layout.probesX, layout.probesY);
     renderer.getClearColor(clearColor);
     const alpha = renderer.getClearAlpha();
     renderer.setRenderTarget(t);
@@ -151,8 +158,10 @@ export class GiPass {
   dispose(): void {
     for (const t of this.cascades) t.dispose();
     this.gathered.dispose();
+    this.outside.dispose();
     this.cascade.dispose();
     this.gather.dispose();
+    this.fill.dispose();
     this.quad.dispose();
   }
 }

@@ -1,0 +1,105 @@
+import {
+  GLSL3,
+  HalfFloatType,
+  LinearFilter,
+  LinearMipmapLinearFilter,
+  RawShaderMaterial,
+  type Texture,
+  WebGLRenderTarget,
+} from 'three';
+import type { FieldTextures } from '../materials/light-material.js';
+import { fullScreenVertexShader } from '../shaders/lights-glsl.js';
+import { fieldChunk } from './cascade-glsl.js';
+import { fieldUniforms, setFieldUniforms } from './gi-materials.js';
+import type { CascadeLayout } from './layout.js';
+
+/**
+ * Light for the probes inside objects. The gather writes every outside probe's light with weight
+ * 1 and every inside probe with weight 0 into a mipmapped target; its mip levels are then the
+ * mean light of the outside probes over ever larger squares. An inside probe reads the level whose
+ * squares reach past its depth: just inside a face, the light of the probes just outside that face;
+ * deeper in, the light of all sides, blurred over the depth. Within two spacings of a face the
+ * light just outside it along the normal takes over (the face's own side). Depth and the trilinear read both vary
+ * smoothly, so objects are lit smoothly inside: taking the nearest edge's light instead drew
+ * stripes across every object and an X where the nearest edge changes.
+ */
+export const fillFragmentShader = /* glsl */ `
+precision highp float;
+precision highp int;
+precision highp sampler2D;
+${fieldChunk}
+uniform sampler2D u_outside; // gathered light × weight, weight in alpha (1 outside, 0 inside)
+uniform float u_maxLod;
+out vec4 outLight;
+
+void main() {
+  ivec2 texel = ivec2(gl_FragCoord.xy);
+  vec4 own = texelFetch(u_outside, texel, 0);
+  if (own.a > 0.5) {
+    outLight = vec4(own.rgb, 1.0);
+    return;
+  }
+  vec2 P = gridOrigin() + (floor(gl_FragCoord.xy) + 0.5) * u_spacing0;
+  float depth = max(0.0, -field(P)) / u_spacing0; // in probe spacings
+  vec2 uv = gl_FragCoord.xy / vec2(u_probes0);
+  // Squares of 2^lod probes about the depth, and three larger ones at falling weights: a level
+  // may not reach out of the object where its squares are aligned badly, the next ones do (all
+  // premultiplied: each counts by its outside share). Every term varies smoothly, so no seams.
+  float lod = log2(1.0 + 2.0 * depth);
+  vec4 light = vec4(0.0);
+  for (int k = 0; k < 4; k++)
+    light += exp2(-float(k)) * textureLod(u_outside, uv, min(lod + float(k), u_maxLod));
+  vec3 filled = light.a > 1e-4 ? light.rgb / light.a : vec3(0.0);
+  // Within a spacing or two of a face, the face's own side dominates: the light just outside it
+  // along the outward normal (the field's gradient), fading into the fill with depth.
+  vec2 e = vec2(0.5 * u_spacing0, 0.0);
+  vec2 g = vec2(field(P + e.xy) - field(P - e.xy), field(P + e.yx) - field(P - e.yx));
+  float rim = 1.0 - smoothstep(0.5, 2.0, depth);
+  if (rim > 0.0 && dot(g, g) > 1e-12) {
+    vec2 q = P + normalize(g) * (depth + 1.5) * u_spacing0;
+    vec4 edge = textureLod(u_outside, (q - gridOrigin()) / (u_spacing0 * vec2(u_probes0)), 0.0);
+    if (edge.a > 1e-4) filled = mix(filled, edge.rgb / edge.a, rim);
+  }
+  outLight = vec4(filled, 1.0);
+}
+`;
+
+/** The gather's mipmapped half-float target (see {@link fillFragmentShader}); its owner sizes it. */
+export function outsideLightTarget(): WebGLRenderTarget {
+  const t = new WebGLRenderTarget(1, 1, {
+    depthBuffer: false,
+    type: HalfFloatType,
+    minFilter: LinearMipmapLinearFilter,
+    magFilter: LinearFilter,
+    generateMipmaps: true,
+  });
+  t.texture.name = 'three-sdf2d.gi.outside';
+  return t;
+}
+
+/** Fills the inside probes' light from the gathered outside light (see {@link fillFragmentShader}). */
+export class FillMaterial extends RawShaderMaterial {
+  private readonly u = {
+    ...fieldUniforms(),
+    u_outside: { value: null as Texture | null },
+    u_maxLod: { value: 0 },
+  };
+
+  constructor() {
+    super({
+      name: 'three-sdf2d.gi.fill',
+      glslVersion: GLSL3,
+      vertexShader: fullScreenVertexShader,
+      fragmentShader: fillFragmentShader,
+      depthTest: false,
+      depthWrite: false,
+    });
+    this.uniforms = this.u;
+  }
+
+  setFrame(f: FieldTextures, layout: CascadeLayout, outside: Texture): void {
+    setFieldUniforms(this.u, f, layout);
+    this.u.u_outside.value = outside;
+    this.u.u_maxLod.value = Math.floor(Math.log2(Math.max(layout.probesX, layout.probesY)));
+  }
+}
