@@ -97,7 +97,8 @@ describe('rounds', () => {
     expect(sim.round.seed).not.toBe(firstSeed);
     expect(sim.scores).toEqual([0, 0]);
     expect(sim.world.planets.length).toBeGreaterThan(10); // a generated world replaced the test one
-    expect(sim.world.planets.every((p) => p.ownership === 0.5)).toBe(true);
+    // Neutral again; the new round's squads spawn on planets and may have begun to move one (0.2 s).
+    expect(sim.world.planets.every((p) => p.owner === -1 && Math.abs(p.ownership - 0.5) < 0.05)).toBe(true);
     expect(sim.characters.every((c) => c.alive && c.kills === 0 && c.deaths === 0)).toBe(true);
   });
 });

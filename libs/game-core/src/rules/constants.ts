@@ -127,6 +127,19 @@ export const RESPAWN_SECONDS = 5;
 export const RESPAWN_SPIRAL_STEP = 60;
 export const RESPAWN_SPIRAL_TURN = 0.5;
 export const RESPAWN_SPIRAL_TRIES = 400;
+/**
+ * Ours: at a round start nobody is a "living teammate" yet (decla.red spawned each team as one crowd
+ * around its first character). Each team instead gets one half of the world (split by a random line
+ * through the origin, new every round) and starts there in squads of this many, one squad per planet,
+ * the squads' planets as far apart as the half allows. A squad still spawns together (the respawn
+ * spiral around one spot), but no client's view starts with a whole team in it.
+ */
+export const ROUND_START_SQUAD = 3;
+/**
+ * Ours: a round-start planet's centre lies at least this far inside its team's half (when the half
+ * has one), and the squad stands on its far side, so the two teams start well out of each other's view.
+ */
+export const ROUND_START_FRONT_GAP = 1500;
 
 // ── Bots (decla.red NPC rule table) ─────────────────────────────────────────────────────────────
 export const BOT_DECISION_INTERVAL = 1;

@@ -12,6 +12,7 @@ export { gravityAt } from './physics.js';
 export * from './prng.js';
 export { Projectile, type ProjectileView } from './projectile.js';
 export * from './roster.js';
+export { homePlanets, spawnRoundStart, spreadOrder } from './round-start.js';
 export * from './simulation.js';
 export { StaticIndex } from './spatial.js';
 export * from './world.js';

@@ -22,6 +22,7 @@ import { stepCharacter } from './physics.js';
 import { Rng } from './prng.js';
 import type { Projectile, ProjectileView } from './projectile.js';
 import { fillBots, joinHuman, leaveHuman, smallerTeam } from './roster.js';
+import { spawnRoundStart } from './round-start.js';
 import { spawnCharacter } from './spawn.js';
 import { generateWorld, type World } from './world.js';
 
@@ -124,6 +125,8 @@ export class Simulation {
     this.counts = new Int32Array(this.world.planets.length * 2);
     this.round = { number: 1, phase: 'playing', winner: -1, endsIn: 0, seed: worldSeed };
     fillBots(this);
+    // The first round starts like every other: teams spread over their halves (sim/round-start.ts).
+    spawnRoundStart(this);
   }
 
   /** Seconds simulated so far. */
@@ -282,7 +285,7 @@ export class Simulation {
     }
   }
 
-  /** New world, scores and statistics reset, everyone respawned. */
+  /** New world, scores and statistics reset, everyone spawned spread over their team's half. */
   private startRound(): void {
     const seed = this.rng.nextUint32();
     this.world = generateWorld(seed, this.options.worldSize);
@@ -304,7 +307,7 @@ export class Simulation {
       ch.nearby.length = 0;
       if (ch.bot !== null) ch.bot = createBrain(this);
     }
-    for (const ch of this.characters) spawnCharacter(this, ch);
+    spawnRoundStart(this);
   }
 }
 

@@ -56,19 +56,30 @@ function uprightAngle(sim: SpawnState, x: number, y: number): number {
  */
 export function spawnCharacter(sim: SpawnState, ch: Character): void {
   const mates = sim.characters.filter((o) => o.alive && o.team === ch.team && o !== ch);
-  let ax: number;
-  let ay: number;
   const mate = mates.length > 0 ? mates[sim.rng.int(mates.length)] : undefined;
   if (mate !== undefined) {
-    ax = mate.x;
-    ay = mate.y;
-  } else {
-    const planets = sim.world.planets;
-    const planet = planets[sim.rng.int(planets.length)] as Planet;
-    const a = sim.rng.next() * Math.PI * 2;
-    ax = planet.x + Math.cos(a) * (planet.boundRadius + 120);
-    ay = planet.y + Math.sin(a) * (planet.boundRadius + 120);
+    spawnNear(sim, ch, mate.x, mate.y);
+    return;
   }
+  const planets = sim.world.planets;
+  const planet = planets[sim.rng.int(planets.length)] as Planet;
+  const a = sim.rng.next() * Math.PI * 2;
+  spawnNear(sim, ch, ...abovePlanet(planet, a));
+}
+
+/** The spot just above `planet` in direction `angle` where a spawn search starts. */
+export function abovePlanet(planet: Planet, angle: number): [number, number] {
+  return [
+    planet.x + Math.cos(angle) * (planet.boundRadius + 120),
+    planet.y + Math.sin(angle) * (planet.boundRadius + 120),
+  ];
+}
+
+/**
+ * Places `ch` alive, full health and energy, at the first free spot on the spiral around
+ * (`ax`, `ay`) (at the anchor itself if the spiral finds none), and emits its `respawn`.
+ */
+export function spawnNear(sim: SpawnState, ch: Character, ax: number, ay: number): void {
   let x = ax;
   let y = ay;
   for (let i = 1; i <= RESPAWN_SPIRAL_TRIES; i++) {
