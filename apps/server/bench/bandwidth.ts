@@ -98,6 +98,8 @@ export interface BandwidthResult {
   readonly max: number;
   /** Mean per client per second by kind: `patch` and each message type. */
   readonly byKind: Readonly<Record<string, number>>;
+  /** Kills per minute in the measured window (mean over seeds): how much fighting it saw. */
+  readonly killsPerMinute: number;
 }
 
 const PHYSICS_HZ = 200;
@@ -118,7 +120,7 @@ function steer(sim: Simulation, ids: readonly string[], rng: Rng, headings: numb
 
 /** The stretch of game time measured, from the first step (everyone spawns then). */
 export interface ModelWindow {
-  /** Game seconds before measuring: 0–5 s is the round start, teams still in their spawn crowds. */
+  /** Game seconds before measuring: 0–5 s is the round start, squads still around their spawn planets. */
   readonly warmupSeconds: number;
   readonly seconds: number;
   /** World seeds; the clients of every seed are pooled into one sample. */
@@ -138,9 +140,11 @@ export function modelBandwidth(
 ): BandwidthResult {
   const rates: number[] = [];
   const byKind = new Map<string, number>();
+  let kills = 0;
   for (const seed of window.seeds) {
     const run = modelRun(profile, characters, clients, window, seed);
     rates.push(...run.rates);
+    kills += run.kills;
     for (const [kind, bytes] of run.byKind) byKind.set(kind, (byKind.get(kind) ?? 0) + bytes);
   }
   const perClientSecond = window.seconds * rates.length;
@@ -152,6 +156,7 @@ export function modelBandwidth(
     p95: percentile(rates, 95),
     max: percentile(rates, 100),
     byKind: Object.fromEntries([...byKind].map(([kind, bytes]) => [kind, bytes / perClientSecond])),
+    killsPerMinute: (kills * 60) / (window.seconds * Math.max(1, window.seeds.length)),
   };
 }
 
@@ -162,7 +167,7 @@ function modelRun(
   clients: number,
   { warmupSeconds, seconds }: ModelWindow,
   seed: number,
-): { rates: number[]; byKind: Map<string, number> } {
+): { rates: number[]; byKind: Map<string, number>; kills: number } {
   const sim = createSimulation({
     seed,
     worldSize: worldSizeFor(characters),
@@ -199,6 +204,7 @@ function modelRun(
       height: interest.height,
     });
   };
+  let kills = 0;
   const slim = profile.fanout === 'slim';
   const patches = Math.round((warmupSeconds + seconds) * PATCH_HZ);
   const stepsPerPatch = PHYSICS_HZ / PATCH_HZ;
@@ -209,6 +215,7 @@ function modelRun(
       if (sim.tick % (PHYSICS_HZ / 10) === 0) steer(sim, ids, rng, headings);
       for (const event of sim.step()) events.push(event);
     }
+    if (measuring) kills += events.filter((e) => e.type === 'kill').length;
     const rects = new Map(ids.map((id) => [id, rectOf(id, interests.get(id) as ClientInterest)]));
     sync.sync([...rects.values()]);
     const due = duePatchMessages(patch, PATCH_HZ, profile.cadence);
@@ -242,5 +249,5 @@ function modelRun(
     }
     encoder.discardChanges();
   }
-  return { rates: [...sent.values()].map((bytes) => bytes / seconds), byKind };
+  return { rates: [...sent.values()].map((bytes) => bytes / seconds), byKind, kills };
 }

@@ -72,9 +72,12 @@ if (!headline) throw new Error('no physics result');
 const seeds = quick ? [1] : [1, 2, 3];
 const STEADY: ModelWindow = { warmupSeconds: 5, seconds: 8, seeds };
 const ROUND_START: ModelWindow = { warmupSeconds: 1, seconds: 4, seeds };
+// `battle`: later in the round, when the squads have met along the front and fight (kills/min shows it).
+const BATTLE: ModelWindow = { warmupSeconds: 40, seconds: 8, seeds };
 console.log(
   `\nbandwidth model: seeds ${seeds.join(', ')} pooled; steady = game seconds ${STEADY.warmupSeconds}–${STEADY.warmupSeconds + STEADY.seconds}, ` +
-    `round start = ${ROUND_START.warmupSeconds}–${ROUND_START.warmupSeconds + ROUND_START.seconds}; up to 32 clients wander and shoot, bots for the rest`,
+    `round start = ${ROUND_START.warmupSeconds}–${ROUND_START.warmupSeconds + ROUND_START.seconds}, ` +
+    `battle = ${BATTLE.warmupSeconds}–${BATTLE.warmupSeconds + BATTLE.seconds}; up to 32 clients wander and shoot, bots for the rest`,
 );
 const MODEL_RUNS = [
   { profile: BEFORE_PROFILE, window: STEADY, phase: 'steady' },
@@ -82,6 +85,7 @@ const MODEL_RUNS = [
   { profile: CURRENT_PROFILE, window: STEADY, phase: 'steady' },
   { profile: MAIN_PROFILE, window: ROUND_START, phase: 'round start' },
   { profile: CURRENT_PROFILE, window: ROUND_START, phase: 'round start' },
+  { profile: CURRENT_PROFILE, window: BATTLE, phase: 'battle' },
 ] as const;
 const modelRows = SCALE_SIZES.flatMap((size) =>
   MODEL_RUNS.map(({ profile, window, phase }) => ({
@@ -92,7 +96,17 @@ const modelRows = SCALE_SIZES.flatMap((size) =>
 const modelKinds = [...new Set(modelRows.flatMap((r) => Object.keys(r.byKind)))].sort();
 console.log(
   table(
-    ['characters', 'phase', 'profile', 'mean B/s', 'p95 B/s', 'max B/s', 'p95 / main', ...modelKinds],
+    [
+      'characters',
+      'phase',
+      'profile',
+      'mean B/s',
+      'p95 B/s',
+      'max B/s',
+      'p95 / main',
+      'kills/min',
+      ...modelKinds,
+    ],
     modelRows.map((r) => {
       const main = modelRows.find(
         (b) => b.characters === r.characters && b.phase === r.phase && b.profile === MAIN_PROFILE.name,
@@ -104,7 +118,8 @@ console.log(
         r.mean,
         r.p95,
         r.max,
-        main ? r.p95 / main.p95 : 1,
+        main ? r.p95 / main.p95 : '',
+        r.killsPerMinute,
         ...modelKinds.map((k) => r.byKind[k] ?? 0),
       ];
     }),
@@ -184,16 +199,25 @@ if (!scaleOnly) {
 console.log(
   '\nroom scale: up to 32 connected bot clients + server bots up to the size, default (scaled) world',
 );
-const scaleRows: { size: number; level: LoadLevel }[] = [];
+const scaleRows: { size: number; phase: string; level: LoadLevel }[] = [];
 for (const size of SCALE_SIZES) {
   const open = async () => (await matchMaker.handleCreateRoom(`bench-scale-${size}`, {})).roomId;
   const clients = Math.min(32, size);
-  scaleRows.push({ size, level: await runLevel(open, fleet, url, 1, clients, quick ? 3000 : 8000, 4000) });
+  // A fresh room measured from its first seconds (the clients join its running first round), then
+  // another one after 4 s of warm-up, the stretch the model's `steady` rows model.
+  const start = await runLevel(open, fleet, url, 1, clients, quick ? 2000 : 4000, 0);
+  scaleRows.push({ size, phase: 'round start', level: start });
+  scaleRows.push({
+    size,
+    phase: 'steady',
+    level: await runLevel(open, fleet, url, 1, clients, quick ? 3000 : 8000, 4000),
+  });
 }
 console.log(
   table(
     [
       'characters',
+      'phase',
       'clients',
       'game s',
       'patches/s',
@@ -204,8 +228,9 @@ console.log(
       'step p99 ms',
       'dropped',
     ],
-    scaleRows.map(({ size, level }) => [
+    scaleRows.map(({ size, phase, level }) => [
       size,
+      phase,
       level.clients,
       `${level.gameFromS.toFixed(1)}–${level.gameToS.toFixed(1)}`,
       level.patchesPerSecond,
@@ -222,11 +247,16 @@ console.log(
 const kinds = [...new Set(scaleRows.flatMap(({ level }) => Object.keys(level.bytesPerClientByType)))].sort();
 console.log(
   table(
-    ['characters', ...kinds],
-    scaleRows.map(({ size, level }) => [size, ...kinds.map((k) => level.bytesPerClientByType[k] ?? 0)]),
+    ['characters', 'phase', ...kinds],
+    scaleRows.map(({ size, phase, level }) => [
+      size,
+      phase,
+      ...kinds.map((k) => level.bytesPerClientByType[k] ?? 0),
+    ]),
   ),
 );
-const scale = (size: number) => scaleRows.find((r) => r.size === size)?.level;
+const scale = (size: number, phase = 'steady') =>
+  scaleRows.find((r) => r.size === size && r.phase === phase)?.level;
 
 if (!scaleOnly)
   console.log(`\nload test: rooms of 16 bot clients (${ROOM_NAME} defaults: 200 Hz physics, 20 Hz patches)`);
@@ -298,6 +328,12 @@ const summary = {
   bytesPerClientP95At16: Math.round(scale(16)?.bytesPerClientP95 ?? Number.NaN),
   bytesPerClientP95At64: Math.round(scale(64)?.bytesPerClientP95 ?? Number.NaN),
   bytesPerClientP95At256: Math.round(scale(256)?.bytesPerClientP95 ?? Number.NaN),
+  roundStartBytesPerClientP95: Object.fromEntries(
+    SCALE_SIZES.map((size) => [
+      size,
+      Math.round(scale(size, 'round start')?.bytesPerClientP95 ?? Number.NaN),
+    ]),
+  ),
   modelP95: Object.fromEntries(
     SCALE_SIZES.map((size) => [
       size,
@@ -307,6 +343,7 @@ const summary = {
         now: modelP95(size, CURRENT_PROFILE),
         roundStartMain: modelP95(size, MAIN_PROFILE, 'round start'),
         roundStartNow: modelP95(size, CURRENT_PROFILE, 'round start'),
+        battleNow: modelP95(size, CURRENT_PROFILE, 'battle'),
       },
     ]),
   ),

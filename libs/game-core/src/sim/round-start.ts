@@ -18,6 +18,8 @@ const FACING_JITTER = Math.PI / 3;
  * its bandwidth spiked for the first seconds, well over the bound at 64 and 256 players.
  */
 export function spawnRoundStart(sim: SpawnState): void {
+  // An empty room draws nothing, so its PRNG (and every later join's spawn) is as before.
+  if (sim.characters.length === 0) return;
   for (const ch of sim.characters) ch.alive = false;
   const front = sim.rng.next() * Math.PI * 2;
   for (const team of [0, 1] as const) {
