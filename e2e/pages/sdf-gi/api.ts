@@ -21,6 +21,14 @@ export interface GiRenderOptions {
   loseContext?: boolean;
   /** Draw through three's EffectComposer with an SdfPass (into a clone of the target). */
   composer?: boolean;
+  /** On odd frames the scene's first drawable (an emitter) has its emissionIntensity × this. */
+  alternate?: number;
+  /** After `frames`, move the scene's first drawable by this and render `framesAfter` more. */
+  moveBy?: [number, number];
+  /** After `frames`, move the view by this (world units) and render `framesAfter` more. */
+  panBy?: [number, number];
+  /** Frames after `moveBy` / `panBy`. @defaultValue 1 */
+  framesAfter?: number;
 }
 
 /** What `giTest.render` returns. */

@@ -91,10 +91,25 @@ async function render(name: string, o: GiRenderOptions = {}): Promise<GiImage> {
     composer.renderToScreen = false;
     composer.addPass(new SdfPass(sdf));
   }
-  const run = () => {
-    for (let i = 0; i < frames; i++) context.guard(() => (composer ? composer.render() : sdf.render(target)));
+  // The first drawable is the scene's emitter (alternate, moveBy).
+  const first = scene.drawables[0] as unknown as { center: THREE.Vector2; emissionIntensity: number };
+  const intensity = first.emissionIntensity;
+  let frame = 0;
+  const run = (count = frames) => {
+    for (let i = 0; i < count; i++, frame++) {
+      if (o.alternate !== undefined) first.emissionIntensity = intensity * (frame % 2 ? o.alternate : 1);
+      context.guard(() => (composer ? composer.render() : sdf.render(target)));
+    }
   };
   run();
+  if (o.moveBy) {
+    first.center.add(new THREE.Vector2(...o.moveBy));
+    run(o.framesAfter ?? 1);
+  }
+  if (o.panBy) {
+    sdf.setViewArea(new THREE.Vector2(...o.panBy), WORLD);
+    run(o.framesAfter ?? 1);
+  }
   if (o.resizeTo) {
     [width, height] = o.resizeTo;
     target.dispose();

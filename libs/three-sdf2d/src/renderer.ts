@@ -219,7 +219,7 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
         // Like three's own materials: encode for the canvas only. A render target holds linear
         // values (an sRGB8 one is encoded by the GPU on write).
         encodeSrgb: !target && r.outputColorSpace === SRGBColorSpace,
-        ...this.gi.lightInputs(r, field, this.fields.field.emission, outW, s),
+        ...this.gi.lightInputs(r, field, this.fields.field.emission, outW, s, this.view.bottomLeft),
       },
       target,
     );

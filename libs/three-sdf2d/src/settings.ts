@@ -103,6 +103,14 @@ export interface SdfSettings {
   giBilinearFix: boolean;
   /** Sphere-trace steps per cascade ray (4–64); recompiles the cascade shader. @defaultValue 16 */
   giSteps: number;
+  /**
+   * Temporal accumulation of the GI light: the share of last frame's light kept per probe (0 off,
+   * up to 0.95). It damps small frame-to-frame changes (shimmer of a slowly moving emitter, a faint
+   * blink); a probe whose light changed by more than a quarter takes the new light at once, so a
+   * moved emitter leaves no trail. The history is dropped when the view moves or is resized, and
+   * after a context loss. @defaultValue 0
+   */
+  giTemporal: number;
 }
 
 /** Storage of the memoised field and light sums: half float, or companded 8-bit. */
@@ -206,6 +214,7 @@ export function defaultSettings(): SdfSettings {
     giIntensity: 1,
     giBilinearFix: false,
     giSteps: 16,
+    giTemporal: 0,
   };
 }
 

@@ -23,6 +23,8 @@ export default function giCave({ container, width, height, drawn }: DemoHost): (
       textures: { noiseTexture: noise.texture },
       globalIllumination: true,
       giBounce: 0.7,
+      // Temporal accumulation damps the flame's flicker; the swinging lantern leaves no trail.
+      giTemporal: 0.5,
       ambientLight: new Color(0.015, 0.012, 0.012),
       backgroundColor: new Color(0.55, 0.5, 0.45),
     },

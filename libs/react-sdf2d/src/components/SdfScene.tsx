@@ -17,7 +17,8 @@ export interface SdfSceneProps extends SdfLayerProps {
   /**
    * Shortcut for `settings.globalIllumination`: radiance-cascade GI, lit by the `emission` of
    * shapes (`<Circle emission="orange" emissionIntensity={2} />`) and bounce light. Falls back to
-   * direct light, with a console warning, where float render targets are missing.
+   * direct light, with a console warning, where float render targets are missing. The other GI
+   * settings go in `settings` (`settings={{ giBounce: 0.7, giTemporal: 0.5 }}`).
    * @defaultValue false
    */
   gi?: boolean;

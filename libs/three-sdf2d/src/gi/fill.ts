@@ -30,13 +30,26 @@ precision highp sampler2D;
 ${fieldChunk}
 uniform sampler2D u_outside; // gathered light × weight, weight in alpha (1 outside, 0 inside)
 uniform float u_maxLod;
+uniform sampler2D u_history; // last frame's light (temporal accumulation)
+uniform float u_temporal; // its share; 0 without a history of this view
 out vec4 outLight;
+
+/** This frame's light blended with last frame's where the two are close (see giTemporal). */
+vec4 accumulate(vec3 light) {
+  if (u_temporal <= 0.0) return vec4(light, 1.0);
+  vec3 previous = texelFetch(u_history, ivec2(gl_FragCoord.xy), 0).rgb;
+  // Relative change: a moved or switched emitter changes its surroundings by far more than a
+  // quarter and takes the new light at once; smaller changes are damped.
+  float change = length(previous - light) / (max(length(previous), length(light)) + 1e-4);
+  float keep = u_temporal * (1.0 - smoothstep(0.125, 0.25, change));
+  return vec4(mix(light, previous, keep), 1.0);
+}
 
 void main() {
   ivec2 texel = ivec2(gl_FragCoord.xy);
   vec4 own = texelFetch(u_outside, texel, 0);
   if (own.a > 0.5) {
-    outLight = vec4(own.rgb, 1.0);
+    outLight = accumulate(own.rgb);
     return;
   }
   vec2 P = gridOrigin() + (floor(gl_FragCoord.xy) + 0.5) * u_spacing0;
@@ -60,7 +73,7 @@ void main() {
     vec4 edge = textureLod(u_outside, (q - gridOrigin()) / (u_spacing0 * vec2(u_probes0)), 0.0);
     if (edge.a > 1e-4) filled = mix(filled, edge.rgb / edge.a, rim);
   }
-  outLight = vec4(filled, 1.0);
+  outLight = accumulate(filled);
 }
 `;
 
@@ -83,6 +96,8 @@ export class FillMaterial extends RawShaderMaterial {
     ...fieldUniforms(),
     u_outside: { value: null as Texture | null },
     u_maxLod: { value: 0 },
+    u_history: { value: null as Texture | null },
+    u_temporal: { value: 0 },
   };
 
   constructor() {
@@ -97,9 +112,18 @@ export class FillMaterial extends RawShaderMaterial {
     this.uniforms = this.u;
   }
 
-  setFrame(f: FieldTextures, layout: CascadeLayout, outside: Texture): void {
+  /** `history`: last frame's light, blended in at the share `temporal` (0: not at all). */
+  setFrame(
+    f: FieldTextures,
+    layout: CascadeLayout,
+    outside: Texture,
+    history: Texture,
+    temporal: number,
+  ): void {
     setFieldUniforms(this.u, f, layout);
     this.u.u_outside.value = outside;
+    this.u.u_history.value = history;
+    this.u.u_temporal.value = temporal;
     this.u.u_maxLod.value = Math.floor(Math.log2(Math.max(layout.probesX, layout.probesY)));
   }
 }

@@ -23,6 +23,7 @@ export interface GiSettings {
   readonly giLightInjection: number;
   readonly giBilinearFix: boolean;
   readonly giSteps: number;
+  readonly giTemporal: number;
 }
 
 /** One frame's input of {@link GiPass.render}. */
@@ -32,6 +33,8 @@ export interface GiFrame {
   /** The light pass's sums (its shadowed sum is injected into the cascades). */
   readonly lightSums: LightSums;
   readonly outputWidth: number;
+  /** World position of the view's bottom-left corner (a moved view drops the temporal history). */
+  readonly viewOrigin: Vector2;
   readonly settings: GiSettings;
 }
 
@@ -68,14 +71,24 @@ export class GiPass {
   ];
   /** The gather's outside light, mipmapped for the fill of the probes inside objects. */
   private readonly outside = outsideLightTarget();
-  /** The gathered GI light; read by the shading and, next frame, by the cascades (bounce). */
-  private readonly gathered = halfFloatTarget('three-sdf2d.gi.light', LinearFilter);
+  /**
+   * The gathered GI light, this frame's and last frame's (ping-pong): read by the shading and, next
+   * frame, by the cascades (bounce) and the temporal blend.
+   */
+  private readonly gathered = [
+    halfFloatTarget('three-sdf2d.gi.lightA', LinearFilter),
+    halfFloatTarget('three-sdf2d.gi.lightB', LinearFilter),
+  ];
+  /** Index of the last frame's gathered light. */
+  private current = 0;
+  /** Last frame's view (origin, size) and grid, or NaN before the first: the history's frame. */
+  private readonly historyView = [Number.NaN, Number.NaN, Number.NaN, Number.NaN, Number.NaN];
   private readonly cascade = new CascadeMaterial();
   private readonly gather = new GatherMaterial();
   private readonly fill = new FillMaterial();
   private readonly quad = new FullScreenQuad();
   private readonly light = {
-    texture: this.gathered.texture as Texture,
+    texture: this.gathered[0]!.texture as Texture,
     uvScale: new Vector2(),
     intensity: 1,
   };
@@ -84,7 +97,7 @@ export class GiPass {
 
   /** Compiles the cascade and gather programs. */
   compile(renderer: WebGLRenderer): Promise<unknown> {
-    return compileMaterials(renderer, [this.cascade, this.gather, this.fill], this.gathered);
+    return compileMaterials(renderer, [this.cascade, this.gather, this.fill], this.gathered[0]!);
   }
 
   /** Runs every cascade and the gather; returns the GI light for the shading. */
@@ -94,6 +107,10 @@ export class GiPass {
     const layout = cascadeLayout(f.viewSize.x, f.viewSize.y, frame.outputWidth, s.giProbeSpacing);
     this.resize(renderer, layout);
     this.layout = layout;
+    const history = this.gathered[this.current]!;
+    const output = this.gathered[1 - this.current]!;
+    this.current = 1 - this.current;
+    const same = this.sameView(frame.viewOrigin, f.viewSize, layout);
     this.draws = 0;
     const sums = frame.lightSums;
     this.lightUvScale.set(sums.used.x / sums.size.x, sums.used.y / sums.size.y);
@@ -104,7 +121,7 @@ export class GiPass {
     c.setFrame(f, layout, {
       color: f.color,
       emission: frame.emission,
-      previous: this.gathered.texture,
+      previous: history.texture,
       light: sums.shadowed,
       lightUvScale: this.lightUvScale,
       lightUvClamp: this.lightUvClamp,
@@ -123,9 +140,12 @@ export class GiPass {
     this.gather.setFrame(f, layout, this.cascades[0]!.texture);
     renderer.setRenderTarget(this.outside);
     this.draw(renderer, this.gather); // three builds its mipmaps after the draw
-    this.fill.setFrame(f, layout, this.outside.texture);
-    renderer.setRenderTarget(this.gathered);
+    // Temporal accumulation only over the same view: a moved view's history lies elsewhere.
+    const temporal = same ? Math.min(0.95, Math.max(0, s.giTemporal || 0)) : 0;
+    this.fill.setFrame(f, layout, this.outside.texture, history.texture, temporal);
+    renderer.setRenderTarget(output);
     this.draw(renderer, this.fill);
+    this.light.texture = output.texture;
     // vUv × viewSize / spacing0 = continuous probe coordinates; ÷ probes = uv.
     this.light.uvScale.set(
       f.viewSize.x / (layout.spacing0 * layout.probesX),
@@ -135,16 +155,28 @@ export class GiPass {
     return this.light;
   }
 
-  /** Sizes every target to the probe grid; a new grid starts without bounce light. */
+  /** True when the view and grid are last frame's; remembers this frame's. */
+  private sameView(origin: Vector2, size: Vector2, layout: CascadeLayout): boolean {
+    const now = [origin.x, origin.y, size.x, size.y, layout.spacing0];
+    const same = now.every((v, i) => v === this.historyView[i]);
+    for (let i = 0; i < now.length; i++) this.historyView[i] = now[i]!;
+    return same;
+  }
+
+  /** Sizes every target to the probe grid; a new grid starts without bounce light or history. */
   private resize(renderer: WebGLRenderer, layout: CascadeLayout): void {
-    const t = this.gathered;
+    const t = this.gathered[0]!;
     if (t.width === layout.probesX && t.height === layout.probesY) return;
-    for (const target of [...this.cascades, this.outside, t]) target.setSize(layout.probesX, layout.probesY);
+    for (const target of [...this.cascades, this.outside, ...this.gathered])
+      target.setSize(layout.probesX, layout.probesY);
+    this.historyView.fill(Number.NaN);
     renderer.getClearColor(clearColor);
     const alpha = renderer.getClearAlpha();
-    renderer.setRenderTarget(t);
     renderer.setClearColor(0x000000, 0);
-    renderer.clear(true, false, false);
+    for (const g of this.gathered) {
+      renderer.setRenderTarget(g);
+      renderer.clear(true, false, false);
+    }
     renderer.setClearColor(clearColor, alpha);
   }
 
@@ -157,7 +189,7 @@ export class GiPass {
 
   dispose(): void {
     for (const t of this.cascades) t.dispose();
-    this.gathered.dispose();
+    for (const g of this.gathered) g.dispose();
     this.outside.dispose();
     this.cascade.dispose();
     this.gather.dispose();

@@ -1,4 +1,4 @@
-import type { Texture, WebGLRenderer } from 'three';
+import type { Texture, Vector2, WebGLRenderer } from 'three';
 import type { FieldTextures } from '../materials/light-material.js';
 import type { LightSums } from '../materials/shading-material.js';
 import type { SdfFrameStats } from '../settings.js';
@@ -68,6 +68,7 @@ export class GiState {
     emission: Texture | null,
     outputWidth: number,
     settings: GiSettings & { readonly giIntensity: number },
+    viewOrigin: Vector2,
   ): GiLightInputs {
     const pass = this.pass;
     return {
@@ -77,7 +78,7 @@ export class GiState {
             emission
               ? pass.render(
                   renderer,
-                  { field, emission, lightSums, outputWidth, settings },
+                  { field, emission, lightSums, outputWidth, viewOrigin, settings },
                   settings.giIntensity,
                 )
               : null
