@@ -60,7 +60,10 @@ vec3 surfaceRadiance(vec2 x) {
   vec3 albedo = texture(u_colorField, uv).rgb;
   vec2 probeUv = (x - gridOrigin()) / (u_spacing0 * vec2(u_probes0));
   vec2 lightUv = min(max(x / u_viewSize + 0.5, 0.0) * u_lightUvScale, u_lightUvClamp);
-  vec3 incoming = u_bounce * texture(u_previous, probeUv).rgb + u_inject * texture(u_light, lightUv).rgb;
+  // Uniform branches: a frame without bounce or injected lights skips those reads.
+  vec3 incoming = vec3(0.0);
+  if (u_bounce > 0.0) incoming += u_bounce * texture(u_previous, probeUv).rgb;
+  if (u_inject > 0.0) incoming += u_inject * texture(u_light, lightUv).rgb;
   return emitted + albedo * incoming;
 }
 
@@ -133,6 +136,11 @@ void main() {
     Q[k] = gridOrigin() + (vec2(q[k]) + 0.5) * 2.0 * spacing;
   }
 
+  // The clear disc around the probe: rays that stay inside it hit nothing (no march), and a
+  // merge segment inside it needs no clamping test (free space needs no trace at all).
+  float dP = field(P);
+  bool open = dP > t1 + u_hitEpsilon;
+
   vec3 sum = vec3(0.0);
   for (int r = 0; r < 4; r++) {
     int j = group * 4 + r;
@@ -152,19 +160,24 @@ void main() {
     }
     sum += merged;
 #else
-    vec4 hit = march(P + dir * t0, dir, t1 - t0);
+    vec4 hit = open ? vec4(0.0, 0.0, 0.0, 1.0) : march(P + dir * t0, dir, t1 - t0);
     vec3 L = hit.rgb;
     if (u_hasUpper && hit.a > 0.0) {
       // Merge clamping: an upper probe's ray starts beside this one's end; it only continues
       // this ray when nothing lies between the two (else light would step through a wall).
       // Where the field around the end is wider than the offset, nothing can lie between.
       vec2 end = P + dir * t1;
-      float clear = field(end);
+      float clear = 0.0;
+      bool cleared = false;
       vec3 upper = vec3(0.0);
       float total = 0.0;
       for (int k = 0; k < 4; k++) {
         if (w[k] <= 0.0) continue;
-        if (clear < length(Q[k] - P) && !reaches(end, clear, Q[k] + dir * t1)) continue;
+        // Both ends (and so the segment) inside the probe's clear disc: nothing lies between.
+        if (!open || dP <= length(Q[k] + dir * t1 - P)) {
+          if (!cleared) { clear = field(end); cleared = true; }
+          if (clear < length(Q[k] - P) && !reaches(end, clear, Q[k] + dir * t1)) continue;
+        }
         upper += w[k] * texelFetch(u_upper, upperOrigin + q[k], 0).rgb;
         total += w[k];
       }

@@ -105,7 +105,8 @@ export class GiPass {
       lightUvScale: this.lightUvScale,
       lightUvClamp: this.lightUvClamp,
       bounce: Math.min(1, s.giBounce),
-      injection: s.giLightInjection,
+      // Nothing to inject: the cascades skip the read.
+      injection: sums.empty ? 0 : s.giLightInjection,
     });
     for (let i = layout.count - 1; i >= 0; i--) {
       const target = this.cascades[i % 2]!;

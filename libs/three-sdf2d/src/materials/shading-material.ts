@@ -13,6 +13,8 @@ export interface LightSums {
   readonly unshadowed: Texture;
   readonly used: Vector2;
   readonly size: Vector2;
+  /** No light reached the view this frame: both sums are zero. */
+  readonly empty: boolean;
 }
 
 /** Frame-constant look of the shading (from the renderer's settings). */

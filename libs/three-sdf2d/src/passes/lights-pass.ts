@@ -1,4 +1,5 @@
 import {
+  Color,
   HalfFloatType,
   LinearFilter,
   type ShaderMaterial,
@@ -19,6 +20,8 @@ import { LightVariants } from '../materials/light-variants.js';
 import { type LightSums, type ShadingLook, ShadingMaterial } from '../materials/shading-material.js';
 import { compileMaterials } from './compile.js';
 import { growTo } from './grow.js';
+
+const clearColor = new Color();
 
 /** Settings the lighting pass reads each frame. */
 export interface LightsPassSettings extends LightBufferSettings, ShadingLook {
@@ -77,7 +80,7 @@ export class LightsPass {
   private drawCount = 0;
   private readonly lightSize = new Vector2();
   private readonly lowSize = new Vector2();
-  private readonly sums: LightSums;
+  private readonly sums: { -readonly [K in keyof LightSums]: LightSums[K] };
 
   constructor(
     readonly types: readonly LightDescriptor[],
@@ -109,6 +112,7 @@ export class LightsPass {
       unshadowed: this.lightTarget.textures[1]!,
       used: this.lightUsed,
       size: this.lightSize,
+      empty: true,
     };
   }
 
@@ -155,7 +159,10 @@ export class LightsPass {
     this.lightSize.set(this.lightTarget.width, this.lightTarget.height);
     this.shading.setLightSums(this.sums);
     renderer.setRenderTarget(this.lightTarget);
-    this.draw(renderer, light);
+    // No light reaches the view: both sums are zero (in either encoding), a clear is enough.
+    this.sums.empty = this.lights.drawn === 0;
+    if (this.sums.empty) this.clearSums(renderer);
+    else this.draw(renderer, light);
     const gi = frame.globalIllumination?.(this.sums) ?? null;
     this.shading.setGlobalIllumination(gi, frame.emission ?? null);
 
@@ -183,6 +190,14 @@ export class LightsPass {
     renderer.setRenderTarget(target);
     this.draw(renderer, this.blit);
     this.shadingSize.copy(this.used);
+  }
+
+  private clearSums(renderer: WebGLRenderer): void {
+    renderer.getClearColor(clearColor);
+    const alpha = renderer.getClearAlpha();
+    renderer.setClearColor(0x000000, 1);
+    renderer.clear(true, false, false);
+    renderer.setClearColor(clearColor, alpha);
   }
 
   /** Draw calls of the last frame. */

@@ -115,10 +115,11 @@ void main() {
   insideAmbient = mix(u_ground, u_sky, 0.5 + 0.5 * up);
 #endif
   vec3 inside = objectColor.rgb * (insideAmbient + unshadowed) * u_penetration;
-#ifdef GI
-  inside += texture(u_emissionField, fieldUv).rgb;
-#endif
   float insideAlpha = coverage * objectColor.a;
+#ifdef GI
+  // Emission shows inside objects only: the background skips the read.
+  if (insideAlpha > 0.0) inside += texture(u_emissionField, fieldUv).rgb;
+#endif
   vec3 rgb = mix(outside, inside, insideAlpha);
   float alpha = mix(u_backgroundOpacity, 1.0, insideAlpha);
   outColor = sdfEncodeOutput(vec4(rgb, alpha));
