@@ -29,10 +29,14 @@ export interface GiBenchOptions {
   seed: number;
   /** Where to write the screenshots. */
   capture?: (name: string, png: Buffer) => void;
+  /** Settings merged into a second GI case timed in the same rounds as (a) (null: none). */
+  alt?: object | null;
+  /** Parts to run: 'a' (GI against direct, with per-pass times), 'b' (1000 emitters against 10). */
+  parts?: readonly string[];
 }
 
 /** The dense scene of bench/lights.ts (b): 2000 seeded circles; `emitters` of them glow; `lights` ranged lights. */
-function denseCase(o: GiBenchOptions, emitters: number, lights: number, gi: boolean) {
+function denseCase(o: GiBenchOptions, emitters: number, lights: number, gi: boolean, extra: object = {}) {
   let s = o.seed * 7919 + 2000 * 31;
   const rnd = () => {
     s = (s * 16807) % 2147483647;
@@ -58,7 +62,7 @@ function denseCase(o: GiBenchOptions, emitters: number, lights: number, gi: bool
     emitters: emitting,
     emission: 2,
     lights: lightList,
-    settings: { globalIllumination: gi, distanceScale: 1, giBounce: 0.5 },
+    settings: { globalIllumination: gi, distanceScale: 1, giBounce: 0.5, ...extra },
   };
 }
 
@@ -100,7 +104,133 @@ async function interleaved(page: Page, cases: Record<string, object>, frames: nu
 
 const ratio = (a: number | null, b: number | null) => (a !== null && b !== null && b > 0 ? a / b : null);
 
-/** Runs (a)–(c) on a page of their own, prints tables and returns the figures for the JSON. */
+type Profile = Awaited<ReturnType<GiBenchApi['profile']>>;
+
+/** Per-pass times of case `key`: medians over three profiled frames. */
+async function passTimes(page: Page, key: string) {
+  const runs: Profile[] = [];
+  for (let i = 0; i < 3; i++)
+    runs.push(await page.evaluate((k) => (window as unknown as W).giBench.profile(k), key));
+  const med = (pick: (r: Profile) => number | null | undefined) => {
+    const xs = runs.map(pick).filter((x): x is number => typeof x === 'number');
+    return xs.length > 0 ? median(xs) : null;
+  };
+  const cascades = runs[0]!.gpuMs.length;
+  return {
+    cascadeMs: runs[0]!.readBackMs.map((_, i) => median(runs.map((r) => r.readBackMs[i]!))),
+    cascadeGpuMs: Array.from({ length: cascades }, (_, i) => med((r) => r.gpuMs[i])),
+    // GI: the gather and the shading; direct: null (its shading is timed with the light sums).
+    shadingGpuMs: med((r) => r.shadingGpuMs),
+    distanceGpuMs: med((r) => r.distanceGpuMs),
+    // GI: the light sums alone; direct: the light sums and the shading.
+    lightsGpuMs: med((r) => r.lightsGpuMs),
+  };
+}
+
+const fmt = (x: number | null | undefined, digits = 1) => (typeof x === 'number' ? x.toFixed(digits) : 'n/a');
+
+/** Part (a): the dense scene, GI against the direct path (and the `alt` GI case), per-pass times. */
+async function partA(page: Page, o: GiBenchOptions) {
+  const cases: Record<string, object> = { direct: denseCase(o, 10, 8, false), gi: denseCase(o, 10, 8, true) };
+  if (o.alt) cases['alt'] = denseCase(o, 10, 8, true, o.alt);
+  const a = await interleaved(page, cases, o.frames);
+  if (o.capture) {
+    for (const key of Object.keys(cases)) {
+      const url = await page.evaluate((k) => (window as unknown as W).giBench.capture(k), key);
+      o.capture(`gi-${key}`, Buffer.from(url.split(',')[1]!, 'base64'));
+    }
+  }
+  const passes = { direct: await passTimes(page, 'direct'), gi: await passTimes(page, 'gi') };
+  const { timerQueries } = await page.evaluate(() => (window as unknown as W).giBench.info('gi'));
+  const [direct, gi, alt] = [a['direct']!, a['gi']!, a['alt']];
+  const result = {
+    cascades: gi.stats['giCascades'] ?? 0,
+    probes: [gi.stats['giProbesX'] ?? 0, gi.stats['giProbesY'] ?? 0],
+    probeSpacing: gi.stats['giProbesX'] ? o.width / gi.stats['giProbesX'] : 0,
+    // Wall ms per frame (median of interleaved frames) and the GPU process's CPU ms per frame.
+    directMs: direct.ms,
+    giMs: gi.ms,
+    giOverDirect: gi.ms / direct.ms,
+    directCpuMs: direct.cpuMs,
+    giCpuMs: gi.cpuMs,
+    giOverDirectCpu: ratio(gi.cpuMs, direct.cpuMs),
+    alt: alt
+      ? {
+          settings: o.alt,
+          ms: alt.ms,
+          cpuMs: alt.cpuMs,
+          overDirect: alt.ms / direct.ms,
+          overDirectCpu: ratio(alt.cpuMs, direct.cpuMs),
+          overGi: alt.ms / gi.ms,
+          overGiCpu: ratio(alt.cpuMs, gi.cpuMs),
+        }
+      : null,
+    framesA: Object.fromEntries(Object.entries(a).map(([k, t]) => [k, t.times])),
+    cpuFramesA: Object.fromEntries(Object.entries(a).map(([k, t]) => [k, t.cpuTimes])),
+    // Index = cascade (0 finest): read-back synchronised, and RendererInsights' timer queries.
+    cascadeMs: passes.gi.cascadeMs,
+    cascadeGpuMs: passes.gi.cascadeGpuMs,
+    shadingAfterGiGpuMs: passes.gi.shadingGpuMs,
+    distanceGpuMs: passes.gi.distanceGpuMs,
+    lightSumsGpuMs: passes.gi.lightsGpuMs,
+    directDistanceGpuMs: passes.direct.distanceGpuMs,
+    directLightsAndShadingGpuMs: passes.direct.lightsGpuMs,
+    timerQueriesAvailable: timerQueries,
+  };
+  console.log(
+    `\n| GI benchmark (${o.width}×${o.height}, dense scene) | wall ms | ratio | GPU-process CPU ms | ratio | goal |`,
+  );
+  console.log('| --- | ---: | ---: | ---: | ---: | ---: |');
+  console.log(`| direct path, 8 lights | ${fmt(direct.ms)} | | ${fmt(direct.cpuMs)} | | |`);
+  console.log(
+    `| GI (${result.cascades} cascades, ${result.probes.join('×')} probes), 8 lights + 10 emitters | ${fmt(gi.ms)} | ${fmt(result.giOverDirect, 2)}× | ${fmt(gi.cpuMs)} | ${fmt(result.giOverDirectCpu, 2)}× | ≤ 2× |`,
+  );
+  if (alt && result.alt)
+    console.log(
+      `| GI with ${JSON.stringify(o.alt)} | ${fmt(alt.ms)} | ${fmt(result.alt.overDirect, 2)}× | ${fmt(alt.cpuMs)} | ${fmt(result.alt.overDirectCpu, 2)}× | |`,
+    );
+  const d = passes.direct;
+  const g = passes.gi;
+  console.log('\n| pass | direct GPU ms | GI GPU ms | GI ms (read-back synchronised) |');
+  console.log('| --- | ---: | ---: | ---: |');
+  console.log(`| distance (GI: with emission) | ${fmt(d.distanceGpuMs)} | ${fmt(g.distanceGpuMs)} | |`);
+  console.log(`| light sums (direct: + shading) | ${fmt(d.lightsGpuMs)} | ${fmt(g.lightsGpuMs)} | |`);
+  for (const [i, ms] of g.cascadeMs.entries())
+    console.log(`| cascade ${i} | | ${fmt(g.cascadeGpuMs[i])} | ${ms.toFixed(1)} |`);
+  console.log(`| gather + shading | | ${fmt(g.shadingGpuMs)} | |`);
+  if (!timerQueries) console.log('EXT_disjoint_timer_query_webgl2 is missing here: GPU ms are n/a.');
+  return result;
+}
+
+/** Part (b): GI with 1000 emitters against 10 (no lights). */
+async function partB(page: Page, o: GiBenchOptions) {
+  // A 10 % goal needs more rounds than the 2× one.
+  const b = await interleaved(
+    page,
+    { many: denseCase(o, 1000, 0, true), few: denseCase(o, 10, 0, true) },
+    2 * o.frames,
+  );
+  const [many, few] = [b['many']!, b['few']!];
+  const result = {
+    emitters1000Ms: many.ms,
+    emitters10Ms: few.ms,
+    emitters1000Over10: many.ms / few.ms,
+    emitters1000CpuMs: many.cpuMs,
+    emitters10CpuMs: few.cpuMs,
+    emitters1000Over10Cpu: ratio(many.cpuMs, few.cpuMs),
+    framesB: { many: many.times, few: few.times },
+    cpuFramesB: { many: many.cpuTimes, few: few.cpuTimes },
+  };
+  console.log('\n| GI, emitters (no lights) | wall ms | ratio | GPU-process CPU ms | ratio | goal |');
+  console.log('| --- | ---: | ---: | ---: | ---: | ---: |');
+  console.log(`| GI, 10 emitters | ${fmt(few.ms)} | | ${fmt(few.cpuMs)} | | |`);
+  console.log(
+    `| GI, 1000 emitters | ${fmt(many.ms)} | ${fmt(result.emitters1000Over10, 2)}× | ${fmt(many.cpuMs)} | ${fmt(result.emitters1000Over10Cpu, 2)}× | ≤ 1.1× |`,
+  );
+  return result;
+}
+
+/** Runs the parts asked for on a page of their own, prints tables and returns the figures for the JSON. */
 export async function giBenchmarks(browser: Browser, baseUrl: string, o: GiBenchOptions) {
   const page = await browser.newPage({
     viewport: { width: o.width, height: o.height },
@@ -111,85 +241,13 @@ export async function giBenchmarks(browser: Browser, baseUrl: string, o: GiBench
   await page.goto(`${baseUrl}gi-bench/`);
   await page.waitForFunction(() => (window as unknown as { __ready?: boolean }).__ready === true);
   const teardown = () => page.evaluate(() => (window as unknown as W).giBench.teardown());
+  const parts = o.parts ?? ['a', 'b'];
   try {
-    const a = await interleaved(
-      page,
-      { direct: denseCase(o, 10, 8, false), gi: denseCase(o, 10, 8, true) },
-      o.frames,
-    );
-    if (o.capture) {
-      for (const key of ['direct', 'gi']) {
-        const url = await page.evaluate((k) => (window as unknown as W).giBench.capture(k), key);
-        o.capture(`gi-${key}`, Buffer.from(url.split(',')[1]!, 'base64'));
-      }
-    }
-    const runs: Awaited<ReturnType<GiBenchApi['profile']>>[] = [];
-    for (let i = 0; i < 3; i++)
-      runs.push(await page.evaluate(() => (window as unknown as W).giBench.profile('gi')));
-    const { timerQueries } = await page.evaluate(() => (window as unknown as W).giBench.info('gi'));
-    const cascadeMs = runs[0]!.readBackMs.map((_, i) => median(runs.map((r) => r.readBackMs[i]!)));
-    const last = runs[runs.length - 1]!;
+    const a = parts.includes('a') ? await partA(page, o) : null;
     await teardown();
-    const b = await interleaved(
-      page,
-      { many: denseCase(o, 1000, 0, true), few: denseCase(o, 10, 0, true) },
-      // A 10 % goal needs more rounds than the 2× one.
-      2 * o.frames,
-    );
+    const b = parts.includes('b') ? await partB(page, o) : null;
     await teardown();
-    const [direct, gi, many, few] = [a['direct']!, a['gi']!, b['many']!, b['few']!];
-    const result = {
-      width: o.width,
-      height: o.height,
-      cascades: gi.stats['giCascades'] ?? 0,
-      probes: [gi.stats['giProbesX'] ?? 0, gi.stats['giProbesY'] ?? 0],
-      probeSpacing: gi.stats['giProbesX'] ? o.width / gi.stats['giProbesX'] : 0,
-      // Wall ms per frame (median of interleaved frames) and the GPU process's CPU ms per frame.
-      directMs: direct.ms,
-      giMs: gi.ms,
-      giOverDirect: gi.ms / direct.ms,
-      directCpuMs: direct.cpuMs,
-      giCpuMs: gi.cpuMs,
-      giOverDirectCpu: ratio(gi.cpuMs, direct.cpuMs),
-      emitters1000Ms: many.ms,
-      emitters10Ms: few.ms,
-      emitters1000Over10: many.ms / few.ms,
-      emitters1000CpuMs: many.cpuMs,
-      emitters10CpuMs: few.cpuMs,
-      emitters1000Over10Cpu: ratio(many.cpuMs, few.cpuMs),
-      frames: { direct: direct.times, gi: gi.times, many: many.times, few: few.times },
-      cpuFrames: { direct: direct.cpuTimes, gi: gi.cpuTimes, many: many.cpuTimes, few: few.cpuTimes },
-      // Index = cascade (0 finest): read-back synchronised, and RendererInsights' timer queries.
-      cascadeMs,
-      cascadeGpuMs: last.gpuMs,
-      shadingAfterGiGpuMs: last.shadingGpuMs,
-      distanceGpuMs: last.distanceGpuMs,
-      lightSumsGpuMs: last.lightsGpuMs,
-      timerQueriesAvailable: timerQueries,
-    };
-    const fmt = (x: number | null | undefined, digits = 1) =>
-      typeof x === 'number' ? x.toFixed(digits) : 'n/a';
-    console.log(
-      `\n| GI benchmark (${o.width}×${o.height}, dense scene) | wall ms | ratio | GPU-process CPU ms | ratio | goal |`,
-    );
-    console.log('| --- | ---: | ---: | ---: | ---: | ---: |');
-    console.log(`| direct path, 8 lights | ${fmt(direct.ms)} | | ${fmt(direct.cpuMs)} | | |`);
-    console.log(
-      `| GI (${result.cascades} cascades, ${result.probes.join('×')} probes), 8 lights + 10 emitters | ${fmt(gi.ms)} | ${fmt(result.giOverDirect, 2)}× | ${fmt(gi.cpuMs)} | ${fmt(result.giOverDirectCpu, 2)}× | ≤ 2× |`,
-    );
-    console.log(`| GI, 10 emitters | ${fmt(few.ms)} | | ${fmt(few.cpuMs)} | | |`);
-    console.log(
-      `| GI, 1000 emitters | ${fmt(many.ms)} | ${fmt(result.emitters1000Over10, 2)}× | ${fmt(many.cpuMs)} | ${fmt(result.emitters1000Over10Cpu, 2)}× | ≤ 1.1× |`,
-    );
-    console.log('\n| GI pass | ms (read-back synchronised) | GPU ms (RendererInsights timer queries) |');
-    console.log('| --- | ---: | ---: |');
-    console.log(`| distance (with emission) | | ${fmt(last.distanceGpuMs)} |`);
-    console.log(`| light sums | | ${fmt(last.lightsGpuMs)} |`);
-    for (const [i, ms] of cascadeMs.entries())
-      console.log(`| cascade ${i} | ${ms.toFixed(1)} | ${fmt(last.gpuMs[i])} |`);
-    console.log(`| gather + shading | | ${fmt(last.shadingGpuMs)} |`);
-    if (!timerQueries) console.log('EXT_disjoint_timer_query_webgl2 is missing here: GPU ms are n/a.');
-    return result;
+    return { width: o.width, height: o.height, ...a, ...b };
   } finally {
     await page.close();
   }

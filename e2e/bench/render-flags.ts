@@ -43,6 +43,11 @@ export const { values: flags } = parseArgs({
     'gi-width': { type: 'string', default: '1920' },
     'gi-height': { type: 'string', default: '1080' },
     'gi-frames': { type: 'string', default: '5' },
+    // JSON merged into the GI case's settings for a second GI case timed in the same rounds
+    // (before/after experiments), e.g. '{"giSteps":12}'.
+    'gi-alt': { type: 'string', default: '' },
+    // Parts of the GI run: a (GI against direct), b (1000 emitters against 10).
+    'gi-parts': { type: 'string', default: 'a,b' },
     'no-gi': { type: 'boolean', default: false },
     'only-gi': { type: 'boolean', default: false },
   },

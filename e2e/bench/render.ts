@@ -53,6 +53,8 @@ try {
           height: num('gi-height'),
           frames: num('gi-frames'),
           seed: num('seed'),
+          alt: flags['gi-alt'] ? (JSON.parse(String(flags['gi-alt'])) as object) : null,
+          parts: String(flags['gi-parts']).split(','),
           capture: (name, png) => writeFileSync(resolve(results, `${name}.png`), png),
         });
   if (flags['only-gi']) {
