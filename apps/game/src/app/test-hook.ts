@@ -11,6 +11,8 @@ export const renderStats = {
   hitsTaken: 0,
   hitsLanded: 0,
   statsSent: 0,
+  /** Radiance cascades the world's last frame ran (0: direct lighting only; see the GI setting). */
+  giCascades: 0,
 };
 
 /**

@@ -8,6 +8,7 @@ import { RoundEndCard } from '../hud/RoundEndCard.js';
 import { ScoreBar } from '../hud/ScoreBar.js';
 import { Scoreboard } from '../hud/Scoreboard.js';
 import { SettingsPanel } from '../hud/SettingsPanel.js';
+import { useGameStore } from '../store/context.js';
 import { SceneIndex } from '../world/scene-index.js';
 import { WorldScene } from '../world/WorldScene.js';
 import { GameLoop } from './game-loop.js';
@@ -22,6 +23,7 @@ export function GameScreen() {
   const [index] = useState(() => new SceneIndex());
   const loopRef = useRef<GameLoop | null>(null);
   const scalesRef = useRef(() => ({ distanceScale: 0, lightsScale: 0 }));
+  const gi = useGameStore((s) => s.settings.gi);
   useEffect(() => {
     const root = rootRef.current;
     const overlay = overlayRef.current;
@@ -44,7 +46,7 @@ export function GameScreen() {
       {/* The play field takes pointer, touch and keyboard input; the HUD above it has the controls. */}
       <div ref={rootRef} className="play-field" data-testid="play-field">
         <div className="world-canvas" data-testid="world" role="img" aria-label="Game world">
-          <WorldScene index={index} onFrame={onFrame} scalesRef={scalesRef} />
+          <WorldScene index={index} onFrame={onFrame} scalesRef={scalesRef} gi={gi} />
         </div>
         <canvas ref={overlayRef} className="overlay-canvas" />
         <div ref={hudRef} className="world-hud" aria-hidden="true" />

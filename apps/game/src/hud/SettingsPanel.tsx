@@ -24,7 +24,7 @@ function Toggle({
   );
 }
 
-/** Settings: sound, music, vibration (touch only), fullscreen, leave. Remembered in the store. */
+/** Settings: sound, music, vibration (touch only), GI graphics, fullscreen, leave. Remembered in the store. */
 export function SettingsPanel() {
   const services = useServices();
   const settings = useGameStore((s) => s.settings);
@@ -62,6 +62,7 @@ export function SettingsPanel() {
               onChange={(v) => setSetting('vibration', v)}
             />
           )}
+          <Toggle label="GI lighting" checked={settings.gi} onChange={(v) => setSetting('gi', v)} />
           <InviteControls />
           <button type="button" onClick={fullscreen}>
             Fullscreen

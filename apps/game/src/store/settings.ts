@@ -7,9 +7,14 @@ export interface Settings {
   music: boolean;
   /** Vibration on hits and death; only offered on touch devices. */
   vibration: boolean;
+  /**
+   * Global illumination (three-sdf2d's radiance cascades): lamps and projectiles glow as emissive
+   * shapes whose light bounces off the planets. Off by default: it costs frame time.
+   */
+  gi: boolean;
 }
 
-export const DEFAULT_SETTINGS: Readonly<Settings> = { sound: true, music: true, vibration: true };
+export const DEFAULT_SETTINGS: Readonly<Settings> = { sound: true, music: true, vibration: true, gi: false };
 
 /** Reads the remembered settings, falling back to defaults field by field. */
 export function loadSettings(): Settings {
@@ -19,7 +24,7 @@ export function loadSettings(): Settings {
     const parsed = JSON.parse(raw) as Partial<Record<keyof Settings, unknown>>;
     const pick = (key: keyof Settings) =>
       typeof parsed[key] === 'boolean' ? (parsed[key] as boolean) : DEFAULT_SETTINGS[key];
-    return { sound: pick('sound'), music: pick('music'), vibration: pick('vibration') };
+    return { sound: pick('sound'), music: pick('music'), vibration: pick('vibration'), gi: pick('gi') };
   } catch {
     return { ...DEFAULT_SETTINGS };
   }

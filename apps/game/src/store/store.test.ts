@@ -9,9 +9,13 @@ describe('store', () => {
     const first = createGameStore();
     first.getState().setName('Ada');
     first.getState().setSetting('music', false);
+    first.getState().setSetting('gi', true);
     const second = createGameStore();
     expect(second.getState().name).toBe('Ada');
-    expect(second.getState().settings).toEqual({ sound: true, music: false, vibration: true });
+    expect(second.getState().settings).toEqual({ sound: true, music: false, vibration: true, gi: true });
+    // GI is off unless asked for.
+    localStorage.clear();
+    expect(createGameStore().getState().settings.gi).toBe(false);
   });
 
   it('keeps the same players object while nothing changed, so selectors do not fire', () => {

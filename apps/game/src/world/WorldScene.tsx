@@ -1,13 +1,15 @@
-import { planetOutline } from '@decla-red/game-core';
+import { LAMP_RADIUS, MAX_SHOT_STRENGTH, PROJECTILE_RADIUS, planetOutline } from '@decla-red/game-core';
 import { useFrame } from '@react-three/fiber';
 import { memo, useMemo, useRef, useSyncExternalStore } from 'react';
-import { CircleLight, MetaCircle, Polygon, SdfScene, useSdfLayerController } from 'react-sdf2d';
+import { Circle, CircleLight, MetaCircle, Polygon, SdfScene, useSdfLayerController } from 'react-sdf2d';
 import { Color, SRGBColorSpace, Vector2 } from 'three';
 import type {
   CircleLight as CircleLightShape,
+  Circle as CircleShape,
   MetaCircle as MetaCircleShape,
   Polygon as PolygonShape,
 } from 'three-sdf2d';
+import { renderStats } from '../app/test-hook.js';
 import type { FrameState } from './frame.js';
 import { ownershipColor, TEAM_CSS } from './palette.js';
 import type { SceneIndex } from './scene-index.js';
@@ -18,6 +20,17 @@ const PLANET_SEGMENTS = 28;
 const LAMP_REACH = 180;
 /** Projectile lights are pooled: no React work when shots come and go. */
 const PROJECTILE_POOL = 48;
+/** GI mode: cascade-0 probe spacing in pixels (see the settings below). */
+const GI_PROBE_SPACING = 8;
+/**
+ * GI mode: a lamp is a glowing disc twice its game radius (two probe spacings at the fair view:
+ * emitters smaller than the probe spacing light their surroundings in blocks), with this
+ * radiance per unit of lamp intensity.
+ */
+const GI_LAMP_RADIUS = 2 * LAMP_RADIUS;
+const LAMP_EMISSION = 4;
+/** GI mode: a projectile is a glowing disc of its game radius, radiance 2–4 by its strength. */
+const PROJECTILE_EMISSION = 2;
 
 const scratch = new Color();
 const srgb = (rgb: readonly number[]) =>
@@ -111,6 +124,39 @@ function Projectiles({ index }: { index: SceneIndex }) {
   );
 }
 
+/** GI mode: projectiles as small glowing discs (emitters of the radiance cascades), pooled too. */
+function GlowingProjectiles({ index }: { index: SceneIndex }) {
+  const refs = useRef<(CircleShape | null)[]>([]);
+  useFrame(() => {
+    const list = index.frame?.projectiles ?? [];
+    for (let i = 0; i < PROJECTILE_POOL; i++) {
+      const disc = refs.current[i];
+      if (!disc) continue;
+      const p = list[i];
+      disc.visible = p !== undefined;
+      if (!p) continue;
+      disc.center.set(p.x, p.y);
+      disc.emission.set(TEAM_CSS[p.team === 1 ? 1 : 0]);
+      disc.color.copy(disc.emission);
+      disc.emissionIntensity = PROJECTILE_EMISSION * (1 + p.strength / MAX_SHOT_STRENGTH);
+    }
+  }, -1);
+  return (
+    <>
+      {Array.from({ length: PROJECTILE_POOL }, (_, i) => (
+        <Circle
+          key={i}
+          ref={(disc) => {
+            refs.current[i] = disc;
+          }}
+          visible={false}
+          radius={PROJECTILE_RADIUS}
+        />
+      ))}
+    </>
+  );
+}
+
 /** Runs the game's per-frame work before the layer renders and keeps the view on the camera. */
 function FrameDriver({
   onFrame,
@@ -136,10 +182,16 @@ export interface WorldSceneProps {
   onFrame(now: number, size: { width: number; height: number }): FrameState | null;
   /** Receives the layer's render scales (for the server's metrics). */
   scalesRef: { current: () => { distanceScale: number; lightsScale: number } };
+  /** Global illumination: lamps and projectiles become emitters (the "GI" graphics setting). */
+  gi?: boolean;
 }
 
 function Scales({ scalesRef }: Pick<WorldSceneProps, 'scalesRef'>) {
   const controller = useSdfLayerController();
+  // Whether GI really runs (it is unavailable without float render targets): for tests.
+  useFrame(() => {
+    renderStats.giCascades = controller.sdf.stats.giCascades;
+  });
   scalesRef.current = () => ({
     distanceScale: controller.sdf.settings.distanceScale,
     lightsScale: controller.sdf.settings.lightsScale,
@@ -150,14 +202,17 @@ function Scales({ scalesRef }: Pick<WorldSceneProps, 'scalesRef'>) {
 /**
  * The world drawn with react-sdf2d: planets tinted by ownership, lamps as lights, characters as
  * soft blobs, projectiles as small lights. React re-renders only when entities appear or vanish;
- * movement is written into the drawables through refs in `useFrame`.
+ * movement is written into the drawables through refs in `useFrame`. With `gi`, lamps and
+ * projectiles are glowing discs lighting the world through three-sdf2d's radiance cascades
+ * (characters keep their direct team light, which GI also carries on as bounce light).
  */
-export function WorldScene({ index, onFrame, scalesRef }: WorldSceneProps) {
+export function WorldScene({ index, onFrame, scalesRef, gi = false }: WorldSceneProps) {
   const planets = useIds(index, (i) => i.planets);
   const lamps = useIds(index, (i) => i.lamps);
   const characters = useIds(index, (i) => i.characters);
   return (
     <SdfScene
+      gi={gi}
       view={{ center: [0, 0], area: 1920 * 1080 * 4 }}
       canvas={{ gl: { alpha: true, antialias: false } }}
       settings={{
@@ -166,6 +221,9 @@ export function WorldScene({ index, onFrame, scalesRef }: WorldSceneProps) {
         backgroundOpacity: 0.3,
         ambientLight: new Color(0.35, 0.3, 0.4),
         lightCutoffDistance: 600,
+        // The world has no thin walls (planets are hundreds of units wide, characters' feet 40,
+        // ≥ 10 px at the fair view): coarser cascade probes than the library's 6 px lose nothing.
+        giProbeSpacing: GI_PROBE_SPACING,
       }}
     >
       <FrameDriver onFrame={onFrame} />
@@ -175,6 +233,17 @@ export function WorldScene({ index, onFrame, scalesRef }: WorldSceneProps) {
       ))}
       {lamps.map((id) => {
         const lamp = index.frame?.lamps.find((l) => l.id === id);
+        if (lamp && gi)
+          return (
+            <Circle
+              key={id}
+              center={[lamp.x, lamp.y]}
+              radius={GI_LAMP_RADIUS}
+              color={lamp.color}
+              emission={lamp.color}
+              emissionIntensity={lamp.intensity * LAMP_EMISSION}
+            />
+          );
         return lamp ? (
           <CircleLight
             key={id}
@@ -187,7 +256,7 @@ export function WorldScene({ index, onFrame, scalesRef }: WorldSceneProps) {
       {characters.map((id) => (
         <Character key={id} id={id} index={index} />
       ))}
-      <Projectiles index={index} />
+      {gi ? <GlowingProjectiles index={index} /> : <Projectiles index={index} />}
     </SdfScene>
   );
 }
