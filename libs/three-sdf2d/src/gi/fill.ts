@@ -18,8 +18,9 @@ import type { CascadeLayout } from './layout.js';
  * 1 and every inside probe with weight 0 into a mipmapped target; its mip levels are then the
  * mean light of the outside probes over ever larger squares. An inside probe reads the level whose
  * squares reach past its depth: just inside a face, the light of the probes just outside that face;
- * deeper in, the light of all sides, blurred over the depth. Within two spacings of a face the
- * light just outside it along the normal takes over (the face's own side). Depth and the trilinear read both vary
+ * deeper in, the light of all sides, blurred over the depth. Within one to three spacings of a
+ * face the light just outside it along the normal takes over (the face's own side; small shapes
+ * such as a lamp's disc are lit like their outside). Depth and the trilinear read both vary
  * smoothly, so objects are lit smoothly inside: taking the nearest edge's light instead drew
  * stripes across every object and an X where the nearest edge changes.
  */
@@ -63,11 +64,11 @@ void main() {
   for (int k = 0; k < 4; k++)
     light += exp2(-float(k)) * textureLod(u_outside, uv, min(lod + float(k), u_maxLod));
   vec3 filled = light.a > 1e-4 ? light.rgb / light.a : vec3(0.0);
-  // Within a spacing or two of a face, the face's own side dominates: the light just outside it
+  // Within one to three spacings of a face, the face's own side dominates: the light just outside it
   // along the outward normal (the field's gradient), fading into the fill with depth.
   vec2 e = vec2(0.5 * u_spacing0, 0.0);
   vec2 g = vec2(field(P + e.xy) - field(P - e.xy), field(P + e.yx) - field(P - e.yx));
-  float rim = 1.0 - smoothstep(0.5, 2.0, depth);
+  float rim = 1.0 - smoothstep(1.0, 3.0, depth);
   if (rim > 0.0 && dot(g, g) > 1e-12) {
     vec2 q = P + normalize(g) * (depth + 1.5) * u_spacing0;
     vec4 edge = textureLod(u_outside, (q - gridOrigin()) / (u_spacing0 * vec2(u_probes0)), 0.0);
