@@ -66,3 +66,17 @@ test('nothing moving, nothing flickers: consecutive frames with bounce light agr
     if (i % 4 !== 3) worst = Math.max(worst, Math.abs(a.data[i]! - b.data[i]!));
   expect(worst).toBeLessThanOrEqual(1);
 });
+
+test('with bounce light the closed room stays dark too (rays starting inside a wall do not pass its light)', async ({
+  page,
+}) => {
+  const room = await renderGi(page, 'room', { settings: { giBounce: 0.8 }, frames: 8 });
+  expect(luminance(rgbAt(room, 50, 50))).toBeGreaterThan(80);
+  let brightest = 0;
+  for (let y = 24; y <= 76; y += 2)
+    for (let x = 76; x <= 124; x += 2) brightest = Math.max(brightest, luminance(rgbAt(room, x, y)));
+  // An upper cascade's ray starting inside a wall near its lit face read that face's light as
+  // bounce: 22 levels inside the room. What is left (4 of 255) comes from the pre-averaged upper
+  // rays (four directions share one value), not from a wall's inside.
+  expect(brightest).toBeLessThan(6);
+});

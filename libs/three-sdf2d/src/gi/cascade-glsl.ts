@@ -54,10 +54,15 @@ out vec4 outRadiance;
 
 const float TAU = 6.283185307;
 
-/** Radiance of the surface a ray along dir hits at x. */
-vec3 surfaceRadiance(vec2 x, vec2 dir) {
+/**
+ * Radiance of the surface a ray along dir hits at x; only its emission when the ray starts inside
+ * the solid (lit false): which face it came through is unknown there, and a start near a thin
+ * wall's far face would read that face's light (bounce) into the room behind it.
+ */
+vec3 surfaceRadiance(vec2 x, vec2 dir, bool lit) {
   vec2 uv = fieldUv(x);
   vec3 emitted = texture(u_emissionField, uv).rgb;
+  if (!lit) return emitted;
   vec3 albedo = texture(u_colorField, uv).rgb;
   // Last frame's light a probe spacing back along the ray: the side the ray came from (the
   // probes inside the solid hold light from its other sides too, and a thin wall must not pass it).
@@ -79,7 +84,7 @@ vec4 march(vec2 from, vec2 dir, float len) {
     // Nothing lies outside the view: a ray leaving it sees darkness.
     if (any(greaterThan(abs(x), bound))) return vec4(0.0, 0.0, 0.0, 1.0);
     float d = field(x);
-    if (d < u_hitEpsilon) return vec4(surfaceRadiance(x, dir), 0.0);
+    if (d < u_hitEpsilon) return vec4(surfaceRadiance(x, dir, s > 0 || d >= 0.0), 0.0);
     t += max(d, u_minStep);
     if (t >= len) return vec4(0.0, 0.0, 0.0, 1.0);
   }
