@@ -1,4 +1,5 @@
 import { storageChunk } from '../shaders/lights-glsl.js';
+import { emissionCodecGlsl } from './emitters.js';
 
 /** Reads of the memoised field, shared by the cascade and gather shaders (p: view-space world). */
 export const fieldChunk = /* glsl */ `
@@ -35,7 +36,8 @@ precision highp int;
 precision highp sampler2D;
 ${fieldChunk}
 uniform sampler2D u_colorField;
-uniform sampler2D u_emissionField;
+uniform sampler2D u_emissionField; // RGBM, see emissionCodecGlsl
+${emissionCodecGlsl}
 uniform sampler2D u_previous; // last frame's gathered GI light, one texel per cascade-0 probe
 uniform sampler2D u_light; // the direct lights' shadowed sum
 uniform vec2 u_lightUvScale;
@@ -57,7 +59,7 @@ const float TAU = 6.283185307;
 /** Radiance of the surface a ray along dir hits at x. */
 vec3 surfaceRadiance(vec2 x, vec2 dir) {
   vec2 uv = fieldUv(x);
-  vec3 emitted = texture(u_emissionField, uv).rgb;
+  vec3 emitted = sdfDecodeEmission(texture(u_emissionField, uv));
   vec3 albedo = texture(u_colorField, uv).rgb;
   // Last frame's light a probe spacing back along the ray: the side the ray came from (the
   // probes inside the solid hold light from its other sides too, and a thin wall must not pass it).

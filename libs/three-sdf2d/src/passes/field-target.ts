@@ -38,7 +38,7 @@ export class FieldTarget {
   constructor(
     /** Distance stored as companded 8-bit (no float render targets). */
     readonly byteField: boolean,
-    /** A third attachment holds the nearest object's emission (GI mode; RGBA16F). */
+    /** A fourth attachment holds the nearest object's emission (GI mode; RGBM in RGBA8). */
     readonly withEmission = false,
   ) {
     this.target = new WebGLRenderTarget(1, 1, {
@@ -56,11 +56,9 @@ export class FieldTarget {
     const relief = this.target.textures[2]!;
     relief.type = byteField ? UnsignedByteType : HalfFloatType;
     relief.name = 'three-sdf2d.relief';
+    // Emission stays RGBA8 (RGBM-encoded radiance, see emissionCodecGlsl): cheaper to write.
     const emission = this.target.textures[3];
-    if (emission) {
-      emission.type = HalfFloatType;
-      emission.name = 'three-sdf2d.emission';
-    }
+    if (emission) emission.name = 'three-sdf2d.emission';
   }
 
   get color() {

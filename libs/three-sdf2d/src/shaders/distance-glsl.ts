@@ -1,5 +1,5 @@
 import type { ShapeDescriptor } from '../drawables/descriptor.js';
-import { emitterGlsl } from '../gi/emitters.js';
+import { emissionCodecGlsl, emitterGlsl } from '../gi/emitters.js';
 import { renameSnippet, unpackArguments } from './pack-glsl.js';
 
 /** One type's share of a distance-shader variant. */
@@ -106,7 +106,7 @@ ${[...textures].map((t) => `uniform sampler2D ${t};`).join('\n')}
 layout(location = 0) out vec4 outColor;
 layout(location = 1) out vec4 outDistance;
 layout(location = 2) out vec4 outRelief;
-${emission ? `#define SDF_EMISSION\nlayout(location = 3) out vec4 outEmission;\n${emitterGlsl}` : ''}
+${emission ? `#define SDF_EMISSION\nlayout(location = 3) out vec4 outEmission;\n${emitterGlsl}\n${emissionCodecGlsl}` : ''}
 #ifdef SDF_EMISSION
 // A smooth union's blend has no emitter entry of its own: its emission is kept aside until a
 // nearer object replaces the blend.
@@ -155,7 +155,7 @@ void main() {
 #ifdef SDF_EMISSION
   // GI: the nearest object's radiance, carried in its packed opacity (see EmitterTable), or the
   // blend's when a smooth union was nearest.
-  outEmission = vec4(blended ? blendEmission : sdfEmission(sdfEmitterOf(color)), 1.0);
+  outEmission = sdfEncodeEmission(blended ? blendEmission : sdfEmission(sdfEmitterOf(color)));
   color = sdfStripEmitter(color);
 #endif
   outColor = sdfColor(color);

@@ -1,3 +1,4 @@
+import { emissionCodecGlsl } from '../gi/emitters.js';
 import { outputChunk } from './pack-glsl.js';
 
 export const fullScreenVertexShader = /* glsl */ `
@@ -63,7 +64,8 @@ uniform bool u_dither;
 uniform sampler2D u_gi; // gathered GI light (gi/gi-pass.ts)
 uniform vec2 u_giUvScale;
 uniform float u_giIntensity;
-uniform sampler2D u_emissionField;
+uniform sampler2D u_emissionField; // RGBM, see emissionCodecGlsl
+${emissionCodecGlsl}
 #endif
 out vec4 outColor;
 ${outputChunk}
@@ -118,7 +120,7 @@ void main() {
   float insideAlpha = coverage * objectColor.a;
 #ifdef GI
   // Emission shows inside objects only: the background skips the read.
-  if (insideAlpha > 0.0) inside += texture(u_emissionField, fieldUv).rgb;
+  if (insideAlpha > 0.0) inside += sdfDecodeEmission(texture(u_emissionField, fieldUv));
 #endif
   vec3 rgb = mix(outside, inside, insideAlpha);
   float alpha = mix(u_backgroundOpacity, 1.0, insideAlpha);
