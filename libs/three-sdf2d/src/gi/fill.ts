@@ -18,8 +18,9 @@ import type { CascadeLayout } from './layout.js';
  * 1 and every inside probe with weight 0 into a mipmapped target; its mip levels are then the
  * mean light of the outside probes over ever larger squares. An inside probe reads the level whose
  * squares reach past its depth: just inside a face, the light of the probes just outside that face;
- * deeper in, the light of all sides, blurred over the depth. Within two spacings of a face the
- * light just outside it along the normal takes over (the face's own side). Depth and the trilinear read both vary
+ * deeper in, the light of all sides, blurred over the depth. Within one to three spacings of a
+ * face the light just outside it along the normal takes over (the face's own side; small shapes
+ * such as a lamp's disc are lit like their outside). Depth and the trilinear read both vary
  * smoothly, so objects are lit smoothly inside: taking the nearest edge's light instead drew
  * stripes across every object and an X where the nearest edge changes.
  */
@@ -30,13 +31,26 @@ precision highp sampler2D;
 ${fieldChunk}
 uniform sampler2D u_outside; // gathered light × weight, weight in alpha (1 outside, 0 inside)
 uniform float u_maxLod;
+uniform sampler2D u_history; // last frame's light (temporal accumulation)
+uniform float u_temporal; // its share; 0 without a history of this view
 out vec4 outLight;
+
+/** This frame's light blended with last frame's where the two are close (see giTemporal). */
+vec4 accumulate(vec3 light) {
+  if (u_temporal <= 0.0) return vec4(light, 1.0);
+  vec3 previous = texelFetch(u_history, ivec2(gl_FragCoord.xy), 0).rgb;
+  // Relative change: a moved or switched emitter changes its surroundings by far more than a
+  // quarter and takes the new light at once; smaller changes are damped.
+  float change = length(previous - light) / (max(length(previous), length(light)) + 1e-4);
+  float keep = u_temporal * (1.0 - smoothstep(0.125, 0.25, change));
+  return vec4(mix(light, previous, keep), 1.0);
+}
 
 void main() {
   ivec2 texel = ivec2(gl_FragCoord.xy);
   vec4 own = texelFetch(u_outside, texel, 0);
   if (own.a > 0.5) {
-    outLight = vec4(own.rgb, 1.0);
+    outLight = accumulate(own.rgb);
     return;
   }
   vec2 P = gridOrigin() + (floor(gl_FragCoord.xy) + 0.5) * u_spacing0;
@@ -50,17 +64,17 @@ void main() {
   for (int k = 0; k < 4; k++)
     light += exp2(-float(k)) * textureLod(u_outside, uv, min(lod + float(k), u_maxLod));
   vec3 filled = light.a > 1e-4 ? light.rgb / light.a : vec3(0.0);
-  // Within a spacing or two of a face, the face's own side dominates: the light just outside it
+  // Within one to three spacings of a face, the face's own side dominates: the light just outside it
   // along the outward normal (the field's gradient), fading into the fill with depth.
   vec2 e = vec2(0.5 * u_spacing0, 0.0);
   vec2 g = vec2(field(P + e.xy) - field(P - e.xy), field(P + e.yx) - field(P - e.yx));
-  float rim = 1.0 - smoothstep(0.5, 2.0, depth);
+  float rim = 1.0 - smoothstep(1.0, 3.0, depth);
   if (rim > 0.0 && dot(g, g) > 1e-12) {
     vec2 q = P + normalize(g) * (depth + 1.5) * u_spacing0;
     vec4 edge = textureLod(u_outside, (q - gridOrigin()) / (u_spacing0 * vec2(u_probes0)), 0.0);
     if (edge.a > 1e-4) filled = mix(filled, edge.rgb / edge.a, rim);
   }
-  outLight = vec4(filled, 1.0);
+  outLight = accumulate(filled);
 }
 `;
 
@@ -83,6 +97,8 @@ export class FillMaterial extends RawShaderMaterial {
     ...fieldUniforms(),
     u_outside: { value: null as Texture | null },
     u_maxLod: { value: 0 },
+    u_history: { value: null as Texture | null },
+    u_temporal: { value: 0 },
   };
 
   constructor() {
@@ -97,9 +113,18 @@ export class FillMaterial extends RawShaderMaterial {
     this.uniforms = this.u;
   }
 
-  setFrame(f: FieldTextures, layout: CascadeLayout, outside: Texture): void {
+  /** `history`: last frame's light, blended in at the share `temporal` (0: not at all). */
+  setFrame(
+    f: FieldTextures,
+    layout: CascadeLayout,
+    outside: Texture,
+    history: Texture,
+    temporal: number,
+  ): void {
     setFieldUniforms(this.u, f, layout);
     this.u.u_outside.value = outside;
+    this.u.u_history.value = history;
+    this.u.u_temporal.value = temporal;
     this.u.u_maxLod.value = Math.floor(Math.log2(Math.max(layout.probesX, layout.probesY)));
   }
 }
