@@ -10,7 +10,7 @@ import type {
   Polygon as PolygonShape,
 } from 'three-sdf2d';
 import { renderStats } from '../app/test-hook.js';
-import type { FrameState } from './frame.js';
+import type { FrameState, ProjectileFrame } from './frame.js';
 import { ownershipColor, TEAM_CSS } from './palette.js';
 import type { SceneIndex } from './scene-index.js';
 
@@ -92,33 +92,41 @@ const Character = memo(function Character({ id, index }: { id: string; index: Sc
   );
 });
 
-/** Projectiles as small team-coloured lights, from a fixed pool (hidden when unused). */
-function Projectiles({ index }: { index: SceneIndex }) {
-  const refs = useRef<(CircleLightShape | null)[]>([]);
+/**
+ * The pooled drawables of the frame's projectiles: each frame, one per projectile gets `show(item, p)`
+ * and the rest of the pool is hidden (a fixed pool, so React never mounts shapes mid-game).
+ */
+function useProjectilePool<T extends { visible: boolean }>(
+  index: SceneIndex,
+  show: (item: T, p: ProjectileFrame) => void,
+): (item: T | null, i: number) => void {
+  const refs = useRef<(T | null)[]>([]);
   useFrame(() => {
     const list = index.frame?.projectiles ?? [];
     for (let i = 0; i < PROJECTILE_POOL; i++) {
-      const light = refs.current[i];
-      if (!light) continue;
+      const item = refs.current[i];
+      if (!item) continue;
       const p = list[i];
-      light.visible = p !== undefined;
-      if (!p) continue;
-      light.center.set(p.x, p.y);
-      light.intensity = 20 + p.strength * 3;
-      light.color.set(TEAM_CSS[p.team === 1 ? 1 : 0]).multiplyScalar(3);
+      item.visible = p !== undefined;
+      if (p) show(item, p);
     }
   }, -1);
+  return (item, i) => {
+    refs.current[i] = item;
+  };
+}
+
+/** Projectiles as small team-coloured lights, from a fixed pool (hidden when unused). */
+function Projectiles({ index }: { index: SceneIndex }) {
+  const attach = useProjectilePool<CircleLightShape>(index, (light, p) => {
+    light.center.set(p.x, p.y);
+    light.intensity = 20 + p.strength * 3;
+    light.color.set(TEAM_CSS[p.team === 1 ? 1 : 0]).multiplyScalar(3);
+  });
   return (
     <>
       {Array.from({ length: PROJECTILE_POOL }, (_, i) => (
-        <CircleLight
-          key={i}
-          ref={(light) => {
-            refs.current[i] = light;
-          }}
-          visible={false}
-          intensity={20}
-        />
+        <CircleLight key={i} ref={(light) => attach(light, i)} visible={false} intensity={20} />
       ))}
     </>
   );
@@ -126,32 +134,16 @@ function Projectiles({ index }: { index: SceneIndex }) {
 
 /** GI mode: projectiles as small glowing discs (emitters of the radiance cascades), pooled too. */
 function GlowingProjectiles({ index }: { index: SceneIndex }) {
-  const refs = useRef<(CircleShape | null)[]>([]);
-  useFrame(() => {
-    const list = index.frame?.projectiles ?? [];
-    for (let i = 0; i < PROJECTILE_POOL; i++) {
-      const disc = refs.current[i];
-      if (!disc) continue;
-      const p = list[i];
-      disc.visible = p !== undefined;
-      if (!p) continue;
-      disc.center.set(p.x, p.y);
-      disc.emission.set(TEAM_CSS[p.team === 1 ? 1 : 0]);
-      disc.color.copy(disc.emission);
-      disc.emissionIntensity = PROJECTILE_EMISSION * (1 + p.strength / MAX_SHOT_STRENGTH);
-    }
-  }, -1);
+  const attach = useProjectilePool<CircleShape>(index, (disc, p) => {
+    disc.center.set(p.x, p.y);
+    disc.emission.set(TEAM_CSS[p.team === 1 ? 1 : 0]);
+    disc.color.copy(disc.emission);
+    disc.emissionIntensity = PROJECTILE_EMISSION * (1 + p.strength / MAX_SHOT_STRENGTH);
+  });
   return (
     <>
       {Array.from({ length: PROJECTILE_POOL }, (_, i) => (
-        <Circle
-          key={i}
-          ref={(disc) => {
-            refs.current[i] = disc;
-          }}
-          visible={false}
-          radius={PROJECTILE_RADIUS}
-        />
+        <Circle key={i} ref={(disc) => attach(disc, i)} visible={false} radius={PROJECTILE_RADIUS} />
       ))}
     </>
   );
