@@ -81,7 +81,7 @@ export function SdfLayer(props: SdfLayerProps): ReactNode {
     const controller = new SdfLayerController(gl, {
       ...(rendererOptions ? { renderer: rendererOptions } : {}),
       ...(autoscale !== undefined ? { autoscale } : {}),
-      // GI at mount picks the autoscaler's ladder (it also scales the cascades).
+      // GI at mount picks the autoscaler's ladder (it also scales the cascades); a later toggle swaps it.
       ...(settings?.globalIllumination
         ? {
             settings: {

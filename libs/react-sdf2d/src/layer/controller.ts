@@ -14,6 +14,8 @@ import {
   MotionBlur,
   QualityAutoscaler,
   type QualityAutoscalerOptions,
+  type QualityLadder,
+  type QualityScales,
   RendererInsights,
   SdfRenderer,
   type SdfRendererOptions,
@@ -72,6 +74,8 @@ export class SdfLayerController {
   private target: WebGLRenderTarget | null = null;
   private disposed = false;
   private readonly onCompiled = (): void => this.invalidate();
+  /** Whether the autoscaler's ladder scales GI (null: the user's own ladder, left alone). */
+  private ladderGi: boolean | null;
 
   constructor(
     readonly gl: WebGLRenderer,
@@ -80,9 +84,11 @@ export class SdfLayerController {
     this.sdf = new SdfRenderer(gl, { ...options.renderer, settings: { ...options.settings } });
     this.requestFrame = options.invalidate ?? (() => {});
     const autoscale = options.autoscale ?? true;
+    const ownLadder = autoscale !== true && autoscale !== false && autoscale.ladder !== undefined;
+    this.ladderGi = ownLadder ? null : this.sdf.settings.globalIllumination;
     this.autoscaler = autoscale
       ? new QualityAutoscaler({
-          ...giLadder(this.sdf),
+          ...(giLadder(this.sdf) ?? {}),
           ...(autoscale === true ? {} : autoscale),
           apply: (scales) => this.setSettings(scales),
         })
@@ -196,6 +202,7 @@ export class SdfLayerController {
 
   private draw(output: WebGLRenderTarget | null): void {
     if (this.disposed) return;
+    this.followGi();
     this.contextLoss.guard(() => {
       if (this.motionBlur > 0) {
         this.blur ??= new MotionBlur(this.gl);
@@ -205,6 +212,26 @@ export class SdfLayerController {
         this.sdf.render(output);
       }
     });
+  }
+
+  /**
+   * GI switched on or off since the ladder was built (a settings toggle): the autoscaler gets the
+   * ladder it would have had at creation, at the level nearest the current distance scale, so the
+   * cascade resolution is one of its levers whenever GI is on.
+   */
+  private followGi(): void {
+    const gi = this.sdf.settings.globalIllumination;
+    if (!this.autoscaler || this.ladderGi === null || this.ladderGi === gi) return;
+    this.ladderGi = gi;
+    const current = this.autoscaler.scales.distanceScale;
+    const { ladder } = giLadder(this.sdf) ?? createQualityLadder();
+    let level = 0;
+    for (let i = 1; i < ladder.length; i++) {
+      const d = (ladder[i] as QualityScales).distanceScale;
+      if (Math.abs(d - current) < Math.abs((ladder[level] as QualityScales).distanceScale - current))
+        level = i;
+    }
+    this.autoscaler.setLadder(ladder, level);
   }
 
   /**
@@ -249,9 +276,9 @@ export class SdfLayerController {
  * With GI on at creation the autoscaler's levels also scale the cascade resolution (probe
  * spacing from the settings' value at the start level, up to 4× coarser at the cheapest).
  */
-function giLadder(sdf: SdfRenderer): Pick<QualityAutoscalerOptions, 'ladder' | 'startLevel'> {
+function giLadder(sdf: SdfRenderer): { ladder: QualityLadder; startLevel: number } | null {
   const s = sdf.settings;
-  if (!s.globalIllumination) return {};
+  if (!s.globalIllumination) return null;
   const start = s.giProbeSpacing;
   const { ladder, startLevel } = createQualityLadder({
     giProbeSpacing: { start, min: Math.min(1, start), max: 4 * start },

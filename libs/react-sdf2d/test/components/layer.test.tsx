@@ -321,4 +321,27 @@ describe('global illumination', () => {
     expect(ladder[0]!.giProbeSpacing).toBeGreaterThan(3);
     await r.unmount();
   });
+
+  test('switching GI on and off at run time gives the autoscaler the matching ladder', async () => {
+    const { SdfScene } = await import('../../src/index.js');
+    const probe = newProbe();
+    const scene = (gi: boolean) => (
+      <SdfScene embedded gi={gi} settings={{ giProbeSpacing: 8 }}>
+        <Capture probe={probe} />
+      </SdfScene>
+    );
+    const r = await create(scene(false));
+    await r.advanceFrames(1, 1 / 60);
+    const autoscaler = probe.layer!.autoscaler!;
+    expect(autoscaler.ladder.every((l) => l.giProbeSpacing === undefined)).toBe(true);
+    await r.update(scene(true));
+    await r.advanceFrames(1, 1 / 60);
+    expect(autoscaler.scales.giProbeSpacing).toBe(8);
+    expect(autoscaler.ladder[0]!.giProbeSpacing).toBeGreaterThan(8);
+    expect(probe.layer!.sdf.settings.giProbeSpacing).toBe(8);
+    await r.update(scene(false));
+    await r.advanceFrames(1, 1 / 60);
+    expect(autoscaler.ladder.every((l) => l.giProbeSpacing === undefined)).toBe(true);
+    await r.unmount();
+  });
 });

@@ -59,7 +59,7 @@ export class QualityAutoscaler
   extends EventDispatcher<QualityAutoscalerEventMap>
   implements FrameTimeListener
 {
-  readonly ladder: QualityLadder;
+  private levels: QualityLadder;
   readonly targetFps: number;
   readonly tolerance: number;
   private readonly percentileQ: number;
@@ -83,8 +83,8 @@ export class QualityAutoscaler
   constructor(options: QualityAutoscalerOptions = {}) {
     super();
     const defaults = createQualityLadder();
-    this.ladder = options.ladder ?? defaults.ladder;
-    if (this.ladder.length === 0) throw new Error('three-sdf2d: QualityAutoscaler needs a non-empty ladder.');
+    this.levels = options.ladder ?? defaults.ladder;
+    if (this.levels.length === 0) throw new Error('three-sdf2d: QualityAutoscaler needs a non-empty ladder.');
     this.targetFps = options.targetFps ?? 30;
     this.tolerance = options.tolerance ?? 5;
     this.percentileQ = options.percentile ?? 0.9;
@@ -100,6 +100,38 @@ export class QualityAutoscaler
     this.interval = this.minInterval;
     this.settle = this.settleFrames;
     this.apply?.(this.scales);
+  }
+
+  /** The quality levels, cheapest first (see {@link QualityAutoscaler.setLadder}). */
+  get ladder(): QualityLadder {
+    return this.levels;
+  }
+
+  /**
+   * Replaces the ladder (e.g. when GI is switched on at run time and the cascade resolution becomes
+   * a lever), starts at `level` of the new one and forgets what was learned on the old one. The new
+   * level's scales are applied even when its index equals the old one.
+   */
+  setLadder(ladder: QualityLadder, level: number): void {
+    if (ladder.length === 0) throw new Error('three-sdf2d: QualityAutoscaler needs a non-empty ladder.');
+    const previousLevel = this.currentLevel;
+    this.levels = ladder;
+    this.failed = null;
+    this.knownGood = -1;
+    this.retryAfter.clear();
+    this.currentLevel = Math.min(ladder.length - 1, Math.max(0, Math.round(level)));
+    this.settle = this.settleFrames;
+    this.restartWindow(this.minInterval);
+    const scales = this.scales;
+    this.apply?.(scales);
+    this.dispatchEvent({
+      type: 'change',
+      scales,
+      level: this.currentLevel,
+      previousLevel,
+      fps: Number.NaN,
+      reason: 'manual',
+    });
   }
 
   /** Current level index into {@link ladder}. */

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { QualityAutoscaler, type QualityAutoscalerEventMap } from '../../src/runtime/autoscaler.js';
-import { createQualityLadder, relativeCost } from '../../src/runtime/quality-ladder.js';
+import { createQualityLadder, type QualityScales, relativeCost } from '../../src/runtime/quality-ladder.js';
 import { modelFps, reversals, Simulation, simulate } from './frame-model.js';
 
 /** The level is right: meets the low bound, and does not leave a passing level above unused. */
@@ -134,6 +134,21 @@ describe('QualityAutoscaler', () => {
     a.setLevel(99);
     expect(a.level).toBe(a.ladder.length - 1);
     expect(reasons).toEqual(['manual', 'manual']);
+  });
+
+  it('setLadder swaps the levels, applies the new level even at the same index, and rejects an empty ladder', () => {
+    const applied: QualityScales[] = [];
+    const a = new QualityAutoscaler({ apply: (s) => applied.push(s) });
+    const level = a.level;
+    const { ladder } = createQualityLadder({ giProbeSpacing: { start: 6 } });
+    a.setLadder(ladder, level);
+    expect(a.ladder).toBe(ladder);
+    expect(a.level).toBe(level);
+    expect(applied.at(-1)).toBe(ladder[level]);
+    expect(applied.at(-1)?.giProbeSpacing).toBeGreaterThan(0);
+    a.setLadder(ladder, 999);
+    expect(a.level).toBe(ladder.length - 1);
+    expect(() => a.setLadder([], 0)).toThrow(/non-empty ladder/);
   });
 });
 
