@@ -104,10 +104,19 @@ test('with 150 ms of latency the own shot is drawn in the frame after the click,
     // Time stops: frames are run one by one from here. Two frames before the click: the change
     // between them is what the scene does anyway (springs, lights) at the pixels the shot lights.
     await page.clock.install();
-    // The page's own clock after install, not the test's: on a loaded machine the two drift apart and
-    // a pause time taken from the test process can already lie in the page's past.
-    const pageNow = await page.evaluate(() => Date.now());
-    await page.clock.pauseAt(pageNow + 1000);
+    // A pause time from the page's own clock, a little ahead; a busy page can still run past it
+    // before the pause lands (a software-rendered frame takes a second), so take a fresh one then.
+    for (let attempt = 1; ; attempt++) {
+      const pageNow = await page.evaluate(() => Date.now());
+      const paused = await page.clock.pauseAt(pageNow + 1500).then(
+        () => true,
+        (error: unknown) => {
+          if (attempt >= 4 || !String(error).includes('to the past')) throw error;
+          return false;
+        },
+      );
+      if (paused) break;
+    }
     await page.clock.runFor(50);
     const k = await pixelsPerUnit(page);
     const twoBefore = await readPixels(canvas);
