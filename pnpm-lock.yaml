@@ -199,6 +199,9 @@ importers:
       prom-client:
         specifier: ^15.1.3
         version: 15.1.3
+      proxy-addr:
+        specifier: 2.0.8
+        version: 2.0.8
     devDependencies:
       '@colyseus/core':
         specifier: 'catalog:'

@@ -10,6 +10,8 @@ import { colyseusLogger, type Logger, serverLogger } from './lifecycle/logger.js
 import { guardMatchmaking } from './lifecycle/matchmaking.js';
 import { RedisBackend } from './lifecycle/redis.js';
 import { LocalRooms } from './lifecycle/rooms-registry.js';
+import { AddressBudget } from './limits/address-budget.js';
+import { installMatchmakeGate } from './limits/matchmake-gate.js';
 import { GameRoom } from './room/GameRoom.js';
 import { limitedGameRoom, RoomLimit } from './room/room-limit.js';
 
@@ -42,6 +44,8 @@ export interface GameServer {
   readonly server: Server;
   /** The limits in force. */
   readonly ops: Readonly<OpsConfig>;
+  /** What each client address holds against its budgets (read-only use: tests, metrics). */
+  readonly budget: AddressBudget;
   /** Why the server is degraded right now (Redis lost, shutting down), or null. */
   problem(): string | null;
   /** Binds the port (0 = any free one) and resolves with the real address. */
@@ -76,7 +80,17 @@ export function createGameServer(options: GameServerOptions = {}): GameServer {
   const logger = options.logger ?? serverLogger();
   const redisUrl = options.redisUrl ?? null;
   const backend = redisUrl ? new RedisBackend(redisUrl, logger) : null;
-  const limiter = new SocketLimiter(ops.maxSocketsPerIp, ops.trustProxy, logger);
+  const budget = new AddressBudget({
+    maxSeats: ops.maxSocketsPerIp,
+    matchmakeRate: ops.matchmakeRate,
+    matchmakeBurst: ops.matchmakeBurst,
+    maxPrivateRooms: ops.maxPrivateRoomsPerIp,
+    maxStreams: ops.maxStreamsPerIp,
+    // Colyseus drops the seat after seatReservationSeconds; a little slack covers a slow connect.
+    reservationSeconds: ops.seatReservationSeconds + 1,
+  });
+  const limiter = new SocketLimiter(budget, ops.trustProxy, logger);
+  let ungate: (() => void) | undefined;
   const local = new LocalRooms();
   let draining = false;
   let routes: InstalledRoutes | undefined;
@@ -100,6 +114,8 @@ export function createGameServer(options: GameServerOptions = {}): GameServer {
         serverName: room.name,
         maxStreams: ops.maxStreams,
         metricsToken: ops.metricsToken,
+        budget,
+        trustProxy: ops.trustProxy,
         problem,
       });
     },
@@ -133,12 +149,16 @@ export function createGameServer(options: GameServerOptions = {}): GameServer {
   return {
     server,
     ops,
+    budget,
     problem,
     async listen(port, host = '127.0.0.1') {
       // Fail early and clearly when Redis is not there at start (later outages only degrade).
       await backend?.ready();
       await server.listen(port, host);
-      const address = server.transport.server?.address() as AddressInfo | null;
+      const http = server.transport.server;
+      // After listen: Colyseus binds its matchmaking route to the HTTP server there.
+      if (http) ungate = installMatchmakeGate(http, budget, ops.trustProxy, logger);
+      const address = http?.address() as AddressInfo | null;
       const realPort = address?.port ?? port;
       logger.info(
         { port: realPort, host, redis: redisUrl !== null, ops: { ...ops, metricsToken: undefined } },
@@ -170,6 +190,8 @@ export function createGameServer(options: GameServerOptions = {}): GameServer {
         const inTime = await Promise.race([done, timeout]);
         clearTimeout(timer);
         backend?.close();
+        ungate?.();
+        budget.close();
         unguard();
         logger.info({ inTime, ms: Date.now() - started }, inTime ? 'shut down' : 'drain time over');
         return inTime;

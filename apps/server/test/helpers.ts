@@ -18,6 +18,15 @@ import { GameRoom } from '../src/room/GameRoom.js';
 import type { Session } from '../src/room/session.js';
 import { createGameServer, type GameServer } from '../src/server.js';
 
+/** Budgets wide enough for a test that plays many clients from 127.0.0.1. */
+export const ONE_ADDRESS_MANY_CLIENTS: Partial<OpsConfig> = {
+  maxSocketsPerIp: 200,
+  matchmakeRate: 1000,
+  matchmakeBurst: 10_000,
+  maxPrivateRoomsPerIp: 256,
+  maxStreamsPerIp: 10_000,
+};
+
 /** A game server on a free 127.0.0.1 port with the testing SDK pointed at it. */
 export interface TestGame {
   game: GameServer;
@@ -34,8 +43,8 @@ export async function startTestGame(
   variants: Record<string, GameRoomOptions> = {},
   ops: Partial<OpsConfig> = {},
 ): Promise<TestGame> {
-  // Tests connect many clients from 127.0.0.1: the per-address cap is tested on its own.
-  const game = createGameServer({ room: { seed: 7, ...room }, ops: { maxSocketsPerIp: 200, ...ops } });
+  // Tests connect many clients from 127.0.0.1: the per-address budgets are tested on their own.
+  const game = createGameServer({ room: { seed: 7, ...room }, ops: { ...ONE_ADDRESS_MANY_CLIENTS, ...ops } });
   for (const [name, options] of Object.entries(variants)) {
     game.server.define(name, GameRoom, { ...room, seed: 7, ...options, name });
   }

@@ -3,13 +3,18 @@ import { ColyseusSDK } from '@colyseus/sdk';
 import { afterEach, describe, expect, it } from 'vitest';
 import { resolveRoomOptions } from '../src/config/room-options.js';
 import type { GameRoom } from '../src/room/GameRoom.js';
+import { closeAgents, postFrom } from './from-address.js';
 import { startTestGame, type TestGame, until } from './helpers.js';
 
 let t: TestGame | undefined;
 afterEach(async () => {
   await t?.game.close();
   t = undefined;
+  closeAgents();
 });
+
+/** The address limits of a real server (startTestGame widens them for multi-client tests). */
+const REAL_BUDGETS = { maxSocketsPerIp: 8, matchmakeRate: 2, matchmakeBurst: 10, maxPrivateRoomsPerIp: 2 };
 
 const localGameRooms = async () => (await matchMaker.query({ name: 'decla.red' })).length;
 
@@ -34,15 +39,16 @@ describe('abuse limits', () => {
     expect(await localGameRooms()).toBe(1);
   });
 
-  it('opens rooms through joinOrCreate only up to the room limit; unused seats expire', async () => {
+  it('opens rooms only up to the room limit when 60 addresses ask at once; unused seats expire', async () => {
     t = await startTestGame({ botCount: 0, playerLimit: 1 }, {}, { maxRooms: 3, seatReservationSeconds: 1 });
     let most = 0;
     const watch = setInterval(() => {
       most = Math.max(most, matchMaker.stats.local.roomCount);
     }, 2);
+    // 60 different clients (127.0.1.1–60): the server really is full, no address over its budget.
     const answers = await Promise.all(
-      Array.from({ length: 60 }, () =>
-        post(t!.url, '/matchmake/joinOrCreate/decla.red', { playerName: 'x' }),
+      Array.from({ length: 60 }, (_, i) =>
+        postFrom(t!.url, '/matchmake/joinOrCreate/decla.red', { playerName: 'x' }, `127.0.1.${i + 1}`),
       ),
     );
     clearInterval(watch);
@@ -53,11 +59,47 @@ describe('abuse limits', () => {
     expect(ok + full.length).toBe(60);
     expect(full.length).toBeGreaterThan(40);
     expect(most).toBeLessThanOrEqual(3);
-    const refusal = (await full[0]?.json()) as { error?: string } | undefined;
-    expect(refusal?.error).toMatch(/server full.*3 rooms/);
+    const refusal = JSON.parse(full[0]?.body ?? '{}') as { error?: string };
+    expect(refusal.error).toMatch(/server full.*3 rooms/);
     // Nobody connected with those seats: they lapse, the empty rooms close, the slots come back.
     await until(() => matchMaker.stats.local.roomCount === 0, 5000, 'reservations to expire');
     expect((await post(t.url, '/matchmake/joinOrCreate/decla.red', { playerName: 'late' })).status).toBe(200);
+  });
+
+  it('one address cannot fill the server: 60 joins at once get its 8 seats, others still join', async () => {
+    t = await startTestGame({ botCount: 0, playerLimit: 1 }, {}, { maxRooms: 16, ...REAL_BUDGETS });
+    const answers = await Promise.all(
+      Array.from({ length: 60 }, () =>
+        postFrom(t!.url, '/matchmake/joinOrCreate/decla.red', { playerName: 'x' }, '127.0.0.2'),
+      ),
+    );
+    const ok = answers.filter((a) => a.status === 200).length;
+    const refused = answers.filter((a) => a.status === 429);
+    expect(ok).toBeLessThanOrEqual(8);
+    expect(ok + refused.length).toBe(60);
+    expect(t.game.budget.seats('127.0.0.2')).toBeLessThanOrEqual(8);
+    expect(matchMaker.stats.local.roomCount).toBeLessThanOrEqual(8);
+    const reasons = new Set(refused.map((a) => (JSON.parse(a.body) as { reason: string }).reason));
+    expect([...reasons].every((r) => r === 'rate' || r === 'seats')).toBe(true);
+    expect(Number(refused[0]?.headers['retry-after'])).toBeGreaterThan(0);
+    // Another address is not held back by the first one's refusals.
+    const other = await postFrom(
+      t.url,
+      '/matchmake/joinOrCreate/decla.red',
+      { playerName: 'o' },
+      '127.0.0.3',
+    );
+    expect(other.status).toBe(200);
+  });
+
+  it('gives one address its share of private rooms', async () => {
+    t = await startTestGame({ botCount: 0 }, {}, { maxPrivateRooms: 8, ...REAL_BUDGETS });
+    const open = (from: string) =>
+      postFrom(t!.url, '/matchmake/joinOrCreate/decla.red', { playerName: 'p', private: true }, from);
+    const mine = [await open('127.0.0.2'), await open('127.0.0.2'), await open('127.0.0.2')];
+    expect(mine.map((a) => a.status)).toEqual([200, 200, 429]);
+    expect(JSON.parse(mine[2]?.body ?? '{}').error).toMatch(/private rooms open/);
+    expect((await open('127.0.0.3')).status).toBe(200);
   });
 
   it('takes room options from the server only, whatever the client sends', async () => {

@@ -2,7 +2,7 @@ import type { IncomingMessage } from 'node:http';
 import { describe, expect, it } from 'vitest';
 import { DEFAULT_OPS_CONFIG } from '../src/config/ops-config.js';
 import { parseServerConfig, usage } from '../src/config/server-config.js';
-import { clientAddress } from '../src/http/socket-limit.js';
+import { budgetKey, clientAddress } from '../src/net/client-address.js';
 
 describe('operating flags', () => {
   it('defaults to the limits of a small public server', () => {
@@ -19,9 +19,9 @@ describe('operating flags', () => {
     expect(usage()).toMatch(/--max-sockets-per-ip\s+MAX_SOCKETS_PER_IP/);
   });
 
-  it('reads flags and environment, flags first, with --trust-proxy as a switch', () => {
+  it('reads flags and environment, flags first, with --trust-proxy as hops or CIDR list', () => {
     const config = parseServerConfig(
-      ['--max-rooms', '4', '--trust-proxy', '--log-level=debug', '--drain-seconds', '2.5'],
+      ['--max-rooms', '4', '--trust-proxy', '1', '--log-level=debug', '--drain-seconds', '2.5'],
       {
         MAX_ROOMS: '9',
         MAX_PRIVATE_ROOMS: '0',
@@ -33,14 +33,21 @@ describe('operating flags', () => {
     expect(config.ops).toMatchObject({
       maxRooms: 4,
       maxPrivateRooms: 0,
-      trustProxy: true,
+      trustProxy: 1,
       logLevel: 'debug',
       drainSeconds: 2.5,
       maxStreams: 3,
       metricsToken: 'sixteen-chars-ok',
       logFormat: 'pretty',
     });
-    expect(parseServerConfig([], { TRUST_PROXY: 'false' }).ops.trustProxy).toBe(false);
+    expect(parseServerConfig([], { TRUST_PROXY: 'false' }).ops.trustProxy).toBe(0);
+    expect(parseServerConfig(['--trust-proxy', '10.0.0.0/8, 127.0.0.1'], {}).ops.trustProxy).toEqual([
+      '10.0.0.0/8',
+      '127.0.0.1',
+    ]);
+    // "true" would trust every hop, i.e. the part of the header the client writes.
+    expect(() => parseServerConfig(['--trust-proxy', 'true'], {})).toThrow(/hop count/);
+    expect(() => parseServerConfig(['--trust-proxy', '10.0.0.0/99'], {})).toThrow(/--trust-proxy/);
   });
 
   it('lists every bad operating value at once', () => {
@@ -57,12 +64,31 @@ describe('operating flags', () => {
     );
   });
 
-  it('takes the client address from the socket, or X-Forwarded-For only when trusted', () => {
-    const req = {
-      headers: { 'x-forwarded-for': '203.0.113.7, 10.0.0.1' },
-      socket: { remoteAddress: '::ffff:127.0.0.1' },
-    } as unknown as IncomingMessage;
-    expect(clientAddress(req, false)).toBe('127.0.0.1');
-    expect(clientAddress(req, true)).toBe('203.0.113.7');
+  it('takes the right-most untrusted X-Forwarded-For hop; a forged first hop changes nothing', () => {
+    const req = (xff: string, peer = '::ffff:127.0.0.1') =>
+      ({
+        headers: { 'x-forwarded-for': xff },
+        socket: { remoteAddress: peer },
+      }) as unknown as IncomingMessage;
+    // The client wrote "6.6.6.6", nginx appended the real peer 203.0.113.7.
+    const forged = req('6.6.6.6, 203.0.113.7');
+    expect(clientAddress(forged, 0)).toBe('127.0.0.1');
+    expect(clientAddress(forged, 1)).toBe('203.0.113.7');
+    expect(clientAddress(forged, ['127.0.0.1'])).toBe('203.0.113.7');
+    expect(clientAddress(forged, ['10.0.0.0/8'])).toBe('127.0.0.1');
+    // Two proxies: a load balancer at 10.1.2.3 in front of nginx on loopback.
+    const twice = req('6.6.6.6, 198.51.100.9, 10.1.2.3');
+    expect(clientAddress(twice, 2)).toBe('198.51.100.9');
+    expect(clientAddress(twice, ['10.0.0.0/8', '127.0.0.1'])).toBe('198.51.100.9');
+    expect(clientAddress(req('', '10.0.0.5'), 1)).toBe('10.0.0.5');
+  });
+
+  it('counts IPv6 by /64 and IPv4 by address', () => {
+    expect(budgetKey('2001:db8:1:2:aaaa::1')).toBe('2001:db8:1:2::/64');
+    expect(budgetKey('2001:db8:1:2:ffff:ffff:ffff:ffff')).toBe('2001:db8:1:2::/64');
+    expect(budgetKey('2001:db8::1')).toBe('2001:db8:0:0::/64');
+    expect(budgetKey('2001:db8:1:3::1')).not.toBe(budgetKey('2001:db8:1:2::1'));
+    expect(budgetKey('::1')).toBe('0:0:0:0::/64');
+    expect(budgetKey('203.0.113.7')).toBe('203.0.113.7');
   });
 });

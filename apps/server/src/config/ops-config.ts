@@ -3,7 +3,9 @@
  * Read by the CLI next to the room flags ({@link OPS_FLAGS} are part of `FLAGS`); `createGameServer`
  * takes the same object as {@link OpsConfig}.
  */
+import { readFileSync } from 'node:fs';
 import { LOG_LEVELS, type LogFormat, type LogLevel } from '../lifecycle/logger.js';
+import { parseTrustProxy, type TrustProxy } from '../net/client-address.js';
 import { checkNumber } from './room-options.js';
 
 /** Limits and operations settings of one server process. */
@@ -21,10 +23,24 @@ export interface OpsConfig {
    * public play always keeps rooms; 0 turns private rooms off.
    */
   maxPrivateRooms: number;
-  /** Concurrent WebSocket connections from one IP address. */
+  /**
+   * Seats one address holds at most: open WebSockets plus seats reserved through matchmaking and
+   * not yet used (IPv6 counted by /64).
+   */
   maxSocketsPerIp: number;
-  /** Read the client address from X-Forwarded-For (only behind a proxy you run). */
-  trustProxy: boolean;
+  /** Matchmaking requests per second one address may make, sustained (a token bucket). */
+  matchmakeRate: number;
+  /** Matchmaking requests one address may make in a burst. */
+  matchmakeBurst: number;
+  /** Private rooms one address may have open at once. */
+  maxPrivateRoomsPerIp: number;
+  /** Open `/rooms/stream` connections of one address. */
+  maxStreamsPerIp: number;
+  /**
+   * The proxies in front of the server: a hop count or addresses/CIDR ranges; the client address is
+   * the right-most X-Forwarded-For hop that is not one of them. 0 = no proxy (the socket's peer).
+   */
+  trustProxy: TrustProxy;
   /** Seconds a reserved seat waits for its client to connect. */
   seatReservationSeconds: number;
   /** Open `/rooms/stream` (server-sent events) connections at most. */
@@ -41,7 +57,11 @@ export const DEFAULT_OPS_CONFIG: Readonly<OpsConfig> = {
   maxRooms: 16,
   maxPrivateRooms: 8,
   maxSocketsPerIp: 8,
-  trustProxy: false,
+  matchmakeRate: 2,
+  matchmakeBurst: 10,
+  maxPrivateRoomsPerIp: 2,
+  maxStreamsPerIp: 4,
+  trustProxy: 0,
   seatReservationSeconds: 5,
   maxStreams: 64,
   metricsToken: null,
@@ -79,12 +99,33 @@ export const OPS_FLAGS: Readonly<Record<string, OpsFlag>> = {
   'max-sockets-per-ip': {
     env: 'MAX_SOCKETS_PER_IP',
     kind: 'number',
-    description: 'concurrent WebSockets per IP address, 1–1000 (default 8)',
+    description: 'open WebSockets + reserved seats per address (IPv6: per /64), 1–1000 (default 8)',
+  },
+  'matchmake-rate': {
+    env: 'MATCHMAKE_RATE',
+    kind: 'number',
+    description: 'matchmaking requests per second per address, 0.01–1000 (default 2; 429 past it)',
+  },
+  'matchmake-burst': {
+    env: 'MATCHMAKE_BURST',
+    kind: 'number',
+    description: 'matchmaking requests per address in a burst, 1–10000 (default 10)',
+  },
+  'max-private-rooms-per-ip': {
+    env: 'MAX_PRIVATE_ROOMS_PER_IP',
+    kind: 'number',
+    description: 'private rooms one address may have open, 0–256 (default 2)',
+  },
+  'max-streams-per-ip': {
+    env: 'MAX_STREAMS_PER_IP',
+    kind: 'number',
+    description: 'open /rooms/stream connections per address, 0–10000 (default 4)',
   },
   'trust-proxy': {
     env: 'TRUST_PROXY',
-    kind: 'boolean',
-    description: 'take the client address from X-Forwarded-For (default off)',
+    kind: 'string',
+    description:
+      'proxies in front: hop count (1) or addresses/CIDR list (10.0.0.0/8,127.0.0.1); the client is the right-most untrusted X-Forwarded-For hop (default 0, none)',
   },
   'seat-reservation-seconds': {
     env: 'SEAT_RESERVATION_SECONDS',
@@ -99,7 +140,13 @@ export const OPS_FLAGS: Readonly<Record<string, OpsFlag>> = {
   'metrics-token': {
     env: 'METRICS_TOKEN',
     kind: 'string',
-    description: '/metrics needs "Authorization: Bearer <token>" (default open)',
+    description:
+      '/metrics needs "Authorization: Bearer <token>"; prefer the env or a file, flags show in ps (default open)',
+  },
+  'metrics-token-file': {
+    env: 'METRICS_TOKEN_FILE',
+    kind: 'string',
+    description: 'read the /metrics token from this file (e.g. a mounted secret)',
   },
 };
 
@@ -108,6 +155,10 @@ const NUMBER_RULES = {
   'max-rooms': { key: 'maxRooms', min: 1, max: 256, integer: true },
   'max-private-rooms': { key: 'maxPrivateRooms', min: 0, max: 256, integer: true },
   'max-sockets-per-ip': { key: 'maxSocketsPerIp', min: 1, max: 1000, integer: true },
+  'matchmake-rate': { key: 'matchmakeRate', min: 0.01, max: 1000, integer: false },
+  'matchmake-burst': { key: 'matchmakeBurst', min: 1, max: 10_000, integer: true },
+  'max-private-rooms-per-ip': { key: 'maxPrivateRoomsPerIp', min: 0, max: 256, integer: true },
+  'max-streams-per-ip': { key: 'maxStreamsPerIp', min: 0, max: 10_000, integer: true },
   'seat-reservation-seconds': { key: 'seatReservationSeconds', min: 1, max: 60, integer: false },
   'max-streams': { key: 'maxStreams', min: 0, max: 10_000, integer: true },
 } as const;
@@ -139,11 +190,21 @@ export function parseOpsConfig(raw: (flag: string) => string | undefined, proble
   }
   const trust = raw('trust-proxy');
   if (trust !== undefined) {
-    if (/^(1|true|yes|on)$/i.test(trust)) out.trustProxy = true;
-    else if (/^(0|false|no|off)$/i.test(trust)) out.trustProxy = false;
-    else problems.push(`${label('trust-proxy')} must be true or false (got ${trust})`);
+    const parsed = parseTrustProxy(trust);
+    if (typeof parsed === 'string')
+      problems.push(`${label('trust-proxy')} ${parsed} (got ${JSON.stringify(trust)})`);
+    else out.trustProxy = parsed;
   }
-  const token = raw('metrics-token');
+  const tokenFile = raw('metrics-token-file');
+  let token = raw('metrics-token');
+  if (tokenFile !== undefined) {
+    try {
+      // A mounted secret usually ends in a newline.
+      token = readFileSync(tokenFile, 'utf8').trim();
+    } catch (error) {
+      problems.push(`${label('metrics-token-file')} cannot be read: ${(error as Error).message}`);
+    }
+  }
   if (token !== undefined) {
     if (token.length >= 16 && /^[\x21-\x7e]+$/.test(token)) out.metricsToken = token;
     else problems.push(`${label('metrics-token')} must be 16 or more visible ASCII characters`);

@@ -3,6 +3,8 @@ import { matchMaker } from '@colyseus/core';
 import { ROOM_NAME, type RoomListing } from '@decla-red/game-core';
 import type express from 'express';
 import { asError, serverLogger } from '../lifecycle/logger.js';
+import type { AddressBudget } from '../limits/address-budget.js';
+import { budgetKey, clientAddress, type TrustProxy, trustFunction } from '../net/client-address.js';
 import type { RoomMetadata } from '../room/metadata.js';
 import { gameMetrics } from './metrics.js';
 import { RoomsFeed } from './rooms-feed.js';
@@ -47,6 +49,10 @@ export interface RouteOptions {
   maxStreams?: number;
   /** When set, `/metrics` answers 401 without `Authorization: Bearer <token>`. @defaultValue null */
   metricsToken?: string | null;
+  /** Per-address shares (of `/rooms/stream` here). @defaultValue none */
+  budget?: AddressBudget;
+  /** Proxies whose X-Forwarded-For hops are trusted (see net/client-address.ts). @defaultValue 0 */
+  trustProxy?: TrustProxy;
   /** Why the server is degraded (Redis lost, shutting down), or null; `/health` answers 503 then. */
   problem?: () => string | null;
   /** The listing query. @defaultValue {@link listRooms} */
@@ -118,7 +124,19 @@ export function installRoutes(app: express.Application, options: RouteOptions): 
   app.get('/rooms', async (_req, res) => {
     res.json(await rooms());
   });
-  app.get('/rooms/stream', (_req, res) => {
+  const trusted = trustFunction(options.trustProxy ?? 0);
+  app.get('/rooms/stream', (req, res) => {
+    const address = clientAddress(req, trusted);
+    const release = options.budget ? options.budget.openStream(budgetKey(address)) : () => {};
+    if (!release) {
+      log.warn({ ip: address }, 'rooms stream refused: address holds its share');
+      res.status(429).setHeader('Retry-After', '30').json({
+        error: 'your address has too many open room streams; poll /rooms instead',
+        reason: 'streams',
+      });
+      return;
+    }
+    res.once('close', release);
     if (!feed.add(res)) {
       log.warn({ open: feed.size }, 'rooms stream refused: too many open streams');
       res.status(503).json({ error: 'too many open room streams; poll /rooms instead' });

@@ -1,54 +1,46 @@
 import type { IncomingMessage } from 'node:http';
 import type { Logger } from '../lifecycle/logger.js';
-
-/** The client address of a request: the socket's, or X-Forwarded-For's first hop when trusted. */
-export function clientAddress(req: IncomingMessage, trustProxy: boolean): string {
-  if (trustProxy) {
-    const header = req.headers['x-forwarded-for'];
-    const first = (Array.isArray(header) ? header[0] : header)?.split(',')[0]?.trim();
-    if (first) return first;
-  }
-  const address = req.socket.remoteAddress ?? 'unknown';
-  return address.startsWith('::ffff:') ? address.slice(7) : address;
-}
+import type { AddressBudget } from '../limits/address-budget.js';
+import { budgetKey, clientAddress, type TrustProxy, trustFunction } from '../net/client-address.js';
 
 type VerifyCallback = (accept: boolean, code?: number, message?: string) => void;
 
 /**
- * Caps concurrent WebSockets per client address, as the `verifyClient` hook of the `ws` server
- * (passed through `new WebSocketTransport({ verifyClient })`). A refused upgrade gets HTTP 429.
+ * Caps what one client address holds — open WebSockets plus its reserved seats — as the
+ * `verifyClient` hook of the `ws` server (passed through `new WebSocketTransport({ verifyClient })`).
+ * A socket that brings its own reservation (`?sessionId=`) turns it into the socket, so it does
+ * not count twice. A refused upgrade gets HTTP 429.
  */
 export class SocketLimiter {
-  private readonly open = new Map<string, number>();
+  private readonly trusted: (address: string, i: number) => boolean;
 
   constructor(
-    readonly maxPerAddress: number,
-    readonly trustProxy: boolean,
+    private readonly budget: AddressBudget,
+    trust: TrustProxy,
     private readonly logger: Logger,
-  ) {}
+  ) {
+    this.trusted = trustFunction(trust);
+  }
 
   /** Open sockets of one address (for tests and metrics). */
   count(address: string): number {
-    return this.open.get(address) ?? 0;
+    return this.budget.sockets(budgetKey(address));
   }
 
   readonly verifyClient = (info: { req: IncomingMessage }, accept: VerifyCallback): void => {
-    const address = clientAddress(info.req, this.trustProxy);
-    const current = this.count(address);
-    if (current >= this.maxPerAddress) {
+    const address = clientAddress(info.req, this.trusted);
+    const key = budgetKey(address);
+    const sessionId = new URL(info.req.url ?? '/', 'http://socket').searchParams.get('sessionId');
+    const release = this.budget.openSocket(key, sessionId);
+    if (!release) {
       this.logger.warn(
-        { ip: address, open: current },
+        { ip: address, seats: this.budget.seats(key) },
         'socket refused: too many connections from one address',
       );
       accept(false, 429, 'Too many connections from your address');
       return;
     }
-    this.open.set(address, current + 1);
-    info.req.socket.once('close', () => {
-      const left = this.count(address) - 1;
-      if (left > 0) this.open.set(address, left);
-      else this.open.delete(address);
-    });
+    info.req.socket.once('close', release);
     accept(true);
   };
 }
