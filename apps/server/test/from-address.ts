@@ -59,3 +59,43 @@ export function closeAgents(): void {
   for (const agent of agents.values()) agent.destroy();
   agents.clear();
 }
+
+/** An upgrade attempt: accepted (the socket stays open until `close`) or refused with a status. */
+export interface Upgrade {
+  accepted: boolean;
+  status: number;
+  close(): void;
+}
+
+/** Opens a WebSocket (bare upgrade, no frames) to `path` from a chosen local address. */
+export function upgradeFrom(
+  url: string,
+  path: string,
+  localAddress: string,
+  headers: Record<string, string> = {},
+): Promise<Upgrade> {
+  return new Promise((resolve, reject) => {
+    const req = request(`${url}${path}`, {
+      localAddress,
+      headers: {
+        connection: 'Upgrade',
+        upgrade: 'websocket',
+        'sec-websocket-version': '13',
+        'sec-websocket-key': Buffer.from(Math.random().toString(36).slice(2, 18).padEnd(16, 'x')).toString(
+          'base64',
+        ),
+        ...headers,
+      },
+    });
+    req.on('upgrade', (res, socket) => {
+      socket.on('error', () => {});
+      resolve({ accepted: true, status: res.statusCode ?? 101, close: () => socket.destroy() });
+    });
+    req.on('response', (res) => {
+      res.resume();
+      resolve({ accepted: false, status: res.statusCode ?? 0, close: () => req.destroy() });
+    });
+    req.on('error', reject);
+    req.end();
+  });
+}
