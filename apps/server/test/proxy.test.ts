@@ -29,21 +29,27 @@ async function joinThrough(url: string, from: string, forge?: string): Promise<b
   return socket.accepted;
 }
 
-async function socketsPerClient(trustProxy: TrustProxy): Promise<Record<string, number>> {
+interface Opened {
+  honest: number;
+  forger: number;
+  other: number;
+}
+
+async function socketsPerClient(trustProxy: TrustProxy): Promise<Opened> {
   t = await startTestGame(
     { botCount: 0 },
     {},
     { trustProxy, maxSocketsPerIp: 8, matchmakeRate: 2, matchmakeBurst: 12 },
   );
   proxy = await startReverseProxy(t.url);
-  const opened: Record<string, number> = { honest: 0, forger: 0, other: 0 };
+  const opened: Opened = { honest: 0, forger: 0, other: 0 };
   for (let i = 0; i < 12; i++) {
-    if (await joinThrough(proxy.url, '127.0.0.2')) opened.honest = (opened.honest ?? 0) + 1;
+    if (await joinThrough(proxy.url, '127.0.0.2')) opened.honest++;
     // A different forged first hop on every request, as a client dodging the cap would write.
-    if (await joinThrough(proxy.url, '127.0.0.3', `10.9.8.${i}`)) opened.forger = (opened.forger ?? 0) + 1;
+    if (await joinThrough(proxy.url, '127.0.0.3', `10.9.8.${i}`)) opened.forger++;
   }
   for (let i = 0; i < 12; i++) {
-    if (await joinThrough(proxy.url, '127.0.0.4')) opened.other = (opened.other ?? 0) + 1;
+    if (await joinThrough(proxy.url, '127.0.0.4')) opened.other++;
   }
   return opened;
 }
