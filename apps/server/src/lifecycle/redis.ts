@@ -3,6 +3,7 @@ import { RedisDriver } from '@colyseus/redis-driver';
 import { RedisPresence } from '@colyseus/redis-presence';
 import { Redis, type RedisOptions } from 'ioredis';
 import type { Logger } from './logger.js';
+import { DRIVER_WRITES, OutageWrites, PRESENCE_WRITES } from './redis-writes.js';
 
 /**
  * ioredis settings for a server that must outlive Redis: commands fail after one reconnection
@@ -113,6 +114,8 @@ export class RedisBackend extends EventEmitter<{ recovered: []; lost: [] }> {
   private readonly up = new Set<string>();
   private lostAt: number | null = null;
   private closing = false;
+  /** The awaited writes that resolve while Redis is away (see lifecycle/redis-writes.ts). */
+  readonly writes: OutageWrites;
 
   constructor(
     readonly url: string,
@@ -125,6 +128,11 @@ export class RedisBackend extends EventEmitter<{ recovered: []; lost: [] }> {
     this.presence = new WatchedRedisPresence(new Redis(url, CLIENT_OPTIONS), (name, connection) =>
       this.watch(name, connection),
     );
+    // Down = lost after having been up: writes issued while first connecting wait in ioredis' queue.
+    this.writes = new OutageWrites(() => this.lostAt !== null, logger);
+    this.writes.wrap(this.driver, 'driver', DRIVER_WRITES);
+    this.writes.wrap(this.presence, 'presence', PRESENCE_WRITES);
+    this.on('recovered', () => this.writes.recovered());
     settleQuietly(this.driver, DRIVER_METHODS);
     settleQuietly(this.presence, PRESENCE_METHODS);
   }
