@@ -7,6 +7,7 @@ import {
   Rng,
 } from '@decla-red/game-core';
 import { describe, expect, it } from 'vitest';
+import type { Session } from '../src/room/session.js';
 import { type Circle, coverWorld, type Drawn, decodedCircles, drawnAt, inCover } from './cover-client.js';
 import { RoomPipeline } from './room-pipeline.js';
 
@@ -23,16 +24,35 @@ interface Outcome {
   shown: boolean;
   hit: boolean;
   hiddenMs: number;
+  /** The rewind the server gave the shot, ms. */
+  rewindMs: number;
+}
+
+/** The network and the client's claim of one run. */
+interface Link {
+  /** One-way delay, ms: `base` ± `jitter` (uniform). */
+  base: number;
+  jitter: number;
+  /** Extra view age the client claims for its n-th shot (a stale, or lying, client). */
+  claim: (shot: number) => number;
+  /**
+   * Round trips the server measures (its own pings, latency-estimate.ts), fed to the shooter's
+   * session every 500 ms of simulated time; none = no measurement (the claim is only bounded).
+   */
+  measured?: () => number;
 }
 
 /** One crossing run through the room; an outcome per shot (all of them fire: 200 ms apart). */
-function crossing(seed: number, viewDelayMs: number, maxRewindMs = MAX_REWIND_MS): Outcome[] {
+function crossing(seed: number, viewDelayMs: number, maxRewindMs = MAX_REWIND_MS, link?: Link): Outcome[] {
   const world = coverWorld();
   const room = new RoomPipeline(world, { maxRewindMs });
   const shooter = room.join('S');
   room.join('T');
   const rng = new Rng(seed * 13 + 5);
-  const delay = () => 75 + (rng.next() * 2 - 1) * 40;
+  const net = link ?? { base: 75, jitter: 40, claim: () => viewDelayMs };
+  const delay = () => net.base + (rng.next() * 2 - 1) * net.jitter;
+  const session = (room as unknown as { sessions: Map<string, Session> }).sessions.get('S') as Session;
+  const rewinds = new Map<number, number>();
   const lane = 560 + rng.next() * 80;
   const turn = 420 + rng.next() * 140;
   let heading = rng.next() < 0.5 ? 1 : -1;
@@ -53,8 +73,9 @@ function crossing(seed: number, viewDelayMs: number, maxRewindMs = MAX_REWIND_MS
   let seq = 0;
   let aim = { x: 0, y: 1 };
   let trigger: number | null = null;
-  const view = (now: number) => drawnAt(drawn, now - 100 - viewDelayMs);
+  const view = (now: number) => drawnAt(drawn, now - 100 - net.claim(shots.length));
   for (let now = 1; now <= 10_000; now++) {
+    if (net.measured && now % 500 === 0) session.latency.add(net.measured());
     while (up.length > 0 && (up[0]?.at ?? 0) <= now)
       room.receive('S', 'input', { frames: up.shift()?.frames });
     S()?.placeAt(0, 0, 0);
@@ -69,6 +90,8 @@ function crossing(seed: number, viewDelayMs: number, maxRewindMs = MAX_REWIND_MS
       shoot: false,
     });
     room.tick();
+    const rewound = S()?.rewindTicks;
+    if (rewound !== undefined) rewinds.set(room.sim.tick, rewound * 5);
     target.health = 100;
     const head = S()?.head ?? { x: 0, y: 0, r: 50 };
     // The server's truth once per physics step: how long the target has been in cover.
@@ -147,6 +170,7 @@ function crossing(seed: number, viewDelayMs: number, maxRewindMs = MAX_REWIND_MS
       shown: shots[i]?.shown ?? false,
       hit: hits.has((e as { projectileId: number }).projectileId),
       hiddenMs: from < 0 ? 0 : (tick - from) * 5,
+      rewindMs: rewinds.get(tick) ?? rewinds.get(tick - 1) ?? 0,
     };
   });
 }
@@ -187,5 +211,63 @@ describe('cover through the room (simulated clock, 150 ms RTT ± 40 ms)', () => 
     expect(bounded.longHiddenHits).toBe(0);
     expect(unbounded.longHiddenHits).toBeGreaterThanOrEqual(0.8 * unbounded.longHiddenShown);
     expect(unbounded.longHiddenShown).toBeGreaterThanOrEqual(15);
+  }, 180_000);
+});
+
+describe('rewind bound by the latency the server measures (simulated clock)', () => {
+  const runs = (link: Link) =>
+    Array.from({ length: 8 }, (_, i) => i + 1).flatMap((seed) => crossing(seed, 0, MAX_REWIND_MS, link));
+
+  it('a 0 ms client claiming 250 ms on every shot, or alternating per shot, gets its real view age plus the margin', () => {
+    // Real one-way delay 0–2 ms; the server's pings measure that. The client claims +150 ms on top
+    // of its 100 ms interpolation (the full 250 ms), on every shot or on every other one.
+    const pings = new Rng(7);
+    const measured = () => 1 + pings.next() * 2;
+    const always = runs({ base: 1, jitter: 1, claim: () => 150, measured });
+    const alternate = runs({ base: 1, jitter: 1, claim: (n) => (n % 2 ? 150 : 0), measured });
+    const unmeasured = runs({ base: 1, jitter: 1, claim: () => 150 });
+    const best = (o: Outcome[]) => Math.max(...o.map((x) => x.rewindMs));
+    // Expected view age ≈ 2 ms RTT + 100 ms + 12.5 ms; margin 50 ms + 4 × jitter: well under 250.
+    const ceiling = 3 + 100 + 12.5 + 50 + 4 * 2 + 5;
+    const coverHits = (o: Outcome[]) => o.filter((x) => x.hiddenMs > ceiling && x.hit).length;
+    const coverShots = (o: Outcome[]) => o.filter((x) => x.hiddenMs > ceiling).length;
+    console.info(
+      `rewind window: 0 ms client claiming 250 ms — best rewind ${best(always)} ms (alternating: ${best(alternate)} ms, ` +
+        `unmeasured: ${best(unmeasured)} ms); hits on targets in cover > ${ceiling} ms: ` +
+        `${coverHits(always)}/${coverShots(always)} shots (alternating ${coverHits(alternate)}/${coverShots(alternate)}, ` +
+        `unmeasured ${coverHits(unmeasured)}/${coverShots(unmeasured)})`,
+    );
+    expect(best(always)).toBeLessThanOrEqual(ceiling);
+    expect(best(alternate)).toBeLessThanOrEqual(ceiling);
+    expect(coverHits(always)).toBe(0);
+    expect(coverHits(alternate)).toBe(0);
+    // Without the measurement the same lie reaches the full bound and hits targets in cover.
+    expect(best(unmeasured)).toBeGreaterThan(240);
+    expect(coverShots(always)).toBeGreaterThanOrEqual(10);
+    expect(coverShots(alternate)).toBeGreaterThanOrEqual(10);
+  }, 180_000);
+
+  it('at 150 ms RTT ± 40 ms an honest client measured by the server keeps its hits in the open', () => {
+    // The pings cross the same network: two one-way delays of 75 ± 40 ms.
+    const pings = new Rng(99);
+    const measured = () => 150 + (pings.next() * 2 - 1) * 40 + (pings.next() * 2 - 1) * 40;
+    const agreement = (measure?: () => number) => {
+      const link: Link = { base: 75, jitter: 40, claim: () => 0, ...(measure ? { measured: measure } : {}) };
+      const all = Array.from({ length: 16 }, (_, i) => i + 1).flatMap((seed) =>
+        crossing(seed, 0, MAX_REWIND_MS, link),
+      );
+      const open = all.filter((o) => o.hiddenMs === 0 && o.shown);
+      return { shown: open.length, confirmed: open.filter((o) => o.hit).length };
+    };
+    const windowed = agreement(measured);
+    const claimOnly = agreement();
+    console.info(
+      `rewind window, honest 150 ± 40 ms: ${windowed.confirmed}/${windowed.shown} shown hits in the open confirmed ` +
+        `(claim only bounded, same runs: ${claimOnly.confirmed}/${claimOnly.shown})`,
+    );
+    expect(windowed.shown).toBeGreaterThan(30);
+    expect(windowed.confirmed / windowed.shown).toBeGreaterThan(0.85);
+    // Honest players lose nothing to the window.
+    expect(windowed.confirmed).toBeGreaterThanOrEqual(claimOnly.confirmed);
   }, 180_000);
 });

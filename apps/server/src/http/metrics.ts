@@ -56,6 +56,11 @@ export class GameMetrics {
     labelNames: ['reason'] as const,
     registers: [this.registry],
   });
+  readonly rewindClamped = new Counter({
+    name: 'decla_rewind_clamped_total',
+    help: "Shots whose claimed view time lay outside the server's measured latency window (rewound by the estimate instead)",
+    registers: [this.registry],
+  });
   readonly clientFps = new Histogram({
     name: 'decla_client_fps',
     help: 'Frame rates reported by game clients (clientStats every 15 s)',

@@ -20,7 +20,8 @@ export function applyInputSteps(sim: Simulation, sessions: ReadonlyMap<string, S
         move: { x: frame.moveX, y: frame.moveY },
         aim: { x: frame.aimX, y: frame.aimY },
         shoot: frame.shoot,
-        viewTick: frame.viewTick,
+        // The claim counts only within the server's own latency window (latency-estimate.ts).
+        viewTick: session.latency.acceptViewTick(frame.viewTick, sim.tick, sim.options.stepHz),
         shot: frame.shot,
       });
     }

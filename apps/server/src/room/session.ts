@@ -1,6 +1,8 @@
 import type { Client } from '@colyseus/core';
 import { InputStream } from '@decla-red/game-core';
+import { gameMetrics } from '../http/metrics.js';
 import { ClientInterest } from './interest.js';
+import { LatencyEstimate } from './latency-estimate.js';
 import { ClientLimits } from './rate-limit.js';
 
 /** First byte codes of full-state and patch frames (Colyseus Protocol.ROOM_STATE / ROOM_STATE_PATCH). */
@@ -21,6 +23,8 @@ export class Session {
   /** Input frames waiting for their input step (input-steps.ts). */
   readonly inputs = new InputStream();
   readonly sent: SentBytes = { patch: 0, message: 0 };
+  /** The server's own RTT measurement; bounds how far this player's shots rewind. */
+  readonly latency = new LatencyEstimate(() => gameMetrics().rewindClamped.inc());
   connected = true;
   /** Round trip the client last reported (clientStats), ms; 0 until then. */
   ping = 0;
@@ -48,6 +52,7 @@ export class Session {
     // Messages held back before a drop belong to the old connection.
     this.limits.forgetDeferred();
     client.view = this.interest.reset();
+    this.latency.attach(client);
     const raw = client.raw.bind(client);
     client.raw = (data, options, cb) => {
       const kind: keyof SentBytes = STATE_CODES.has((data[0] ?? 0) & PROTOCOL_CODE_MASK)
