@@ -10,6 +10,7 @@ import {
   clampViewArea,
   createSimulation,
   GameState,
+  inputFrame,
   MINIMAP_UNIT,
   Rng,
   SelfState,
@@ -110,11 +111,16 @@ function steer(sim: Simulation, ids: readonly string[], rng: Rng, headings: numb
   ids.forEach((id, i) => {
     const heading = (headings[i] ?? 0) + (rng.next() - 0.5) * 0.8;
     headings[i] = heading;
-    sim.setInput(id, {
-      move: { x: Math.cos(heading), y: Math.sin(heading) },
-      aim: { x: Math.cos(heading + 1), y: Math.sin(heading + 1) },
-      shoot: rng.next() < 0.5,
-    });
+    sim.setInput(
+      id,
+      inputFrame({
+        moveX: Math.cos(heading),
+        moveY: Math.sin(heading),
+        aimX: Math.cos(heading + 1),
+        aimY: Math.sin(heading + 1),
+        shoot: rng.next() < 0.5,
+      }),
+    );
   });
 }
 

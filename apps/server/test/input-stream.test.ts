@@ -1,7 +1,7 @@
 import { INPUT_REDUNDANCY, type InputFrame, ticksPerInput } from '@decla-red/game-core';
 import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
 import { MESSAGE_BUDGETS } from '../src/room/rate-limit.js';
-import { createGameRoom, join, sessionOf, startTestGame, type TestGame, until } from './helpers.js';
+import { createGameRoom, join, startTestGame, type TestGame, until } from './helpers.js';
 
 let t: TestGame;
 
@@ -32,14 +32,16 @@ describe('input stream through the room', () => {
     const player = await join(t, room, { playerName: 'stream' });
     const id = player.client.sessionId;
     const every = ticksPerInput(room.sim.options.stepHz);
-    // Record which frame each input step applied: the room's hook first, then read the input.
+    // Record which frame each input step applied: after each step, read the input it left.
     const applied: { tick: number; seq: number }[] = [];
-    const hook = room.sim.beforeStep;
-    room.sim.beforeStep = (tick) => {
-      hook?.(tick);
+    const step = room.sim.step.bind(room.sim);
+    room.sim.step = () => {
+      const tick = room.sim.tick;
+      const events = step();
       const moveX = room.sim.byId.get(id)?.moveX ?? 0;
       const seq = Math.round(moveX * 1000);
       if (tick % every === 0 && applied.at(-1)?.seq !== seq) applied.push({ tick, seq });
+      return events;
     };
     const count = 120;
     // 40 a second like the game client; messages 2, 5, 8, … never leave.
@@ -53,7 +55,7 @@ describe('input stream through the room', () => {
     // Each on its own input step, never two frames in one.
     for (const a of applied) expect(a.tick % every).toBe(0);
     expect(new Set(applied.map((a) => a.tick)).size).toBe(applied.length);
-    const stream = sessionOf(room, id).inputs;
+    const stream = room.sim.inputsOf(id)!;
     expect(stream.accepted).toBe(count + 1);
     expect(stream.duplicates).toBeGreaterThan(count / 2);
     expect(stream.skipped).toBeLessThan(5);
@@ -82,6 +84,6 @@ describe('input stream through the room', () => {
     player.client.send('input', { frames: [frame(1), frame(2), frame(3), frame(4)] });
     await until(() => player.rejected.length > 0, 3000, 'rejection');
     expect(player.rejected[0]).toEqual({ type: 'input', reason: 'frames must hold 1–3 frames' });
-    expect(sessionOf(room, player.client.sessionId).inputs.accepted).toBe(0);
+    expect(room.sim.inputsOf(player.client.sessionId)?.accepted).toBe(0);
   });
 });

@@ -3,6 +3,7 @@ import {
   CIRCLE_OFFSET_UNIT,
   createSimulation,
   type InputFrame,
+  inputFrame,
   leadAim,
   muzzleProjectile,
   type Projectile,
@@ -79,11 +80,16 @@ describe('lag compensation through the room', () => {
       const far = Math.hypot(tb.x - home.x, tb.y - home.y - 600) > 350;
       const a = far ? Math.atan2(home.y + 600 - tb.y, home.x - tb.x) : rng.next() * Math.PI * 2;
       const speed = 0.4 + rng.next() * 0.5;
-      room.sim.setInput(tid, {
-        move: { x: Math.cos(a) * speed, y: Math.sin(a) * speed },
-        aim: { x: 1, y: 0 },
-        shoot: false,
-      });
+      room.sim.setInput(
+        tid,
+        inputFrame({
+          moveX: Math.cos(a) * speed,
+          moveY: Math.sin(a) * speed,
+          aimX: 1,
+          aimY: 0,
+          shoot: false,
+        }),
+      );
     }, 10);
 
     // Downlink: each patch becomes visible after its delay, in order.

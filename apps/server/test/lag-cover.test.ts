@@ -1,6 +1,7 @@
 import {
   createSimulation,
   type InputFrame,
+  inputFrame,
   leadAim,
   MAX_REWIND_MS,
   muzzleProjectile,
@@ -63,11 +64,16 @@ function crossing(seed: number, viewDelayMs: number, maxRewindMs = MAX_REWIND_MS
     if (target.x > turn) heading = -1;
     if (target.x < -turn) heading = 1;
     const dy = Math.max(-1, Math.min(1, (lane - target.y) / 150));
-    room.sim.setInput('T', {
-      move: { x: heading / Math.hypot(1, dy), y: dy / Math.hypot(1, dy) },
-      aim: { x: 1, y: 0 },
-      shoot: false,
-    });
+    room.sim.setInput(
+      'T',
+      inputFrame({
+        moveX: heading / Math.hypot(1, dy),
+        moveY: dy / Math.hypot(1, dy),
+        aimX: 1,
+        aimY: 0,
+        shoot: false,
+      }),
+    );
     room.tick();
     target.health = 100;
     const head = S()?.head ?? { x: 0, y: 0, r: 50 };

@@ -50,58 +50,83 @@ describe('StrikeMeter (leaky bucket)', () => {
 });
 
 describe('ClientLimits', () => {
-  it('applies within budget, defers the newest over-budget message and applies it once refilled', () => {
-    const limits = new ClientLimits();
-    const applied: number[] = [];
+  /** A validated message of `type` tagged `tag`; `admit` queues it, `release` the deferred ones. */
+  type Tagged = { type: 'view' | 'input'; tag: string | number };
+  const view = (tag: string | number): Tagged => ({ type: 'view', tag });
+
+  it('admits within budget, defers the newest over-budget message and releases it once refilled', () => {
+    const limits = new ClientLimits<Tagged>();
+    const applied: (string | number)[] = [];
+    const queue: Tagged[] = [];
+    const release = (now: number) => {
+      limits.release(now, queue);
+      for (const m of queue.splice(0)) applied.push(m.tag);
+    };
     const { burst, perSecond } = MESSAGE_BUDGETS.view;
     let fits = 0;
-    for (let i = 0; i < 100; i++) if (limits.offer('view', 0, () => applied.push(i))) fits++;
+    for (let i = 0; i < 100; i++)
+      if (limits.admit(view(i), 0)) {
+        fits++;
+        applied.push(i);
+      }
     expect(fits).toBe(burst);
     expect(applied).toEqual(Array.from({ length: burst }, (_, i) => i));
-    limits.flush(1);
+    release(1);
     expect(applied.length).toBe(burst);
     // One token back after 1/perSecond: the newest message (99), not any older one.
-    limits.flush(1000 / perSecond + 1);
+    release(1000 / perSecond + 1);
     expect(applied.at(-1)).toBe(99);
-    limits.flush(60_000);
+    release(60_000);
     expect(applied.length).toBe(burst + 1);
   });
 
   it('drops a deferred message when a newer one fits the budget, and on forgetDeferred', () => {
-    const limits = new ClientLimits();
-    const applied: string[] = [];
-    for (let i = 0; i < MESSAGE_BUDGETS.view.burst; i++) limits.offer('view', 0, () => applied.push('burst'));
-    expect(limits.offer('view', 0, () => applied.push('old'))).toBe(false);
-    expect(limits.offer('view', 1000, () => applied.push('new'))).toBe(true);
-    limits.flush(60_000);
-    expect(applied.filter((a) => a !== 'burst')).toEqual(['new']);
-    for (let i = 0; i < 20; i++) limits.offer('view', 60_000, () => applied.push('late'));
+    const limits = new ClientLimits<Tagged>();
+    const queue: Tagged[] = [];
+    const offer = (tag: string, now: number) => {
+      const fits = limits.admit(view(tag), now);
+      if (fits) queue.push(view(tag));
+      return fits;
+    };
+    for (let i = 0; i < MESSAGE_BUDGETS.view.burst; i++) offer('burst', 0);
+    expect(offer('old', 0)).toBe(false);
+    expect(offer('new', 1000)).toBe(true);
+    limits.release(60_000, queue);
+    expect(queue.map((m) => m.tag).filter((a) => a !== 'burst')).toEqual(['new']);
+    for (let i = 0; i < 20; i++) offer('late', 60_000);
     limits.forgetDeferred();
-    limits.flush(120_000);
-    expect(applied.filter((a) => a === 'late').length).toBe(MESSAGE_BUDGETS.view.burst);
+    limits.release(120_000, queue);
+    expect(queue.filter((m) => m.tag === 'late').length).toBe(MESSAGE_BUDGETS.view.burst);
   });
 
   it('keeps budgets per type apart', () => {
-    const limits = new ClientLimits();
-    for (let i = 0; i < 50; i++) limits.offer('view', 0, () => undefined);
-    expect(limits.offer('input', 0, () => undefined)).toBe(true);
+    const limits = new ClientLimits<Tagged>();
+    for (let i = 0; i < 50; i++) limits.admit(view(i), 0);
+    expect(limits.admit({ type: 'input', tag: 0 }, 0)).toBe(true);
   });
 
   it('lets an eager 240 Hz client steer at the budget rate (simulated 30 s)', () => {
-    const limits = new ClientLimits();
+    const limits = new ClientLimits<Tagged>();
+    const queue: Tagged[] = [];
     let last = -1;
     let applied = 0;
+    const apply = () => {
+      for (const m of queue.splice(0)) {
+        last = m.tag as number;
+        applied++;
+      }
+    };
     for (let i = 0; i < 240 * 30; i++) {
       const now = (i * 1000) / 240;
-      limits.offer('input', now, () => {
-        last = i;
-        applied++;
-      });
-      limits.flush(now + 1);
+      const message: Tagged = { type: 'input', tag: i };
+      if (limits.admit(message, now)) queue.push(message);
+      limits.release(now + 1, queue);
+      apply();
     }
     expect(applied / 30).toBeGreaterThan(MESSAGE_BUDGETS.input.perSecond * 0.95);
     expect(applied / 30).toBeLessThan(MESSAGE_BUDGETS.input.perSecond * 1.05 + 1);
-    limits.flush(60_000);
+    limits.release(60_000, queue);
+    apply();
     expect(last).toBe(240 * 30 - 1);
   });
 

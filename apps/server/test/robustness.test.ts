@@ -106,8 +106,8 @@ describe('bad input', () => {
     a.client.send('input', { seq: 2, moveX: Number.NaN, moveY: 0, aimX: 0, aimY: 1, shoot: true });
     await until(() => a.rejected.length > 0, 2000, 'rejection notice');
     expect(a.rejected[0]).toEqual({ type: 'input', reason: 'moveX must be a finite number' });
-    // The valid frame joins the input stream and is applied at the next input step (input-steps.ts),
-    // which on a slow machine can come after the rejection notice.
+    // The valid frame is queued, drained by the next tick into the character's input queue and
+    // applied at the next input step, which on a slow machine can come after the rejection notice.
     const ch = room.sim.byId.get(a.client.sessionId);
     await until(() => ch?.moveX === 0.5, 2000, 'valid input applied');
     const tick = room.sim.tick;

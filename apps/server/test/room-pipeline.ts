@@ -11,8 +11,7 @@ import {
 } from '@decla-red/game-core';
 import { gameMetrics } from '../src/http/metrics.js';
 import { type ClientsContext, patchClients, updateInterest, viewRectOf } from '../src/room/clients.js';
-import { receive } from '../src/room/inbox.js';
-import { applyInputSteps } from '../src/room/input-steps.js';
+import { drain, receive } from '../src/room/inbox.js';
 import { Session } from '../src/room/session.js';
 import { StateSync } from '../src/room/state-sync.js';
 
@@ -25,8 +24,8 @@ export interface PipelineClient {
 
 /**
  * GameRoom's own pipeline on a simulated clock, without sockets or timers: messages go through the
- * inbox (validation, budgets, the session's InputStream), input frames reach the simulation at
- * their input step (input-steps.ts), and each patch runs StateSync, the clients' StateViews and
+ * inbox (validation, budgets, the session's queue), each tick drains the queues into the
+ * simulation's input queues (applied at their input step), and each patch runs StateSync, the clients' StateViews and
  * fan-out (clients.ts) and is encoded per view by Colyseus' encoder and decoded into each client's
  * own GameState, as a client would see it. Deterministic for a given sequence of calls.
  */
@@ -47,7 +46,6 @@ export class RoomPipeline {
   constructor(world: World, options: { maxRewindMs?: number } = {}) {
     this.sim = createSimulation({ seed: 1, botCount: 0, scoreLimit: 1e9, ...options });
     this.sim.setWorld(world);
-    applyInputSteps(this.sim, this.sessions);
     this.sync = new StateSync(this.state, this.sim);
     this.sync.sync();
     this.encoder = new Encoder(this.state);
@@ -78,10 +76,10 @@ export class RoomPipeline {
     if (problem !== null) throw new Error(`inbox refused ${type}: ${problem}`);
   }
 
-  /** One millisecond of room time: budgets refill, the simulation steps what is due. */
+  /** One millisecond of room time, as GameRoom's tick: drain the queued messages, step what is due. */
   tick(): void {
     this.now += 1;
-    for (const session of this.sessions.values()) session.limits.flush(this.now);
+    for (const session of this.sessions.values()) drain({ sim: this.sim, ...this.inbox }, session, this.now);
     for (const event of this.sim.advance(1)) this.pending.push(event);
   }
 

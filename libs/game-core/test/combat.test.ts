@@ -1,4 +1,5 @@
 import { describe, expect, test } from 'vitest';
+import { inputFrame } from '../src/protocol/messages.js';
 import {
   MAX_HEALTH,
   POINTS_PER_KILL,
@@ -28,13 +29,13 @@ describe('shooting', () => {
     sim.addPlayer('s', 's', TEAM_DECLA);
     const s = body(sim, 's');
     farAway(s, sim);
-    sim.setInput('s', { move: { x: 0, y: 0 }, aim: { x: 1, y: 0 }, shoot: true });
+    sim.setInput('s', inputFrame({ moveX: 0, moveY: 0, aimX: 1, aimY: 0, shoot: true }));
     const shots = ofType(sim.advance(400), 'shot');
     expect(shots.length).toBeGreaterThanOrEqual(2);
     expect(shots[0]?.strength).toBeCloseTo(40);
     // 0.15 s later: 40 + 80·0.15 = 52 energy → a 26 shot.
     expect(shots[1]?.strength).toBeCloseTo(26, 0);
-    sim.setInput('s', { move: { x: 0, y: 0 }, aim: { x: 1, y: 0 }, shoot: false });
+    sim.setInput('s', inputFrame({ moveX: 0, moveY: 0, aimX: 1, aimY: 0, shoot: false }));
     sim.advance(1000);
     expect(s.energy).toBe(80);
     const p = sim.projectiles[0];
@@ -100,10 +101,10 @@ describe('damage, death and respawn', () => {
     const victim = body(sim, 'victim');
     const events: SimEvent[] = [];
     for (let i = 0; i < 2000 && victim.alive; i++) {
-      sim.setInput('shooter', { move: { x: 0, y: 0 }, aim: aim(), shoot: true });
+      sim.setInput('shooter', inputFrame({ aimX: aim().x, aimY: aim().y, shoot: true }));
       events.push(...sim.step());
     }
-    sim.setInput('shooter', { move: { x: 0, y: 0 }, aim: aim(), shoot: false });
+    sim.setInput('shooter', inputFrame({ aimX: aim().x, aimY: aim().y, shoot: false }));
     const hits = ofType(events, 'hit') as HitEvent[];
     expect(hits.length).toBeGreaterThanOrEqual(3);
     const total = hits.reduce((s, h) => s + h.damage, 0);
@@ -155,7 +156,7 @@ describe('damage, death and respawn', () => {
     const { sim, aim } = duel(TEAM_DECLA);
     const events: SimEvent[] = [];
     for (let i = 0; i < 600; i++) {
-      sim.setInput('shooter', { move: { x: 0, y: 0 }, aim: aim(), shoot: true });
+      sim.setInput('shooter', inputFrame({ aimX: aim().x, aimY: aim().y, shoot: true }));
       events.push(...sim.step());
     }
     expect(ofType(events, 'shot').length).toBeGreaterThan(5);
@@ -170,7 +171,7 @@ describe('predicted shots (client shot ids)', () => {
     sim.addPlayer('s', 's', TEAM_DECLA);
     const s = body(sim, 's');
     farAway(s, sim);
-    const idle = { move: { x: 0, y: 0 }, aim: { x: 1, y: 0 }, shoot: false };
+    const idle = inputFrame({ moveX: 0, moveY: 0, aimX: 1, aimY: 0, shoot: false });
     sim.setInput('s', { ...idle, shot: 7 });
     const shots = ofType(sim.advance(400), 'shot');
     expect(shots.map((e) => e.shotId)).toEqual([7]);

@@ -1,4 +1,5 @@
 import { describe, expect, test } from 'vitest';
+import { inputFrame } from '../src/protocol/messages.js';
 import { TEAM_DECLA, TEAM_RED } from '../src/rules/constants.js';
 import { createSimulation, type Simulation } from '../src/sim/simulation.js';
 import { snapshot } from './helpers.js';
@@ -11,12 +12,11 @@ function scripted(seed: number, chunkMs: number, totalMs: number, twist = 0): Si
     // Inputs change every 100 ms of simulated time, identically for every chunking.
     if (t % 100 === 0) {
       const k = t / 100 + twist;
-      sim.setInput('a', {
-        move: { x: Math.cos(k), y: Math.sin(k) },
-        aim: { x: 1, y: k % 3 },
-        shoot: k % 2 === 0,
-      });
-      sim.setInput('b', { move: { x: -1, y: 0.3 }, aim: { x: Math.sin(k), y: 1 }, shoot: true });
+      sim.setInput(
+        'a',
+        inputFrame({ moveX: Math.cos(k), moveY: Math.sin(k), aimX: 1, aimY: k % 3, shoot: k % 2 === 0 }),
+      );
+      sim.setInput('b', inputFrame({ moveX: -1, moveY: 0.3, aimX: Math.sin(k), aimY: 1, shoot: true }));
     }
     sim.advance(chunkMs);
   }

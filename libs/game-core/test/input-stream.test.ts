@@ -81,7 +81,7 @@ describe('input steps: a lossy, jittery network changes nothing', () => {
   function walk(lossRate: number, jitterSteps: number, seed: number) {
     const sim = createSimulation({ seed: 3, botCount: 0, scoreLimit: 1e9 });
     sim.addPlayer('p', 'p', TEAM_DECLA);
-    const stream = new InputStream();
+    const stream = sim.inputsOf('p')!;
     const every = ticksPerInput(sim.options.stepHz);
     const move = (s: number) => (Math.floor(s / 8) % 2 === 0 ? 1 : -1);
     const rng = new Rng(seed);
@@ -91,9 +91,8 @@ describe('input steps: a lossy, jittery network changes nothing', () => {
     const delay = 4;
     const order: number[] = [];
     const lostAt: boolean[] = [];
-    sim.beforeStep = (tick) => {
-      if (tick % every !== 0) return;
-      const step = tick / every;
+    for (let step = 0; step < 600; step++) {
+      expect(sim.tick).toBe(step * every);
       const lost = rng.next() < lossRate;
       lostAt.push(lost);
       if (!lost) {
@@ -101,12 +100,12 @@ describe('input steps: a lossy, jittery network changes nothing', () => {
         inFlight.push({ at: lastArrival, frames: message(step, move) });
       }
       while (inFlight.length > 0 && (inFlight[0]?.at ?? 0) <= step)
-        stream.offer(inFlight.shift()?.frames ?? []);
-      const f = stream.next();
-      if (f) order.push(f.seq);
-      if (f) sim.setInput('p', { move: { x: f.moveX, y: f.moveY }, aim: { x: 1, y: 0 }, shoot: false });
-    };
-    sim.advance(600 * 25);
+        sim.queueInputs('p', inFlight.shift()?.frames ?? []);
+      const before = stream.applied;
+      // One input step: the simulation applies the queue's next frame on its first physics step.
+      sim.advance(25);
+      if (stream.applied !== before) order.push(stream.applied);
+    }
     const p = sim.character('p');
     // Frames no message delivered: all three messages that carried them were lost.
     const unrecoverable = lostAt.filter((_, s) => lostAt[s] && lostAt[s + 1] && lostAt[s + 2]).length;

@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { inputFrame } from '../src/protocol/messages.js';
 import { MAX_REWIND_MS, PHYSICS_HZ } from '../src/rules/constants.js';
 import type { SimEvent } from '../src/sim/events.js';
 import { PoseHistory } from '../src/sim/history.js';
@@ -49,7 +50,7 @@ describe('rewound shots', () => {
     const seenAt = sim.tick;
     // Still for the shot's flight in the shooter's view, then off to the right.
     sim.advance(60);
-    sim.setInput('T', { move: { x: 1, y: 0 }, aim: { x: 1, y: 0 }, shoot: false });
+    sim.setInput('T', inputFrame({ moveX: 1, moveY: 0, aimX: 1, aimY: 0, shoot: false }));
     sim.advance(160);
     return { sim, seenAt };
   }
@@ -60,14 +61,14 @@ describe('rewound shots', () => {
     const { sim, seenAt } = duel();
     expect(body(sim, 'T').x).toBeGreaterThan(90);
     // Aimed straight up, at where the target was 220 ms ago.
-    sim.setInput('S', { move: { x: 0, y: 0 }, aim: { x: 0, y: 1 }, shoot: true, viewTick: seenAt });
+    sim.setInput('S', inputFrame({ moveX: 0, moveY: 0, aimX: 0, aimY: 1, shoot: true, viewTick: seenAt }));
     expect(body(sim, 'S').rewindTicks).toBe(sim.tick - seenAt);
     expect(hitsOn(sim.advance(400))).toBe(1);
   });
 
   it('without a view tick the same shot misses (the target has moved on)', () => {
     const { sim } = duel();
-    sim.setInput('S', { move: { x: 0, y: 0 }, aim: { x: 0, y: 1 }, shoot: true });
+    sim.setInput('S', inputFrame({ moveX: 0, moveY: 0, aimX: 0, aimY: 1, shoot: true }));
     expect(hitsOn(sim.advance(400))).toBe(0);
   });
 
@@ -87,12 +88,17 @@ describe('rewound shots', () => {
       const head = body(sim, 'S').head;
       const aim = { x: -head.x, y: 600 - head.y };
       const len = Math.hypot(aim.x, aim.y);
-      sim.setInput('S', {
-        move: { x: 0, y: 0 },
-        aim: { x: aim.x / len, y: aim.y / len },
-        shoot: true,
-        viewTick: seenAt,
-      });
+      sim.setInput(
+        'S',
+        inputFrame({
+          moveX: 0,
+          moveY: 0,
+          aimX: aim.x / len,
+          aimY: aim.y / len,
+          shoot: true,
+          viewTick: seenAt,
+        }),
+      );
       expect(body(sim, 'S').rewindTicks).toBe(sim.tick - seenAt);
       return hitsOn(sim.advance(400));
     };
@@ -102,11 +108,14 @@ describe('rewound shots', () => {
 
   it('rewind at most MAX_REWIND_MS, whatever the view tick claims', () => {
     const { sim } = duel();
-    sim.setInput('S', { move: { x: 0, y: 0 }, aim: { x: 0, y: 1 }, shoot: true, viewTick: 0 });
+    sim.setInput('S', inputFrame({ moveX: 0, moveY: 0, aimX: 0, aimY: 1, shoot: true, viewTick: 0 }));
     expect(body(sim, 'S').rewindTicks).toBe(sim.maxRewindTicks);
     expect(sim.maxRewindTicks).toBe((MAX_REWIND_MS / 1000) * PHYSICS_HZ);
     // A view from the future is no rewind.
-    sim.setInput('S', { move: { x: 0, y: 0 }, aim: { x: 0, y: 1 }, shoot: true, viewTick: sim.tick + 100 });
+    sim.setInput(
+      'S',
+      inputFrame({ moveX: 0, moveY: 0, aimX: 0, aimY: 1, shoot: true, viewTick: sim.tick + 100 }),
+    );
     expect(body(sim, 'S').rewindTicks).toBe(0);
   });
 });

@@ -1,8 +1,8 @@
 import type { InputFrame } from '../src/protocol/messages.js';
+import { inputFrame } from '../src/protocol/messages.js';
 import { MAX_REWIND_MS, TEAM_DECLA, TEAM_RED } from '../src/rules/constants.js';
 import { leadAim } from '../src/sim/aim.js';
 import { muzzleProjectile, stepProjectiles } from '../src/sim/combat.js';
-import { InputStream, ticksPerInput } from '../src/sim/input-stream.js';
 import { Rng } from '../src/sim/prng.js';
 import type { Projectile } from '../src/sim/projectile.js';
 import { createSimulation, type Simulation } from '../src/sim/simulation.js';
@@ -118,19 +118,6 @@ export function runLagScenario(s: LagScenario): ShotOutcome[] {
   const screen = createSimulation({ seed: 1, botCount: 0, scoreLimit: 1e9 });
   screen.setWorld(s.world);
 
-  const stream = new InputStream();
-  const every = ticksPerInput(server.options.stepHz);
-  server.beforeStep = (tick) => {
-    if (tick % every !== 0) return;
-    const f = stream.next();
-    if (f)
-      server.setInput('S', {
-        move: { x: 0, y: 0 },
-        aim: { x: f.aimX, y: f.aimY },
-        shoot: f.shoot,
-        viewTick: f.viewTick,
-      });
-  };
   const up: { at: number; frames: InputFrame[] }[] = [];
   const down: { at: number; tick: number; circles: Circles }[] = [];
   const patches: Patch[] = [];
@@ -151,11 +138,11 @@ export function runLagScenario(s: LagScenario): ShotOutcome[] {
 
   for (let now = 0; now <= duration; now++) {
     // Server: deliver inputs, move the target, step 1 ms, patch every 50 ms.
-    while (up.length > 0 && (up[0]?.at ?? 0) <= now) stream.offer(up.shift()?.frames ?? []);
+    while (up.length > 0 && (up[0]?.at ?? 0) <= now) server.queueInputs('S', up.shift()?.frames ?? []);
     if (s.holdShooter) body(server, 'S').placeAt(s.shooterAt.x, s.shooterAt.y, 0);
     const t = body(server, 'T');
     const move = s.targetMove(now, t);
-    server.setInput('T', { move, aim: { x: 1, y: 0 }, shoot: false });
+    server.setInput('T', inputFrame({ moveX: move.x, moveY: move.y, aimX: 1, aimY: 0 }));
     for (const e of server.advance(1)) {
       if (e.type === 'shot' && e.shooterId === 'S') {
         const p = server.projectiles.find((q) => q.id === e.projectileId);

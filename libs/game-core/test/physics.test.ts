@@ -1,4 +1,5 @@
 import { describe, expect, test } from 'vitest';
+import { inputFrame } from '../src/protocol/messages.js';
 import { FOOT_RADIUS, TEAM_DECLA } from '../src/rules/constants.js';
 import { planetSdf } from '../src/sdf/planet.js';
 import { gravityAt } from '../src/sim/physics.js';
@@ -61,7 +62,7 @@ describe('walking on planets', () => {
     standOn(ch, planet, Math.PI / 2);
     sim.advance(500);
     const start = Math.atan2(ch.y, ch.x);
-    sim.setInput('c', { move: { x: 1, y: 0 }, aim: { x: 1, y: 0 }, shoot: false });
+    sim.setInput('c', inputFrame({ moveX: 1, moveY: 0, aimX: 1, aimY: 0, shoot: false }));
     sim.advance(1000);
     expect(Math.atan2(ch.y, ch.x)).toBeLessThan(start - 0.2); // moved clockwise (to +x)
     expect(planetSdf(planet, ch.x, ch.y)).toBeLessThan(200); // still near the ground
@@ -71,7 +72,7 @@ describe('walking on planets', () => {
   test('movement force against drag gives a 600 u/s top speed in empty space', () => {
     const { sim, ch } = oneCharacter();
     farAway(ch, sim);
-    sim.setInput('c', { move: { x: 3, y: 0 }, aim: { x: 1, y: 0 }, shoot: false }); // clamped to 1
+    sim.setInput('c', inputFrame({ moveX: 3, moveY: 0, aimX: 1, aimY: 0, shoot: false })); // clamped to 1
     sim.advance(1000);
     expect(ch.vx).toBeCloseTo(600, 0);
     expect(ch.vy).toBeCloseTo(0, 6);
@@ -89,7 +90,7 @@ describe('walking on planets', () => {
   test('a character flying into a planet stops at its surface', () => {
     const { sim, planet, ch } = oneCharacter();
     ch.placeAt(-1700, 0, 0);
-    sim.setInput('c', { move: { x: 1, y: 0 }, aim: { x: 1, y: 0 }, shoot: false });
+    sim.setInput('c', inputFrame({ moveX: 1, moveY: 0, aimX: 1, aimY: 0, shoot: false }));
     for (let i = 0; i < 400; i++) {
       sim.step();
       for (const c of ch.circles) expect(planetSdf(planet, c.x, c.y)).toBeGreaterThan(c.r - 1);
@@ -109,8 +110,8 @@ describe('characters are solid to each other', () => {
     const b = body(sim, 'b');
     a.placeAt(30000, 30000, 0);
     b.placeAt(30300, 30000, 0);
-    sim.setInput('a', { move: { x: 1, y: 0 }, aim: { x: 1, y: 0 }, shoot: false });
-    sim.setInput('b', { move: { x: -1, y: 0 }, aim: { x: 1, y: 0 }, shoot: false });
+    sim.setInput('a', inputFrame({ moveX: 1, moveY: 0, aimX: 1, aimY: 0, shoot: false }));
+    sim.setInput('b', inputFrame({ moveX: -1, moveY: 0, aimX: 1, aimY: 0, shoot: false }));
     sim.advance(1000);
     for (const ca of a.circles) {
       for (const cb of b.circles)

@@ -1,4 +1,4 @@
-import type { ControlInput } from './control-input.js';
+import { type InputFrame, inputFrame } from '@decla-red/game-core';
 import { readGamepad } from './gamepad.js';
 import { TouchJoystick } from './joystick.js';
 import { isGameKey, keyboardMove } from './keyboard.js';
@@ -8,8 +8,10 @@ const TAP_SHOT_MS = 120;
 
 /**
  * Collects keyboard, mouse, touch and gamepad input on an element and turns it into the game's
- * {@link ControlInput} each frame. Aim directions are taken from the own character's position on
- * screen (passed in by the caller, since only the renderer knows it).
+ * {@link InputFrame} each frame (seq 0: the pacer stamps it). Aim directions are taken from the
+ * own character's position on screen (passed in by the caller, since only the renderer knows it);
+ * with no aim (no pointer yet, or the pointer on the character) the aim is zero, which the
+ * character reads as "keep the last aim" (game-core's `applyInput`).
  */
 export class InputController {
   readonly held = new Set<string>();
@@ -18,7 +20,6 @@ export class InputController {
   private mouseDown = false;
   private tapShotUntil = 0;
   private tapAim: { x: number; y: number } | null = null;
-  private lastAim = { x: 1, y: 0 };
   /** True after the first touch: the HUD then shows touch hints and vibration settings. */
   usedTouch = false;
   private readonly cleanup: (() => void)[] = [];
@@ -77,16 +78,16 @@ export class InputController {
   }
 
   /** This frame's input; `self` is the own character's position on screen in CSS px. */
-  read(now: number, self: { x: number; y: number }): ControlInput {
+  read(now: number, self: { x: number; y: number }): InputFrame {
     const toAim = (p: { x: number; y: number }) => {
       const dx = p.x - self.x;
       const dy = self.y - p.y;
-      return Math.hypot(dx, dy) > 1 ? { x: dx, y: dy } : this.lastAim;
+      return Math.hypot(dx, dy) > 1 ? { x: dx, y: dy } : NO_AIM;
     };
     let move = keyboardMove(this.held);
     const stick = this.joystick.direction;
     if (stick.x !== 0 || stick.y !== 0) move = stick;
-    let aim = this.mouse ? toAim(this.mouse) : this.lastAim;
+    let aim = this.mouse ? toAim(this.mouse) : NO_AIM;
     let shoot = this.mouseDown;
     const tap = this.joystick.takeTap();
     if (tap) {
@@ -109,8 +110,7 @@ export class InputController {
       if (pad.aim) aim = pad.aim;
       shoot = shoot || pad.shoot;
     }
-    this.lastAim = aim;
-    return { moveX: move.x, moveY: move.y, aimX: aim.x, aimY: aim.y, shoot };
+    return inputFrame({ moveX: move.x, moveY: move.y, aimX: aim.x, aimY: aim.y, shoot });
   }
 
   dispose(): void {
@@ -118,6 +118,9 @@ export class InputController {
     this.cleanup.length = 0;
   }
 }
+
+/** A zero aim: the character keeps its last one. */
+const NO_AIM = { x: 0, y: 0 } as const;
 
 function isTypingTarget(target: EventTarget | null): boolean {
   return target instanceof HTMLInputElement || target instanceof HTMLTextAreaElement;

@@ -1,12 +1,13 @@
 import {
   createSimulation,
   generateWorld,
+  type InputFrame,
   MAX_ENERGY,
   type Projectile,
   type Simulation,
   type World,
 } from '@decla-red/game-core';
-import type { BodyState, MoveInput, Stepper } from './predictor.js';
+import type { BodyState, Stepper } from './predictor.js';
 
 const SELF = 'self';
 
@@ -82,21 +83,24 @@ export class CoreStepper implements Stepper {
     this.read();
   }
 
-  advance(input: MoveInput, ms: number): void {
+  advance(input: InputFrame, ms: number): void {
     const b = this.body;
     // The server decides life and death; the private copy always walks.
     b.alive = true;
-    this.sim.setInput(SELF, {
-      move: { x: input.moveX, y: input.moveY },
-      aim: { x: input.aimX, y: input.aimY },
-      shoot: input.shoot,
-    });
+    // The server's own way in (game-core's applyInput), applied at once rather than queued: the
+    // drawn character answers the controls in the same display frame.
+    this.sim.setInput(SELF, input);
     for (const e of this.sim.advance(ms)) {
       if (e.type !== 'shot') continue;
       const projectile = this.sim.projectiles.find((p) => p.id === e.projectileId);
       if (projectile) this.fresh.push({ projectile, tick: e.tick });
     }
     this.read();
+  }
+
+  /** Aim direction of the predicted character (unit length): the controls' last non-zero aim. */
+  get aim(): { readonly x: number; readonly y: number } {
+    return { x: this.body.aimX, y: this.body.aimY };
   }
 
   /** Predicted energy of the character. */

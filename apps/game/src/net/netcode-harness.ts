@@ -1,6 +1,6 @@
-import { createSimulation, Rng, TEAM_DECLA } from '@decla-red/game-core';
+import { createSimulation, type InputFrame, inputFrame, Rng, TEAM_DECLA } from '@decla-red/game-core';
 import { CoreStepper } from './core-stepper.js';
-import { type MoveInput, Predictor, type PredictorOptions } from './predictor.js';
+import { Predictor, type PredictorOptions } from './predictor.js';
 
 /** Options of {@link runLatencyScenario}. */
 export interface LatencyScenario {
@@ -55,11 +55,11 @@ export function runLatencyScenario(scenario: LatencyScenario): LatencyReport {
   const stepper = new CoreStepper(server.round.seed, server.options.worldSize, TEAM_DECLA);
   const predictor = new Predictor(stepper, scenario.predictor);
 
-  const up: InFlight<MoveInput>[] = [];
+  const up: InFlight<InputFrame>[] = [];
   const down: InFlight<{ x: number; y: number; vx: number; vy: number; angle: number }>[] = [];
   let lastUp = 0;
   let lastDown = 0;
-  let input: MoveInput = { moveX: 0, moveY: 0, aimX: 1, aimY: 0, shoot: false };
+  let input = inputFrame({ aimX: 1 });
   let nextChange = 0;
   let nextFrame = 0;
   let nextPatch = 0;
@@ -70,9 +70,9 @@ export function runLatencyScenario(scenario: LatencyScenario): LatencyReport {
 
   for (let now = 0; now <= duration; now += 1) {
     // Server: apply delivered inputs, step 1 ms, patch at the patch rate.
-    while (up.length > 0 && (up[0] as InFlight<MoveInput>).at <= now) {
-      const m = (up.shift() as InFlight<MoveInput>).value;
-      server.setInput('p', { move: { x: m.moveX, y: m.moveY }, aim: { x: m.aimX, y: m.aimY }, shoot: false });
+    while (up.length > 0 && (up[0] as InFlight<InputFrame>).at <= now) {
+      const m = (up.shift() as InFlight<InputFrame>).value;
+      server.setInput('p', { ...m, shoot: false });
     }
     server.advance(1);
     if (now >= nextPatch) {
@@ -106,13 +106,12 @@ export function runLatencyScenario(scenario: LatencyScenario): LatencyReport {
       if (now >= nextChange && now < duration - 1500) {
         const angle = random() * Math.PI * 2;
         const moving = random() < 0.8;
-        input = {
+        input = inputFrame({
           moveX: moving ? Math.cos(angle) : 0,
           moveY: moving ? Math.sin(angle) : 0,
           aimX: Math.cos(angle),
           aimY: Math.sin(angle),
-          shoot: false,
-        };
+        });
         nextChange = now + 300 + random() * 600;
         lastUp = Math.max(lastUp, now + delay());
         up.push({ at: lastUp, value: input });

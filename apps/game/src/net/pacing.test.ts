@@ -1,10 +1,10 @@
-import { INPUT_HZ, type InputFrame, PATCH_HZ, PHYSICS_HZ } from '@decla-red/game-core';
+import { INPUT_HZ, type InputFrame, inputFrame, PATCH_HZ, PHYSICS_HZ } from '@decla-red/game-core';
 import { describe, expect, it } from 'vitest';
 import { InputPacer, VIEW_MAX_WAIT_MS, VIEW_SETTLE_MS, ViewDebouncer } from './pacing.js';
-import type { MoveInput } from './predictor.js';
 
 /** A mouse sweeping the aim: a different input every frame. */
-const sweeping = (frame: number): MoveInput => ({
+const sweeping = (frame: number): InputFrame => ({
+  seq: 0,
   moveX: 1,
   moveY: 0,
   aimX: Math.cos(frame / 20),
@@ -13,7 +13,7 @@ const sweeping = (frame: number): MoveInput => ({
 });
 
 /** Runs the pacer over `seconds` of frames at `fps`; returns the send times and every frame sent. */
-function run(fps: number, seconds: number, input: (frame: number) => MoveInput) {
+function run(fps: number, seconds: number, input: (frame: number) => InputFrame) {
   const pacer = new InputPacer();
   const sends: number[] = [];
   const frames = new Map<number, InputFrame>();
@@ -74,7 +74,7 @@ describe('InputPacer', () => {
   });
 
   it('sends an unchanged input every step too: the server plays steps, not changes', () => {
-    const hold = { moveX: 0, moveY: 0, aimX: 1, aimY: 0, shoot: false };
+    const hold = inputFrame({ aimX: 1 });
     const { sends } = run(144, 10, () => hold);
     expect(sends.length / 10).toBeGreaterThan(INPUT_HZ - 0.2);
   });
@@ -89,7 +89,7 @@ describe('InputPacer', () => {
     const fourth = pacer.offer(75, sweeping(18));
     expect(third?.frames.map((f) => f.seq)).toEqual([0, 1, 2]);
     expect(fourth?.frames.map((f) => f.seq)).toEqual([1, 2, 3]);
-    expect(fourth?.frames[2]).toEqual({ seq: 3, ...sweeping(18) });
+    expect(fourth?.frames[2]).toEqual({ ...sweeping(18), seq: 3 });
   });
 
   it('stamps each frame with the server tick its screen showed, when known', () => {
@@ -104,7 +104,7 @@ describe('InputPacer', () => {
     pacer.offer(0, hold);
     expect(pacer.offer(10, hold)).toBeNull();
     pacer.reset();
-    expect(pacer.offer(11, hold)?.frames).toEqual([{ seq: 1, ...hold }]);
+    expect(pacer.offer(11, hold)?.frames).toEqual([{ ...hold, seq: 1 }]);
   });
 });
 

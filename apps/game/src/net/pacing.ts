@@ -1,5 +1,4 @@
 import { INPUT_HZ, INPUT_REDUNDANCY, type InputFrame, type InputMessage } from '@decla-red/game-core';
-import type { MoveInput } from './predictor.js';
 
 /**
  * Send pacing of the game client, so what reaches the server does not depend on the display:
@@ -45,11 +44,12 @@ export class InputPacer {
   }
 
   /**
-   * Offers the input of the display frame at `now` (ms) and the server tick its screen shows
+   * Offers the input of the display frame at `now` (ms; its `seq`, `viewTick` and `shot` are
+   * ignored: the pacer sets them) and the server tick its screen shows
    * (`viewTick`, for lag compensation; NaN: unknown); returns the message due now, else null. A
    * shot queued with {@link fire} goes with the next frame.
    */
-  offer(now: number, input: MoveInput, viewTick = Number.NaN): InputMessage | null {
+  offer(now: number, input: InputFrame, viewTick = Number.NaN): InputMessage | null {
     const step = Math.floor(now / this.stepMs);
     if (step <= this.lastStep) return null;
     const count = Number.isFinite(this.lastStep) ? Math.min(INPUT_REDUNDANCY, step - this.lastStep) : 1;

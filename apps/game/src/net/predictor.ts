@@ -10,6 +10,8 @@
  * Errors beyond `snapDistance` (respawn, teleport) snap as decla.red did.
  */
 
+import type { InputFrame } from '@decla-red/game-core';
+
 /** Kinematic state of the predicted body that the server also reports. */
 export interface BodyState {
   x: number;
@@ -17,15 +19,6 @@ export interface BodyState {
   vx: number;
   vy: number;
   angle: number;
-}
-
-/** Movement input sent to the server and fed to the local step. */
-export interface MoveInput {
-  readonly moveX: number;
-  readonly moveY: number;
-  readonly aimX: number;
-  readonly aimY: number;
-  readonly shoot: boolean;
 }
 
 /** A local model of the character that can be stepped and corrected. */
@@ -37,7 +30,7 @@ export interface Stepper {
   /** Shifts the body (and all its parts) by a position and velocity correction. */
   nudge(dx: number, dy: number, dvx: number, dvy: number): void;
   /** Advances by `ms` milliseconds of input (fixed steps inside, carry kept). */
-  advance(input: MoveInput, ms: number): void;
+  advance(input: InputFrame, ms: number): void;
 }
 
 /** Options of {@link Predictor}. */
@@ -124,7 +117,7 @@ export class Predictor {
   }
 
   /** Steps the local body up to `now` (ms) with `input` and records the prediction. */
-  advance(now: number, input: MoveInput): void {
+  advance(now: number, input: InputFrame): void {
     if (!this.started) return;
     const dt = Number.isNaN(this.lastTime) ? 0 : Math.min(250, Math.max(0, now - this.lastTime));
     this.lastTime = now;

@@ -3,13 +3,13 @@ import {
   ClientMessage,
   type DirectionsMessage,
   GameState,
+  type InputFrame,
   type JoinOptions,
   type MinimapMessage,
   ROOM_NAME,
   type SimEvent,
   type World,
 } from '@decla-red/game-core';
-import type { ControlInput } from '../controls/control-input.js';
 import type { GameStore } from '../store/game-store.js';
 import { emptyFrame, type FrameState } from '../world/frame.js';
 import { buildFrame } from '../world/frame-builder.js';
@@ -23,6 +23,9 @@ import { ShotPredictor } from './shot-predictor.js';
 import { SnapshotBuffer } from './snapshot-buffer.js';
 import { characterSample, publishPatch, STEP_KEYS } from './state-reader.js';
 import { WorldModel } from './world-model.js';
+
+/** Aim drawn before the first prediction. */
+const DEFAULT_AIM = { x: 1, y: 0 } as const;
 
 /** Receives game events (sound, vibration, pop-ups). */
 export type EventListener = (events: readonly SimEvent[], selfId: string) => void;
@@ -55,7 +58,6 @@ export class GameSession implements MessageTarget {
   private readonly inputPacer = new InputPacer();
   private readonly viewDebouncer = new ViewDebouncer();
   private leaving = false;
-  private lastAim = { x: 1, y: 0 };
   private pinged = false;
   /** Latest minimap payload (planet owners, allies), or null before the first. */
   minimap: MinimapMessage | null = null;
@@ -157,13 +159,11 @@ export class GameSession implements MessageTarget {
    * Advances prediction, sends input (one frame per 25 ms input step whatever the frame rate, each
    * message repeating the two frames before; pacing.ts), rebuilds {@link frame}.
    */
-  update(now: number, input: ControlInput, viewWidth: number, viewHeight: number): FrameState {
-    if (Math.hypot(input.aimX, input.aimY) > 1e-6) this.lastAim = { x: input.aimX, y: input.aimY };
-    const move = { moveX: input.moveX, moveY: input.moveY, aimX: this.lastAim.x, aimY: this.lastAim.y };
+  update(now: number, input: InputFrame, viewWidth: number, viewHeight: number): FrameState {
     // Shots are predicted: the private simulation fires them (energy, interval) and they are sent
     // by id; `shoot` stays false so the server fires only those.
     const predictor = this.predictor;
-    predictor?.advance(now, { ...move, shoot: input.shoot && predictor.active });
+    predictor?.advance(now, { ...input, shoot: input.shoot && predictor.active });
     // The tick the remote characters are drawn at: the server tests our shots against that moment.
     const viewTick = this.buffer.tickAt(now);
     this.remote?.advance(viewTick, Number.isNaN(this.lastFrame) ? 0 : now - this.lastFrame);
@@ -172,9 +172,11 @@ export class GameSession implements MessageTarget {
     const fired = this.shots.step(now, stepper, this.selfId, this.team, this.rtt, predictor ?? undefined);
     for (const e of fired) if (e.shotId !== undefined) this.inputPacer.fire(e.shotId, viewTick);
     if (fired.length > 0) this.emit(fired);
-    const message = this.inputPacer.offer(now, { ...move, shoot: false }, viewTick);
+    const message = this.inputPacer.offer(now, { ...input, shoot: false }, viewTick);
     if (message) this.room.send(ClientMessage.input, message);
-    return buildFrame(this, now, viewWidth, viewHeight, this.directions, this.lastAim);
+    // The drawn aim is the predicted character's: the last non-zero aim of the controls.
+    const aim = stepper?.aim ?? DEFAULT_AIM;
+    return buildFrame(this, now, viewWidth, viewHeight, this.directions, aim);
   }
 
   private onPatch(state: GameState): void {

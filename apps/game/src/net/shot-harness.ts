@@ -1,11 +1,10 @@
 import {
   createSimulation,
   type InputMessage,
-  InputStream,
+  inputFrame,
   Rng,
   type SimEvent,
   TEAM_DECLA,
-  ticksPerInput,
 } from '@decla-red/game-core';
 import { emptyFrame, type ProjectileFrame } from '../world/frame.js';
 import { CoreStepper } from './core-stepper.js';
@@ -68,21 +67,6 @@ export function runShotScenario(s: ShotScenario): ShotReport {
   server.addPlayer('p', 'p', TEAM_DECLA);
   // In empty space: no planet to bounce off, no gravity; shots fly straight.
   server.byId.get('p')?.placeAt(server.world.size * 3, server.world.size * 3, 0);
-  const stream = new InputStream();
-  const every = ticksPerInput(server.options.stepHz);
-  server.beforeStep = (tick) => {
-    const f = tick % every === 0 ? stream.next() : null;
-    if (f) {
-      const { moveX, moveY, aimX, aimY, shoot, viewTick, shot } = f;
-      server.setInput('p', {
-        move: { x: moveX, y: moveY },
-        aim: { x: aimX, y: aimY },
-        shoot,
-        viewTick,
-        shot,
-      });
-    }
-  };
   const stepper = new CoreStepper(server.round.seed, server.options.worldSize, TEAM_DECLA);
   const predictor = new Predictor(stepper);
   const shots = new ShotPredictor();
@@ -124,7 +108,7 @@ export function runShotScenario(s: ShotScenario): ShotReport {
   let trigger = false;
   for (let now = 0; now <= duration; now++) {
     while (up.length > 0 && (up[0] as InFlight<InputMessage>).at <= now)
-      stream.offer((up.shift() as InFlight<InputMessage>).value.frames);
+      server.queueInputs('p', (up.shift() as InFlight<InputMessage>).value.frames);
     if (s.drainFromMs !== undefined && now >= s.drainFromMs) {
       const c = server.byId.get('p');
       if (c) c.energy = 0;
@@ -182,13 +166,7 @@ export function runShotScenario(s: ShotScenario): ShotReport {
     trigger = press;
     const canFire = stepper.energy * 0.5 >= 2;
     const ticksBefore = stepper.sim.tick;
-    predictor.advance(now, {
-      moveX: 0,
-      moveY: 0,
-      aimX: aim.x,
-      aimY: aim.y,
-      shoot: trigger && predictor.active,
-    });
+    predictor.advance(now, inputFrame({ aimX: aim.x, aimY: aim.y, shoot: trigger && predictor.active }));
     const fired = shots.step(now, predictor.active ? stepper : undefined, 'p', 0, s.oneWayMs * 2);
     for (const e of fired) {
       if (e.shotId === undefined) continue;
@@ -199,7 +177,7 @@ export function runShotScenario(s: ShotScenario): ShotReport {
       report.presses++;
       if (fired.length > 0) report.shownAtOnce++;
     }
-    const message = pacer.offer(now, { moveX: 0, moveY: 0, aimX: aim.x, aimY: aim.y, shoot: false });
+    const message = pacer.offer(now, inputFrame({ aimX: aim.x, aimY: aim.y }));
     if (message) {
       lastUp = Math.max(lastUp, now + delay());
       up.push({ at: lastUp, value: message });

@@ -27,8 +27,7 @@ import {
   viewRectOf,
 } from './clients.js';
 import { FaultLog } from './faults.js';
-import { listenToClients } from './inbox.js';
-import { applyInputSteps } from './input-steps.js';
+import { drain, type InboxContext, listenToClients } from './inbox.js';
 import { RoomListing } from './listing.js';
 import type { RoomMetadata } from './metadata.js';
 import { keepsSeat, markAway, markBack } from './presence.js';
@@ -42,8 +41,8 @@ import { StateSync } from './state-sync.js';
  * The decla.red room: thin glue between Colyseus and the game-core {@link Simulation}. The
  * simulation runs on fixed steps (its own accumulator); the schema is synced and each client's
  * StateView updated at the patch rate; messages are checked by their schemas and held to per-type
- * budgets, with decaying strikes for invalid ones (inbox.ts, rate-limit.ts), before they reach the
- * simulation.
+ * budgets, with decaying strikes for invalid ones (inbox.ts, rate-limit.ts), queued on their
+ * session and applied by the tick before the simulation steps.
  *
  * @example
  * ```ts
@@ -63,6 +62,8 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
   private sync!: StateSync;
   /** What the per-client patch work reads (clients.ts). */
   private ctx!: ClientsContext;
+  /** What the message handlers and the tick's drain read (inbox.ts). */
+  private inbox!: InboxContext;
   private readonly sessions = new Map<string, Session>();
   private pending: SimEvent[] = [];
   private patches = 0;
@@ -98,7 +99,6 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     );
     this.maxMessagesPerSecond = MAX_MESSAGES_PER_SECOND;
     this.sim = createSimulation({ seed, worldSize, scoreLimit, botCount, stepHz: physicsRate });
-    applyInputSteps(this.sim, this.sessions);
     this.sync = new StateSync(this.state, this.sim);
     this.ctx = { sim: this.sim, state: this.state, config: this.config, privateRoom: this.privateRoom };
     this.sync.sync();
@@ -108,7 +108,8 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     const tickMs = Math.min(1000 / 60, 1000 / patchRate);
     this.setSimulationInterval((deltaMs) => this.tick(deltaMs), tickMs);
     // Every message type, and any unknown one, goes through the inbox's checks (inbox.ts).
-    listenToClients(this, { sim: this.sim, metrics: this.metrics }, this.sessions);
+    this.inbox = { sim: this.sim, metrics: this.metrics };
+    listenToClients(this, this.inbox, this.sessions);
   }
 
   override onJoin(client: Client, options: unknown): void {
@@ -200,12 +201,17 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     }
   }
 
-  /** Runs the fixed steps due after `deltaMs` of wall time. Paused while nobody is connected. */
+  /**
+   * The fixed tick, as in Colyseus' fixed-tick template: drain every session's validated messages
+   * (inbox.ts: input frames join the simulation's input queues), run the fixed steps due after
+   * `deltaMs` of wall time (`sim.advance`), keep their events for the next patch
+   * ({@link onBeforePatch}, at the patch rate). Paused while nobody is connected.
+   */
   private tick(deltaMs: number): void {
     // Nothing accumulates while paused: the world resumes where it stopped.
     if (this.sessions.size === 0) return;
     const now = Date.now();
-    for (const session of this.sessions.values()) if (session.connected) session.limits.flush(now);
+    for (const session of this.sessions.values()) if (session.connected) drain(this.inbox, session, now);
     const events = this.stepClock.run(this.sim, deltaMs, this.metrics);
     for (const event of events) this.pending.push(event);
   }

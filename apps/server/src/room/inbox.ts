@@ -1,11 +1,12 @@
 import { type Client, CloseCode, type Room } from '@colyseus/core';
 import {
   ClientMessage,
-  ClientMessageSchemas,
+  type ClientMessageSchemas,
+  type ClientPayload,
   clampViewArea,
   ServerMessage,
   type Simulation,
-  validateWith,
+  validateClientMessage,
 } from '@decla-red/game-core';
 import type { GameMetrics } from '../http/metrics.js';
 import type { Session } from './session.js';
@@ -19,12 +20,17 @@ export interface InboxContext {
   metrics: GameMetrics;
 }
 
+/*
+ * A client message's whole way through the room, in this file: `onMessage` → {@link receive}
+ * (schema, budget) → `session.queue` → the room's tick calls {@link drain}, which applies it
+ * ({@link apply}) before the simulation steps.
+ */
+
 /**
- * Takes one client message: validates it by its declared schema, then applies it within its
- * budget (input frames to the session's input stream, view size to the session, bounded by the fair view; frame-rate
- * reports to the metrics). Over-budget valid messages are counted in
- * `decla_throttled_messages_total` and never strike; the newest is applied when the budget refills
- * (`session.limits.flush`, each tick). Returns why an invalid message was refused (a strike), else
+ * Takes one client message: validates it by its declared schema and queues it on the session when
+ * it fits its type's budget. Over-budget valid messages are counted in
+ * `decla_throttled_messages_total` and never strike; the newest of each type is queued once the
+ * budget refills ({@link drain}). Returns why an invalid message was refused (a strike), else
  * null. Never throws.
  */
 export function receive(
@@ -35,10 +41,48 @@ export function receive(
   now: number,
 ): string | null {
   if (session.limits.closed) return null;
-  const apply = validated(ctx, session, type, message);
-  if (typeof apply === 'string') return apply;
-  if (!session.limits.offer(type, now, apply)) ctx.metrics.throttledMessages.inc({ type });
+  const valid = validateClientMessage(type, message);
+  if (!valid.ok) return valid.error;
+  if (session.limits.admit(valid.value, now)) session.queue.push(valid.value);
+  else ctx.metrics.throttledMessages.inc({ type });
   return null;
+}
+
+/**
+ * Applies a session's queued messages, oldest first, with the deferred ones whose budget has
+ * refilled by `now`; the room's tick calls it before `sim.advance`.
+ */
+export function drain(ctx: InboxContext, session: Session, now: number): void {
+  session.limits.release(now, session.queue);
+  for (const message of session.queue) apply(ctx, session, message);
+  session.queue.length = 0;
+}
+
+/**
+ * A validated message's effect: input frames join the character's input queue in the simulation
+ * (applied one per input step, `Simulation.queueInputs`); a view size, bounded by the fair view,
+ * becomes the session's interest; a frame-rate report goes to the metrics.
+ */
+export function apply(ctx: InboxContext, session: Session, message: ClientPayload): void {
+  switch (message.type) {
+    case ClientMessage.input:
+      ctx.sim.queueInputs(session.id, message.value.frames);
+      return;
+    case ClientMessage.view: {
+      // Bounded here, so asking for a larger view than the fair one never widens the interest.
+      const bounded = clampViewArea({ x: 0, y: 0, ...message.value });
+      session.interest.width = bounded.width;
+      session.interest.height = bounded.height;
+      return;
+    }
+    case ClientMessage.clientStats: {
+      const { fps, distanceScale, lightsScale, ping } = message.value;
+      if (ping !== undefined) session.ping = Math.round(ping);
+      ctx.metrics.clientFps.observe(fps);
+      ctx.metrics.clientDistanceScale.observe(distanceScale);
+      ctx.metrics.clientLightsScale.observe(lightsScale);
+    }
+  }
 }
 
 /**
@@ -67,43 +111,8 @@ export function strike(
   return true;
 }
 
-/** The message's effect as a closure, or why it is invalid. */
-function validated(
-  ctx: InboxContext,
-  session: Session,
-  type: InboxType,
-  message: unknown,
-): (() => void) | string {
-  if (type === 'input') {
-    const input = validateWith(ClientMessageSchemas.input, message);
-    if (!input.ok) return input.error;
-    const { frames } = input.value;
-    // Applied at its input step (input-steps.ts); here it only joins the stream.
-    return () => void session.inputs.offer(frames);
-  }
-  if (type === 'view') {
-    const view = validateWith(ClientMessageSchemas.view, message);
-    if (!view.ok) return view.error;
-    // Bounded once here, so asking for a larger view than the fair one never widens the interest.
-    const bounded = clampViewArea({ x: 0, y: 0, ...view.value });
-    return () => {
-      session.interest.width = bounded.width;
-      session.interest.height = bounded.height;
-    };
-  }
-  const stats = validateWith(ClientMessageSchemas.clientStats, message);
-  if (!stats.ok) return stats.error;
-  const { fps, distanceScale, lightsScale, ping } = stats.value;
-  return () => {
-    if (ping !== undefined) session.ping = Math.round(ping);
-    ctx.metrics.clientFps.observe(fps);
-    ctx.metrics.clientDistanceScale.observe(distanceScale);
-    ctx.metrics.clientLightsScale.observe(lightsScale);
-  };
-}
-
 /**
- * Registers the room's message handlers: each known type is validated and applied ({@link
+ * Registers the room's message handlers: each known type is validated and queued ({@link
  * receive}), anything invalid or of an unknown type is a strike ({@link strike}); never throws.
  */
 export function listenToClients(

@@ -1,5 +1,6 @@
 import { type Client, CloseCode } from '@colyseus/core';
 import type { GameState, Simulation } from '@decla-red/game-core';
+import { inputFrame } from '@decla-red/game-core';
 import type { Session } from './session.js';
 
 /**
@@ -21,8 +22,9 @@ export function keepsSeat(code: number | undefined): boolean {
  */
 export function markAway(sim: Simulation, state: GameState, session: Session): void {
   session.connected = false;
-  session.inputs.clear();
-  sim.setInput(session.id, { move: { x: 0, y: 0 }, aim: { x: 0, y: 0 }, shoot: false });
+  session.queue.length = 0;
+  sim.clearInputs(session.id);
+  sim.setInput(session.id, inputFrame());
   const player = state.players.get(session.id);
   if (player) player.connected = false;
 }

@@ -5,7 +5,7 @@ import { INPUT_HZ } from '@decla-red/game-core';
  * 1. Colyseus' `maxMessagesPerSecond` ({@link MAX_MESSAGES_PER_SECOND}) closes a socket (4002) that
  *    floods beyond anything an honest client sends, before a message is even decoded.
  * 2. Valid messages over their type's budget ({@link MESSAGE_BUDGETS}) are dropped without a strike;
- *    the newest of them is kept and applied once the budget refills, so the last state wins.
+ *    the newest of them is kept and queued once the budget refills, so the last state wins.
  * 3. Invalid messages (failed schema, unknown type) are strikes in a leaky bucket
  *    ({@link STRIKE_LIMIT}): a client is closed (4002) only while it keeps sending them faster
  *    than they are forgiven.
@@ -94,34 +94,37 @@ export type BudgetedType = keyof typeof MESSAGE_BUDGETS;
  */
 export const STRIKE_LIMIT = { capacity: 100, decayPerSecond: 5 } as const;
 
-/** Limits of one client: a bucket per message type, the strikes, and the deferred newest messages. */
-export class ClientLimits {
+/**
+ * Limits of one client: a bucket per message type, the strikes, and the newest over-budget
+ * message of each type, held back as data (a validated message; the inbox applies it).
+ */
+export class ClientLimits<M extends { readonly type: BudgetedType } = { readonly type: BudgetedType }> {
   readonly strikes = new StrikeMeter(STRIKE_LIMIT.capacity, STRIKE_LIMIT.decayPerSecond);
   /** Set when the room closed the client for strikes; frames still in flight are then ignored. */
   closed = false;
   private readonly buckets = new Map<BudgetedType, TokenBucket>();
-  private readonly deferred = new Map<BudgetedType, () => void>();
+  private readonly deferred = new Map<BudgetedType, M>();
 
   /**
-   * Applies a valid message of `type` now if it fits the budget (dropping any older deferred one),
-   * or keeps it as the type's deferred message. Returns false when it was over budget.
+   * True when a valid `message` fits its type's budget at `now` (any older deferred one of its
+   * type is dropped: this one is newer); otherwise it becomes the type's deferred message and
+   * false is returned.
    */
-  offer(type: BudgetedType, now: number, apply: () => void): boolean {
-    if (this.bucket(type, now).take(now)) {
-      this.deferred.delete(type);
-      apply();
+  admit(message: M, now: number): boolean {
+    if (this.bucket(message.type, now).take(now)) {
+      this.deferred.delete(message.type);
       return true;
     }
-    this.deferred.set(type, apply);
+    this.deferred.set(message.type, message);
     return false;
   }
 
-  /** Applies each deferred message whose budget has refilled by `now`. */
-  flush(now: number): void {
-    for (const [type, apply] of this.deferred) {
+  /** Moves each deferred message whose budget has refilled by `now` onto `queue`. */
+  release(now: number, queue: M[]): void {
+    for (const [type, message] of this.deferred) {
       if (!this.bucket(type, now).take(now)) continue;
       this.deferred.delete(type);
-      apply();
+      queue.push(message);
     }
   }
 

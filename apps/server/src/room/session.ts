@@ -1,5 +1,5 @@
 import type { Client } from '@colyseus/core';
-import { InputStream } from '@decla-red/game-core';
+import type { ClientPayload } from '@decla-red/game-core';
 import { ClientInterest } from './interest.js';
 import { ClientLimits } from './rate-limit.js';
 
@@ -17,9 +17,12 @@ export interface SentBytes {
 export class Session {
   readonly interest = new ClientInterest();
   /** Message budgets, deferred over-budget messages and strikes (see rate-limit.ts). */
-  readonly limits = new ClientLimits();
-  /** Input frames waiting for their input step (input-steps.ts). */
-  readonly inputs = new InputStream();
+  readonly limits = new ClientLimits<ClientPayload>();
+  /**
+   * Validated messages within budget, oldest first, waiting for the room's next tick, which
+   * applies them all before the simulation steps (inbox.ts `drain`).
+   */
+  readonly queue: ClientPayload[] = [];
   readonly sent: SentBytes = { patch: 0, message: 0 };
   connected = true;
   /** Round trip the client last reported (clientStats), ms; 0 until then. */
@@ -47,6 +50,7 @@ export class Session {
     this.needsWelcome = true;
     // Messages held back before a drop belong to the old connection.
     this.limits.forgetDeferred();
+    this.queue.length = 0;
     client.view = this.interest.reset();
     const raw = client.raw.bind(client);
     client.raw = (data, options, cb) => {

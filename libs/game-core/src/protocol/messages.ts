@@ -106,12 +106,35 @@ export interface InputFrame {
 }
 
 /**
+ * An {@link InputFrame} with the given fields and neutral defaults for the rest: seq 0, standing
+ * still, a zero aim (the character keeps its last aim), trigger released, no rewind, no shot. The
+ * controls start from it; the pacer stamps the seq.
+ *
+ * @example
+ * ```ts
+ * sim.setInput('p', inputFrame({ moveX: 1, aimX: 1 }));
+ * ```
+ */
+export function inputFrame(fields: Partial<InputFrame> = {}): InputFrame {
+  return { seq: 0, moveX: 0, moveY: 0, aimX: 0, aimY: 0, shoot: false, ...fields };
+}
+
+/**
  * Payload of {@link ClientMessage.input}: 1–{@link INPUT_REDUNDANCY} frames, oldest first. A lone
  * {@link InputFrame} (the older payload) is read as a one-frame message.
  */
 export interface InputMessage {
   frames: InputFrame[];
 }
+
+/**
+ * A client message by name with its payload: what the server's session queue holds once the
+ * message passed its schema (`validateClientMessage`), and what the room's tick applies.
+ */
+export type ClientPayload =
+  | { readonly type: typeof ClientMessage.input; readonly value: InputMessage }
+  | { readonly type: typeof ClientMessage.view; readonly value: ViewMessage }
+  | { readonly type: typeof ClientMessage.clientStats; readonly value: ClientStatsMessage };
 
 /** Payload of {@link ClientMessage.view}: the client's visible world size. */
 export interface ViewMessage {

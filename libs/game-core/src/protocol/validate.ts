@@ -1,5 +1,13 @@
 import * as z from 'zod/mini';
-import type { ClientStatsMessage, InputMessage, JoinOptions, ViewMessage } from './messages.js';
+import {
+  ClientMessage,
+  type ClientMessageName,
+  type ClientPayload,
+  type ClientStatsMessage,
+  type InputMessage,
+  type JoinOptions,
+  type ViewMessage,
+} from './messages.js';
 import {
   ClientStatsMessageSchema,
   InputMessageSchema,
@@ -55,4 +63,26 @@ export function validateView(message: unknown): Validated<ViewMessage> {
 /** Validates a {@link ClientStatsMessage} with {@link ClientStatsMessageSchema}. */
 export function validateClientStats(message: unknown): Validated<ClientStatsMessage> {
   return validateWith(ClientStatsMessageSchema, message);
+}
+
+/**
+ * Validates a client message of type `type` by its schema: the {@link ClientPayload} to queue, or
+ * why it was refused.
+ *
+ * @example
+ * ```ts
+ * validateClientMessage('view', { width: 1920, height: 1080 }) // { ok: true, value: { type: 'view', value: … } }
+ * ```
+ */
+export function validateClientMessage(type: ClientMessageName, message: unknown): Validated<ClientPayload> {
+  if (type === ClientMessage.input) {
+    const input = validateInput(message);
+    return input.ok ? { ok: true, value: { type, value: input.value } } : input;
+  }
+  if (type === ClientMessage.view) {
+    const view = validateView(message);
+    return view.ok ? { ok: true, value: { type, value: view.value } } : view;
+  }
+  const stats = validateClientStats(message);
+  return stats.ok ? { ok: true, value: { type, value: stats.value } } : stats;
 }

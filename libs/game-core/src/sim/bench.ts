@@ -1,3 +1,4 @@
+import { inputFrame } from '../protocol/messages.js';
 import { TEAM_DECLA, TEAM_RED } from '../rules/constants.js';
 import { Projectile } from './projectile.js';
 import { createSimulation, type Simulation } from './simulation.js';
@@ -48,11 +49,16 @@ export function buildBenchScenario(options: BenchOptions): BenchScenario {
     for (const id of humans) {
       const a = sim.rng.next() * Math.PI * 2;
       const b = sim.rng.next() * Math.PI * 2;
-      sim.setInput(id, {
-        move: { x: Math.cos(a), y: Math.sin(a) },
-        aim: { x: Math.cos(b), y: Math.sin(b) },
-        shoot: true,
-      });
+      sim.setInput(
+        id,
+        inputFrame({
+          moveX: Math.cos(a),
+          moveY: Math.sin(a),
+          aimX: Math.cos(b),
+          aimY: Math.sin(b),
+          shoot: true,
+        }),
+      );
     }
   };
   steer();

@@ -11,6 +11,7 @@ import {
   type Team,
 } from '../rules/constants.js';
 import type { BotBrain } from './brain.js';
+import { InputStream } from './input-stream.js';
 import type { Planet } from './world.js';
 
 /** One of a character's three circles, a point mass on a spring. */
@@ -67,23 +68,6 @@ export interface CharacterView {
   readonly killerId: string | null;
 }
 
-/** Input of one player, kept until replaced. */
-export interface PlayerInput {
-  /** Wanted movement direction, world axes; clamped to length 1. */
-  readonly move: { readonly x: number; readonly y: number };
-  /** Aim direction, world axes; normalised. */
-  readonly aim: { readonly x: number; readonly y: number };
-  /** Fire whenever the shot interval allows. */
-  readonly shoot: boolean;
-  /**
-   * Server tick the player's screen showed when it gave this input (its interpolation time), for
-   * lag compensation; omitted: no rewind.
-   */
-  readonly viewTick?: number | undefined;
-  /** The client's id of a shot it fired (predicted) with this input: fire once, tagged with it. */
-  readonly shot?: number | undefined;
-}
-
 /** Mutable character state owned by the simulation. */
 export class Character implements CharacterView {
   alive = false;
@@ -122,6 +106,11 @@ export class Character implements CharacterView {
   queryX = Number.POSITIVE_INFINITY;
   queryY = Number.POSITIVE_INFINITY;
   bot: BotBrain | null = null;
+  /**
+   * A human's input frames waiting for their input step (`Simulation.queueInputs`); bots never
+   * use it. Kept across a reconnection so the seq order holds.
+   */
+  readonly inputs = new InputStream();
   readonly name: string;
 
   constructor(
@@ -131,23 +120,6 @@ export class Character implements CharacterView {
     readonly isBot: boolean,
   ) {
     this.name = Array.from(name).slice(0, NAME_MAX_LENGTH).join('');
-  }
-
-  /** Sets the input, sanitising non-finite numbers and clamping lengths. */
-  setInput(input: PlayerInput): void {
-    const mx = Number.isFinite(input.move.x) ? input.move.x : 0;
-    const my = Number.isFinite(input.move.y) ? input.move.y : 0;
-    const ml = Math.hypot(mx, my);
-    this.moveX = ml > 1 ? mx / ml : mx;
-    this.moveY = ml > 1 ? my / ml : my;
-    const ax = Number.isFinite(input.aim.x) ? input.aim.x : 0;
-    const ay = Number.isFinite(input.aim.y) ? input.aim.y : 0;
-    const al = Math.hypot(ax, ay);
-    if (al > 1e-9) {
-      this.aimX = ax / al;
-      this.aimY = ay / al;
-    }
-    this.shoot = input.shoot === true;
   }
 
   /** Places the character upright (frame rotated by `angle`) at rest with its feet at (x, y). */

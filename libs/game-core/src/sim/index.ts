@@ -1,11 +1,12 @@
 export { leadAim, type Vec } from './aim.js';
 export * from './bench.js';
 export * from './bots.js';
-export { Character, type CharacterView, CircleBody, type CircleView, type PlayerInput } from './character.js';
+export { Character, type CharacterView, CircleBody, type CircleView } from './character.js';
 export { type CombatState, muzzleProjectile, stepProjectiles } from './combat.js';
 export * from './conquest.js';
 export * from './events.js';
 export * from './history.js';
+export { applyInput, type InputTarget } from './input.js';
 export * from './input-stream.js';
 export * from './interest.js';
 export { gravityAt } from './physics.js';

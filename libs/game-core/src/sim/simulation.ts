@@ -1,3 +1,4 @@
+import type { InputFrame } from '../protocol/messages.js';
 import {
   END_CARD_SECONDS,
   MAX_REWIND_MS,
@@ -11,12 +12,14 @@ import {
   WORLD_SIZE,
 } from '../rules/constants.js';
 import { BOT_NAMES, createBrain, stepBot } from './bots.js';
-import { Character, type CharacterView, type PlayerInput } from './character.js';
+import { Character, type CharacterView } from './character.js';
 import { stepProjectiles, stepShooting } from './combat.js';
 import { awardPlanetPoints, stepConquest } from './conquest.js';
 import { separateCharacters } from './contacts.js';
 import type { SimEvent } from './events.js';
 import { PoseHistory } from './history.js';
+import { applyInput } from './input.js';
+import { type InputStream, ticksPerInput } from './input-stream.js';
 import { type InterestView, type ViewCaps, type ViewRect, viewFor } from './interest.js';
 import { stepCharacter } from './physics.js';
 import { Rng } from './prng.js';
@@ -84,11 +87,6 @@ export class Simulation {
   /** Steps run so far. */
   tick = 0;
   nextProjectileId = 1;
-  /**
-   * Called at the start of every step with the tick about to run; the server applies queued input
-   * frames here, so each lands on its own input step however the elapsed time was chunked.
-   */
-  beforeStep: ((tick: number) => void) | null = null;
   /** Seconds per step. */
   readonly dt: number;
   /** Most ticks a shot is rewound (`maxRewindMs`, {@link MAX_REWIND_MS} by default). */
@@ -98,6 +96,8 @@ export class Simulation {
   private readonly stepNs: number;
   private accumulatorNs = 0;
   private readonly pointSteps: number;
+  /** Physics steps per input step: queued frames are applied on every this-many-th step. */
+  private readonly inputEvery: number;
   private botSerial = 0;
   private events: SimEvent[] = [];
   private counts: Int32Array;
@@ -120,6 +120,7 @@ export class Simulation {
     this.maxRewindTicks = Math.round((this.options.maxRewindMs / 1000) * this.options.stepHz);
     this.history = new PoseHistory(this.maxRewindTicks + 2);
     this.pointSteps = Math.max(1, Math.round(POINT_INTERVAL / this.dt));
+    this.inputEvery = ticksPerInput(this.options.stepHz);
     const worldSeed = this.rng.nextUint32();
     this.world = generateWorld(worldSeed, this.options.worldSize);
     this.counts = new Int32Array(this.world.planets.length * 2);
@@ -180,21 +181,36 @@ export class Simulation {
   }
 
   /**
-   * Sets a player's input (kept until replaced). Unknown ids and bots are ignored. With a
-   * `viewTick`, the player's shots are tested against targets as they were at that tick, at most
-   * {@link maxRewindTicks} ago.
+   * Sets a player's input now (kept until replaced), through {@link applyInput}: the client's
+   * predictor and tools call it; the server queues frames instead ({@link queueInputs}). Unknown
+   * ids and bots are ignored.
    */
-  setInput(id: string, input: PlayerInput): void {
+  setInput(id: string, frame: InputFrame): void {
     const ch = this.byId.get(id);
     if (ch === undefined || ch.isBot) return;
-    ch.setInput(input);
-    const view = input.viewTick;
-    const lag = view !== undefined && Number.isFinite(view) ? Math.round(this.tick - view) : 0;
-    ch.rewindTicks = Math.min(this.maxRewindTicks, Math.max(0, lag));
-    if (input.shot !== undefined && input.shot > 0) {
-      ch.pendingShotId = input.shot;
-      ch.shootOnce = true;
-    }
+    applyInput(ch, frame, this.tick, this.maxRewindTicks);
+  }
+
+  /**
+   * Queues a player's input frames (an `input` message's, oldest first): de-duplicated by `seq`
+   * and applied one per input step (every `ticksPerInput` steps) through {@link applyInput}, so
+   * each lands on its own input step however the elapsed time is chunked; a player whose frame has
+   * not arrived keeps its last input. Returns how many frames were new (0 for unknown ids and bots).
+   */
+  queueInputs(id: string, frames: readonly InputFrame[]): number {
+    const ch = this.byId.get(id);
+    if (ch === undefined || ch.isBot) return 0;
+    return ch.inputs.offer(frames);
+  }
+
+  /** Forgets a player's queued frames (its connection dropped); the seq order is kept. */
+  clearInputs(id: string): void {
+    this.byId.get(id)?.inputs.clear();
+  }
+
+  /** A player's input queue (read its counters in tests and tools), or undefined. */
+  inputsOf(id: string): Readonly<InputStream> | undefined {
+    return this.byId.get(id)?.inputs;
   }
 
   /** Read-only lookup. */
@@ -247,7 +263,7 @@ export class Simulation {
   /** Runs exactly one fixed step and returns its events. */
   step(): SimEvent[] {
     this.events = [];
-    this.beforeStep?.(this.tick);
+    if (this.tick % this.inputEvery === 0) this.applyQueuedInputs();
     const dt = this.dt;
     if (this.round.phase === 'ended') {
       this.round.endsIn -= dt;
@@ -258,6 +274,15 @@ export class Simulation {
     this.tick++;
     this.history.record(this.tick, this.characters);
     return this.events;
+  }
+
+  /** The input step's frame of every human whose frame arrived (the others keep their input). */
+  private applyQueuedInputs(): void {
+    for (const ch of this.characters) {
+      if (ch.isBot) continue;
+      const frame = ch.inputs.next();
+      if (frame !== null) applyInput(ch, frame, this.tick, this.maxRewindTicks);
+    }
   }
 
   private stepPlaying(dt: number): void {

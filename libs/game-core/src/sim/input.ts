@@ -1,0 +1,45 @@
+import type { InputFrame } from '../protocol/messages.js';
+
+/** What {@link applyInput} writes: the input fields of a character. */
+export interface InputTarget {
+  moveX: number;
+  moveY: number;
+  aimX: number;
+  aimY: number;
+  shoot: boolean;
+  shootOnce: boolean;
+  rewindTicks: number;
+  pendingShotId: number;
+}
+
+/**
+ * The one way an {@link InputFrame} reaches a character, used by the server's simulation at each
+ * input step (from the character's queue, `Simulation.queueInputs`) and by the client's predictor
+ * every display frame (`Simulation.setInput`). Non-finite numbers count as 0; movement is clamped
+ * to length 1; the aim is normalised, and a zero aim keeps the last one (the only place that rule
+ * lives: controls send a zero aim when they have none). With a `viewTick`, shots rewind their
+ * targets to that tick, `tick − viewTick` steps clamped to [0, `maxRewindTicks`]; a `shot` id fires
+ * once, tagged with it.
+ */
+export function applyInput(ch: InputTarget, frame: InputFrame, tick: number, maxRewindTicks: number): void {
+  const mx = Number.isFinite(frame.moveX) ? frame.moveX : 0;
+  const my = Number.isFinite(frame.moveY) ? frame.moveY : 0;
+  const ml = Math.hypot(mx, my);
+  ch.moveX = ml > 1 ? mx / ml : mx;
+  ch.moveY = ml > 1 ? my / ml : my;
+  const ax = Number.isFinite(frame.aimX) ? frame.aimX : 0;
+  const ay = Number.isFinite(frame.aimY) ? frame.aimY : 0;
+  const al = Math.hypot(ax, ay);
+  if (al > 1e-9) {
+    ch.aimX = ax / al;
+    ch.aimY = ay / al;
+  }
+  ch.shoot = frame.shoot === true;
+  const view = frame.viewTick;
+  const lag = view !== undefined && Number.isFinite(view) ? Math.round(tick - view) : 0;
+  ch.rewindTicks = Math.min(maxRewindTicks, Math.max(0, lag));
+  if (frame.shot !== undefined && frame.shot > 0) {
+    ch.pendingShotId = frame.shot;
+    ch.shootOnce = true;
+  }
+}
