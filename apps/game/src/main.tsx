@@ -5,12 +5,14 @@ import { createServices } from './app/services.js';
 import { ServicesProvider } from './app/services-context.js';
 import { installTestHook } from './app/test-hook.js';
 import './styles.css';
+import { applyPaletteToCss } from './world/palette.js';
 
 const services = createServices(
   window.location.href,
   import.meta.env['VITE_SERVER_URL'] as string | undefined,
 );
 installTestHook(services);
+applyPaletteToCss(document.documentElement.style);
 
 const root = document.getElementById('root');
 if (!root) throw new Error('decla.red: #root is missing from index.html');

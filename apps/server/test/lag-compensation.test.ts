@@ -9,6 +9,7 @@ import {
   type Projectile,
   Rng,
   type SimEvent,
+  SnapshotBuffer,
 } from '@decla-red/game-core';
 import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
 import { createGameRoom, join, place, startTestGame, type TestGame } from './helpers.js';
@@ -29,24 +30,29 @@ interface Patch {
   circles: Circle[];
 }
 
-/** The target 100 ms in the past, from the patches the fake network has delivered by `now`. */
-function view(patches: readonly Patch[], now: number): { tick: number; circles: Circle[] } | null {
-  const t = now - 100;
-  const ready = patches.filter((p) => p.at <= now);
-  if (ready.length === 0) return null;
-  let i = ready.length - 1;
-  while (i > 0 && (ready[i] as Patch).at > t) i--;
-  const a = ready[i] as Patch;
-  const b = ready[Math.min(i + 1, ready.length - 1)] as Patch;
-  const f = b === a ? 0 : Math.min(1, Math.max(0, (t - a.at) / (b.at - a.at)));
-  const mix = (x: number, y: number) => x + (y - x) * f;
-  return {
-    tick: mix(a.tick, b.tick),
-    circles: a.circles.map((c, k) => [
-      mix(c[0], b.circles[k]?.[0] ?? c[0]),
-      mix(c[1], b.circles[k]?.[1] ?? c[1]),
-      c[2],
-    ]),
+/**
+ * The shooter's screen: patches the fake network has delivered by `now` go into the game client's
+ * own interpolation (game-core's SnapshotBuffer, 100 ms in the past), which draws the target.
+ */
+function screenView(pending: Patch[]) {
+  const buffer = new SnapshotBuffer({ stepKeys: ['r0', 'r1', 'r2'] });
+  return (now: number): { tick: number; circles: Circle[] } | null => {
+    while (pending.length > 0 && (pending[0] as Patch).at <= now) {
+      const p = pending.shift() as Patch;
+      const sample: Record<string, number> = {};
+      for (const [k, [x, y, r]] of p.circles.entries()) {
+        sample[`x${k}`] = x;
+        sample[`y${k}`] = y;
+        sample[`r${k}`] = r;
+      }
+      buffer.push(p.at, new Map([['T', sample]]), p.tick);
+    }
+    const seen = buffer.sample(now, new Map()).get('T');
+    if (!seen) return null;
+    const circles = [0, 1, 2].map(
+      (k): Circle => [seen[`x${k}`] ?? 0, seen[`y${k}`] ?? 0, seen[`r${k}`] ?? 0],
+    );
+    return { tick: buffer.tickAt(now), circles };
   };
 }
 
@@ -94,6 +100,7 @@ describe('lag compensation through the room', () => {
 
     // Downlink: each patch becomes visible after its delay, in order.
     const patches: Patch[] = [];
+    const view = screenView(patches);
     let lastDown = 0;
     shooter.client.onStateChange((state) => {
       const c = state.characters.get(tid);
@@ -135,11 +142,11 @@ describe('lag compensation through the room', () => {
         const now = performance.now();
         if (now - lastLoop > 20) stalls.push(now);
         lastLoop = now;
-        const seen = view(patches, now);
+        const seen = view(now);
         const head = room.sim.byId.get(sid)?.head;
         if (seen && head && now >= nextShot && now - start < seconds * 1000) {
           nextShot = now + 250;
-          const before = view(patches, now - 50) ?? seen;
+          const before = view(now - 50) ?? seen;
           const [hx, hy] = seen.circles[0] as Circle;
           const vx = (hx - (before.circles[0]?.[0] ?? hx)) / 0.05;
           const vy = (hy - (before.circles[0]?.[1] ?? hy)) / 0.05;
@@ -156,7 +163,7 @@ describe('lag compensation through the room', () => {
             p.x += p.vx * 0.005;
             p.y += p.vy * 0.005;
           }
-          const drawn = view(patches, lastScreen);
+          const drawn = view(lastScreen);
           for (const s of shots) {
             if (s.shown || !drawn || !head) continue;
             if (Math.hypot(s.p.x - head.x, s.p.y - head.y) > 2000) continue;
@@ -174,7 +181,7 @@ describe('lag compensation through the room', () => {
         const now = performance.now();
         if (now - lastSend > 50) stalls.push(now);
         lastSend = now;
-        const seen = view(patches, now);
+        const seen = view(now);
         const frame: InputFrame = {
           seq: seq++,
           moveX: 0,

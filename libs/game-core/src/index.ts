@@ -1,3 +1,4 @@
+export * from './interpolation/index.js';
 export * from './protocol/index.js';
 export * from './rules/constants.js';
 export * from './schema/index.js';

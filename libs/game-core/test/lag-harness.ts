@@ -1,3 +1,4 @@
+import { type Sample, SnapshotBuffer } from '../src/interpolation/snapshot-buffer.js';
 import type { InputFrame } from '../src/protocol/messages.js';
 import { inputFrame } from '../src/protocol/messages.js';
 import { MAX_REWIND_MS, TEAM_DECLA, TEAM_RED } from '../src/rules/constants.js';
@@ -12,7 +13,7 @@ import { body } from './helpers.js';
 /*
  * A shooter and a target on a server simulation, the shooter's client behind a fake network
  * (in-order delivery like a WebSocket, uniform jitter). The client draws the target 100 ms in the
- * past from 20 Hz patches (stamps smoothed like the game's snapshot buffer), aims at it with lead,
+ * past from 20 Hz patches with the game client's own SnapshotBuffer, aims at it with lead,
  * and flies its own copy of each shot with game-core's projectile code to decide whether its screen
  * shows a hit. Its input stream (one frame per 25 ms, the last 3 per message, with `viewTick`)
  * goes through the server's InputStream. Deterministic for a seed.
@@ -62,40 +63,33 @@ export interface ShotOutcome {
   hiddenMs: number;
 }
 
-interface Patch {
-  stamp: number;
-  tick: number;
-  circles: Circles;
-}
-
-const INTERP_MS = 100;
 const PATCH_MS = 50;
 
 function circlesOf(sim: Simulation, id: string): Circles {
   return body(sim, id).circles.map((c) => [c.x, c.y, c.r]);
 }
 
-/** The target as drawn at client time `now`: interpolated `INTERP_MS` (+ `extraMs`) in the past. */
-function view(
-  patches: readonly Patch[],
-  now: number,
-  extraMs = 0,
-): { tick: number; circles: Circles } | null {
-  const t = now - INTERP_MS - extraMs;
-  if (patches.length === 0) return null;
-  let i = patches.length - 1;
-  while (i > 0 && (patches[i] as Patch).stamp > t) i--;
-  const a = patches[i] as Patch;
-  const b = patches[Math.min(i + 1, patches.length - 1)] as Patch;
-  const f = b === a ? 0 : Math.min(1, Math.max(0, (t - a.stamp) / (b.stamp - a.stamp)));
-  const mix = (x: number, y: number) => x + (y - x) * f;
-  return {
-    tick: mix(a.tick, b.tick),
-    circles: a.circles.map((c, k) => {
-      const d = b.circles[k] as [number, number, number];
-      return [mix(c[0], d[0]), mix(c[1], d[1]), c[2]];
-    }),
-  };
+/** The target's circles as one snapshot sample (x0, y0, r0, x1, …). */
+function sampleOf(circles: Circles): Sample {
+  const out: Record<string, number> = {};
+  circles.forEach(([x, y, r], k) => {
+    out[`x${k}`] = x;
+    out[`y${k}`] = y;
+    out[`r${k}`] = r;
+  });
+  return out;
+}
+
+/**
+ * The target as drawn at client time `now`: the game client's own interpolation (game-core's
+ * {@link SnapshotBuffer}, 100 ms in the past, jitter-smoothed stamps), `extraMs` further back.
+ */
+function view(buffer: SnapshotBuffer, now: number, extraMs = 0): { tick: number; circles: Circles } | null {
+  const t = now - extraMs;
+  const seen = buffer.sample(t, new Map()).get('T');
+  if (!seen) return null;
+  const circles: Circles = [0, 1, 2].map((k) => [seen[`x${k}`] ?? 0, seen[`y${k}`] ?? 0, seen[`r${k}`] ?? 0]);
+  return { tick: buffer.tickAt(t), circles };
 }
 
 /** Runs the scenario; one outcome per shot the server fired. */
@@ -120,7 +114,7 @@ export function runLagScenario(s: LagScenario): ShotOutcome[] {
 
   const up: { at: number; frames: InputFrame[] }[] = [];
   const down: { at: number; tick: number; circles: Circles }[] = [];
-  const patches: Patch[] = [];
+  const buffer = new SnapshotBuffer({ intervalMs: PATCH_MS, stepKeys: ['r0', 'r1', 'r2'] });
   const recent: InputFrame[] = [];
   const screenShots: { projectile: Projectile; shot: number }[] = [];
   const outcomes: { at: number; screenHit: boolean }[] = [];
@@ -160,23 +154,16 @@ export function runLagScenario(s: LagScenario): ShotOutcome[] {
       lastDown = Math.max(lastDown, now + delay());
       down.push({ at: lastDown, tick: server.tick, circles: circlesOf(server, 'T') });
     }
-    // Client: receive patches (stamps follow the 50 ms rhythm, drifting 10 % toward arrivals).
+    // Client: receive patches into the game client's snapshot buffer.
     while (down.length > 0 && (down[0]?.at ?? 0) <= now) {
       const d = down.shift() as (typeof down)[number];
-      const last = patches.at(-1);
-      let stamp = now;
-      if (last) {
-        const expected = last.stamp + PATCH_MS;
-        const drift = now - expected;
-        stamp = Math.abs(drift) > PATCH_MS * 4 ? now : Math.min(now, expected + drift * 0.1);
-      }
-      patches.push({ stamp, tick: d.tick, circles: d.circles });
+      buffer.push(now, new Map([['T', sampleOf(d.circles)]]), d.tick);
     }
     const extra = s.viewDelayMs ?? 0;
-    const seen = view(patches, now, extra);
+    const seen = view(buffer, now, extra);
     // Trigger pulled: aim at the drawn target's head, leading it by its drawn velocity.
     if (seen && nextShot < s.shots.length && now >= (s.shots[nextShot] ?? 0)) {
-      const before = view(patches, now - 50, extra) ?? seen;
+      const before = view(buffer, now - 50, extra) ?? seen;
       const head = body(server, 'S').head;
       const [hx, hy] = seen.circles[0] as [number, number, number];
       const vx = (hx - (before.circles[0]?.[0] ?? hx)) / 0.05;

@@ -1,14 +1,15 @@
-/** Strongest shot/hit in the rules (max shot strength 40). */
-const MAX_STRENGTH = 40;
+import { MAX_SHOT_STRENGTH } from '@decla-red/game-core';
+
 /** Sounds fade with distance from the view centre; silent beyond this (world units). */
 const HEARING_DISTANCE = 4000;
 
 /**
- * Gain (0–1) of a game sound: proportional to the event's strength (shot strength, hit damage),
+ * Gain (0–1) of a game sound: proportional to the event's strength (shot strength, hit damage;
+ * full at game-core's `MAX_SHOT_STRENGTH`),
  * with a floor so weak events stay audible, and fading with distance from the listener.
  */
 export function eventGain(strength: number, distance = 0): number {
-  const s = Math.min(1, Math.max(0, strength / MAX_STRENGTH));
+  const s = Math.min(1, Math.max(0, strength / MAX_SHOT_STRENGTH));
   const near = Math.max(0, 1 - Math.max(0, distance) / HEARING_DISTANCE);
   return (0.15 + 0.85 * s) * near * near;
 }

@@ -3,6 +3,7 @@ import {
   generateWorld,
   type InputFrame,
   MAX_ENERGY,
+  PHYSICS_HZ,
   type Projectile,
   type Simulation,
   type World,
@@ -24,7 +25,7 @@ export class CoreStepper implements Stepper {
   readonly state: BodyState = { x: 0, y: 0, vx: 0, vy: 0, angle: 0 };
   private fresh: { projectile: Projectile; tick: number }[] = [];
 
-  constructor(worldSeed: number, worldSize: number, team: 0 | 1, stepHz = 200) {
+  constructor(worldSeed: number, worldSize: number, team: 0 | 1, stepHz = PHYSICS_HZ) {
     // A score limit nobody reaches keeps the private round from ending.
     this.sim = createSimulation({ seed: 1, worldSize, stepHz, scoreLimit: 1e9, botCount: 0 });
     this.sim.setWorld(CoreStepper.worldFor(worldSeed, worldSize));

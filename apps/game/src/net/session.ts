@@ -8,6 +8,7 @@ import {
   type MinimapMessage,
   ROOM_NAME,
   type SimEvent,
+  SnapshotBuffer,
   type World,
 } from '@decla-red/game-core';
 import type { GameStore } from '../store/game-store.js';
@@ -20,7 +21,6 @@ import { Predictor } from './predictor.js';
 import { RemoteProjectiles } from './remote-projectiles.js';
 import { listenToRoom, type MessageTarget } from './room-listeners.js';
 import { ShotPredictor } from './shot-predictor.js';
-import { SnapshotBuffer } from './snapshot-buffer.js';
 import { characterSample, publishPatch, STEP_KEYS } from './state-reader.js';
 import { WorldModel } from './world-model.js';
 

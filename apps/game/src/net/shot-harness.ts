@@ -2,6 +2,7 @@ import {
   createSimulation,
   type InputMessage,
   inputFrame,
+  PROJECTILE_SPEED,
   Rng,
   type SimEvent,
   TEAM_DECLA,
@@ -184,7 +185,7 @@ export function runShotScenario(s: ShotScenario): ShotReport {
     }
     // Visible jumps: a drawn shot moves by its own flight (whole 5 ms steps of the private
     // simulation) between frames; anything beyond is what corrections added.
-    const flight = 2500 * (stepper.sim.tick - ticksBefore) * stepper.sim.dt;
+    const flight = PROJECTILE_SPEED * (stepper.sim.tick - ticksBefore) * stepper.sim.dt;
     const frame = emptyFrame();
     shots.draw(frame.projectiles);
     for (const p of frame.projectiles) {

@@ -1,5 +1,5 @@
+import type { Sample } from '@decla-red/game-core';
 import type { GameStore, PlayerEntry, RoundInfo, SelfInfo } from '../store/game-store.js';
-import type { Sample } from './snapshot-buffer.js';
 
 /** The fields of the schema's CharacterState this reads (structural, so tests need no Colyseus). */
 export interface CharacterEntry {

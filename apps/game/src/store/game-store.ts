@@ -1,3 +1,4 @@
+import { MAX_HEALTH, SCORE_LIMIT } from '@decla-red/game-core';
 import { createStore, type StoreApi } from 'zustand/vanilla';
 import { loadName, loadSettings, type Settings, saveName, saveSettings } from './settings.js';
 
@@ -137,13 +138,13 @@ export const INITIAL_ROUND: RoundInfo = {
   winner: -1,
   nextRoundIn: 0,
   scores: [0, 0],
-  scoreLimit: 1000,
+  scoreLimit: SCORE_LIMIT,
 };
 export const INITIAL_SELF: SelfInfo = {
   id: null,
   team: 0,
   alive: false,
-  health: 100,
+  health: MAX_HEALTH,
   respawnIn: 0,
   watching: null,
 };

@@ -1,4 +1,10 @@
-import { LAMP_RADIUS, MAX_SHOT_STRENGTH, PROJECTILE_RADIUS, planetOutline } from '@decla-red/game-core';
+import {
+  FAIR_VIEW_AREA,
+  LAMP_RADIUS,
+  MAX_SHOT_STRENGTH,
+  PROJECTILE_RADIUS,
+  planetOutline,
+} from '@decla-red/game-core';
 import { useFrame } from '@react-three/fiber';
 import { memo, useMemo, useRef, useSyncExternalStore } from 'react';
 import { Circle, CircleLight, MetaCircle, Polygon, SdfScene, useSdfLayerController } from 'react-sdf2d';
@@ -205,7 +211,7 @@ export function WorldScene({ index, onFrame, scalesRef, gi = false }: WorldScene
   return (
     <SdfScene
       gi={gi}
-      view={{ center: [0, 0], area: 1920 * 1080 * 4 }}
+      view={{ center: [0, 0], area: FAIR_VIEW_AREA }}
       canvas={{ gl: { alpha: true, antialias: false } }}
       settings={{
         // The CSS gradient behind the canvas is the sky; lights brighten it through this opacity.

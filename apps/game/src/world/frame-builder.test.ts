@@ -1,5 +1,5 @@
+import { SnapshotBuffer } from '@decla-red/game-core';
 import { describe, expect, it } from 'vitest';
-import { SnapshotBuffer } from '../net/snapshot-buffer.js';
 import { STEP_KEYS } from '../net/state-reader.js';
 import { WorldModel } from '../net/world-model.js';
 import { emptyFrame } from './frame.js';

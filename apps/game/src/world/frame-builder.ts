@@ -1,9 +1,17 @@
-import type { DirectionsMessage } from '@decla-red/game-core';
+import {
+  type DirectionsMessage,
+  FOOT_OFFSET_X,
+  FOOT_RADIUS,
+  HEAD_OFFSET_Y,
+  HEAD_RADIUS,
+  MAX_HEALTH,
+  type Sample,
+  type SnapshotBuffer,
+} from '@decla-red/game-core';
 import type { CoreStepper } from '../net/core-stepper.js';
 import type { Predictor } from '../net/predictor.js';
 import type { RemoteProjectiles } from '../net/remote-projectiles.js';
 import type { ShotPredictor } from '../net/shot-predictor.js';
-import type { Sample, SnapshotBuffer } from '../net/snapshot-buffer.js';
 import type { WorldModel } from '../net/world-model.js';
 import { FollowCamera } from './camera.js';
 import { type CharacterFrame, type Circle, type FrameState, toWorld } from './frame.js';
@@ -34,9 +42,9 @@ function remoteCharacter(id: string, s: Sample): CharacterFrame {
   const y = s['y'] ?? 0;
   const a = s['angle'] ?? 0;
   const circles: [Circle, Circle, Circle] = [
-    toWorld(x, y, a, s['c0x'] ?? 0, s['c0y'] ?? 65, 50),
-    toWorld(x, y, a, s['c1x'] ?? -20, s['c1y'] ?? 0, 20),
-    toWorld(x, y, a, s['c2x'] ?? 20, s['c2y'] ?? 0, 20),
+    toWorld(x, y, a, s['c0x'] ?? 0, s['c0y'] ?? HEAD_OFFSET_Y, HEAD_RADIUS),
+    toWorld(x, y, a, s['c1x'] ?? -FOOT_OFFSET_X, s['c1y'] ?? 0, FOOT_RADIUS),
+    toWorld(x, y, a, s['c2x'] ?? FOOT_OFFSET_X, s['c2y'] ?? 0, FOOT_RADIUS),
   ];
   const vx = s['vx'] ?? 0;
   const vy = s['vy'] ?? 0;
@@ -46,7 +54,7 @@ function remoteCharacter(id: string, s: Sample): CharacterFrame {
     team: s['team'] ?? 0,
     isSelf: false,
     alive: (s['alive'] ?? 1) > 0,
-    health: s['health'] ?? 100,
+    health: s['health'] ?? MAX_HEALTH,
     x,
     y,
     angle: a,

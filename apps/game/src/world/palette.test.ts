@@ -1,6 +1,17 @@
 import { ownerOf } from '@decla-red/game-core';
 import { describe, expect, it } from 'vitest';
-import { NEUTRAL_RGB, ownershipColor, TEAM_RGB } from './palette.js';
+import { BACKGROUND_BOTTOM, BACKGROUND_TOP, NEUTRAL_RGB, ownershipColor, TEAM_RGB } from './palette.js';
+
+describe('palette', () => {
+  it('derives its byte colours from game-core (the reference facts)', () => {
+    expect(TEAM_RGB).toEqual([
+      [0x40, 0x69, 0xa5],
+      [0xd1, 0x56, 0x52],
+    ]);
+    expect(NEUTRAL_RGB).toEqual([82, 165, 64]);
+    expect([BACKGROUND_TOP, BACKGROUND_BOTTOM]).toEqual(['rgb(90, 38, 43)', 'rgb(43, 39, 73)']);
+  });
+});
 
 describe('planet colours', () => {
   it('are neutral green near 0.5 and the team colour when fully owned', () => {

@@ -1,13 +1,21 @@
-import { NEUTRAL_BAND, TEAM_COLORS } from '@decla-red/game-core';
+import { BACKGROUND_GRADIENT, NEUTRAL_BAND, NEUTRAL_COLOR, TEAM_COLORS } from '@decla-red/game-core';
 
-/** decla.red colours (reference facts): teams, neutral planets, background gradient. */
+/** sRGB bytes of a `#rrggbb` colour. */
+export function hexRgb(hex: string): [number, number, number] {
+  const n = Number.parseInt(hex.slice(1, 7), 16);
+  return [(n >> 16) & 0xff, (n >> 8) & 0xff, n & 0xff];
+}
+
+/** Team colours as sRGB bytes, from game-core's `TEAM_COLORS` (the reference facts). */
 export const TEAM_RGB: readonly [readonly [number, number, number], readonly [number, number, number]] = [
-  [0x40, 0x69, 0xa5],
-  [0xd1, 0x56, 0x52],
+  hexRgb(TEAM_COLORS[0]),
+  hexRgb(TEAM_COLORS[1]),
 ];
-export const NEUTRAL_RGB: readonly [number, number, number] = [82, 165, 64];
-export const BACKGROUND_TOP = 'rgb(90, 38, 43)';
-export const BACKGROUND_BOTTOM = 'rgb(43, 39, 73)';
+/** Neutral planets' colour as sRGB bytes, from game-core's `NEUTRAL_COLOR`. */
+export const NEUTRAL_RGB: readonly [number, number, number] = hexRgb(NEUTRAL_COLOR);
+/** The background gradient's ends as CSS, from game-core's `BACKGROUND_GRADIENT`. */
+export const BACKGROUND_TOP = cssRgb(hexRgb(BACKGROUND_GRADIENT[0]));
+export const BACKGROUND_BOTTOM = cssRgb(hexRgb(BACKGROUND_GRADIENT[1]));
 /** Team colours as CSS, game-core's `TEAM_COLORS`. */
 export const TEAM_CSS = TEAM_COLORS;
 
@@ -30,6 +38,20 @@ export function ownershipColor(ownership: number): [number, number, number] {
   ];
 }
 
+/** CSS `rgb()` of sRGB bytes. */
 export function cssRgb(rgb: readonly number[]): string {
   return `rgb(${rgb[0]}, ${rgb[1]}, ${rgb[2]})`;
+}
+
+/**
+ * Writes the palette into the stylesheet's custom properties (`--decla`, `--red`, `--neutral`,
+ * `--bg-top`, `--bg-bottom`), so the HUD's CSS takes its colours from game-core too. Called once
+ * at start-up (main.tsx), before the first render.
+ */
+export function applyPaletteToCss(style: CSSStyleDeclaration): void {
+  style.setProperty('--decla', TEAM_CSS[0]);
+  style.setProperty('--red', TEAM_CSS[1]);
+  style.setProperty('--neutral', cssRgb(NEUTRAL_RGB));
+  style.setProperty('--bg-top', BACKGROUND_TOP);
+  style.setProperty('--bg-bottom', BACKGROUND_BOTTOM);
 }

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { angleDelta, type Sample, SnapshotBuffer } from './snapshot-buffer.js';
+import { angleDelta, type Sample, SnapshotBuffer } from '../src/interpolation/snapshot-buffer.js';
 
 const one = (x: number, y = 0, angle = 0) => new Map<string, Sample>([['a', { x, y, angle }]]);
 

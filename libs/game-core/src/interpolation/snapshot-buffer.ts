@@ -1,5 +1,7 @@
 /**
- * Snapshot buffer for remote entities: state patches are stamped on arrival, their arrival jitter is
+ * Snapshot buffer for remote entities (the one interpolation: the game client draws other players
+ * with it, and both lag-compensation harnesses, game-core's and the server room's, draw their target
+ * with it): state patches are stamped on arrival, their arrival jitter is
  * smoothed, and entities are drawn `delayMs` in the past by interpolating between the two snapshots
  * around that moment. Pure (no Colyseus, no DOM) so it can be tested with synthetic latency.
  */

@@ -1,0 +1,1 @@
+export * from './snapshot-buffer.js';
