@@ -78,12 +78,29 @@ export type Field2 = (x: number, y: number) => number;
 
 /**
  * Unit normal (gradient direction) of a field at (x, y) by central differences with step eps,
- * written into `out` (returned). Falls back to (0, 1) where the gradient vanishes.
+ * written into `out` (returned). Falls back to (0, 1) where the gradient vanishes. The one SDF
+ * normal of game-core: {@link sdfNormalWith} is the same for a field that takes a context (the
+ * physics' planets, without a closure per call).
  */
 export function sdfNormal(field: Field2, x: number, y: number, eps: number, out: Vec2): Vec2 {
-  const gx = field(x + eps, y) - field(x - eps, y);
-  const gy = field(x, y + eps) - field(x, y - eps);
-  const len = Math.hypot(gx, gy);
+  return sdfNormalWith(callField, field, x, y, eps, out);
+}
+
+/** A field evaluated with a context, e.g. `(planets, x, y) => planetsSdf(planets, planets.length, x, y)`. */
+export type FieldWith<C> = (context: C, x: number, y: number) => number;
+
+/** {@link sdfNormal} of `field(context, ·, ·)`. */
+export function sdfNormalWith<C>(
+  field: FieldWith<C>,
+  context: C,
+  x: number,
+  y: number,
+  eps: number,
+  out: Vec2,
+): Vec2 {
+  const gx = field(context, x + eps, y) - field(context, x - eps, y);
+  const gy = field(context, x, y + eps) - field(context, x, y - eps);
+  const len = Math.sqrt(gx * gx + gy * gy);
   if (len < 1e-12) {
     out.x = 0;
     out.y = 1;
@@ -93,6 +110,8 @@ export function sdfNormal(field: Field2, x: number, y: number, eps: number, out:
   }
   return out;
 }
+
+const callField: FieldWith<Field2> = (field, x, y) => field(x, y);
 
 /** Bounding box of interleaved coordinates grown by `pad`. */
 export function aabbOf(xy: ArrayLike<number>, pad = 0): Aabb {

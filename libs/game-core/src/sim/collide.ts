@@ -1,3 +1,4 @@
+import { type FieldWith, sdfNormalWith } from '../sdf/shapes.js';
 import type { World } from './world.js';
 import { type Planet, planetsSdf } from './world.js';
 
@@ -44,19 +45,15 @@ export function refreshNearby(world: World, obj: NearbyCache): void {
   world.planetIndex.query(obj.x - NEAR_BOX, obj.y - NEAR_BOX, obj.x + NEAR_BOX, obj.y + NEAR_BOX, obj.nearby);
 }
 
-/** Unit normal of the planets' field at (x, y) by central differences, into `out.nx/ny`. */
+const planetsField: FieldWith<readonly Planet[]> = (planets, x, y) =>
+  planetsSdf(planets, planets.length, x, y);
+const normal = { x: 0, y: 1 };
+
+/** Unit normal of the planets' field at (x, y) (game-core's one `sdfNormalWith`), into `out.nx/ny`. */
 export function fieldNormal(planets: readonly Planet[], x: number, y: number, out: TraceResult): void {
-  const n = planets.length;
-  const gx = planetsSdf(planets, n, x + NORMAL_EPS, y) - planetsSdf(planets, n, x - NORMAL_EPS, y);
-  const gy = planetsSdf(planets, n, x, y + NORMAL_EPS) - planetsSdf(planets, n, x, y - NORMAL_EPS);
-  const len = Math.sqrt(gx * gx + gy * gy);
-  if (len < 1e-12) {
-    out.nx = 0;
-    out.ny = 1;
-  } else {
-    out.nx = gx / len;
-    out.ny = gy / len;
-  }
+  sdfNormalWith(planetsField, planets, x, y, NORMAL_EPS, normal);
+  out.nx = normal.x;
+  out.ny = normal.y;
 }
 
 /**
