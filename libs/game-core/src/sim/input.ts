@@ -1,4 +1,5 @@
 import type { InputFrame } from '../protocol/messages.js';
+import type { InputStream } from './input-stream.js';
 
 /** What {@link applyInput} writes: the input fields of a character. */
 export interface InputTarget {
@@ -41,5 +42,21 @@ export function applyInput(ch: InputTarget, frame: InputFrame, tick: number, max
   if (frame.shot !== undefined && frame.shot > 0) {
     ch.pendingShotId = frame.shot;
     ch.shootOnce = true;
+  }
+}
+
+/**
+ * An input step: the next queued frame of every human whose frame arrived, applied with
+ * {@link applyInput} (the others keep their last input). Bots have no queue.
+ */
+export function applyQueuedInputs(
+  characters: readonly (InputTarget & { readonly isBot: boolean; readonly inputs: InputStream })[],
+  tick: number,
+  maxRewindTicks: number,
+): void {
+  for (const ch of characters) {
+    if (ch.isBot) continue;
+    const frame = ch.inputs.next();
+    if (frame !== null) applyInput(ch, frame, tick, maxRewindTicks);
   }
 }

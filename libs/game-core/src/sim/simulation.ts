@@ -1,74 +1,22 @@
 import type { InputFrame } from '../protocol/messages.js';
-import {
-  END_CARD_SECONDS,
-  MAX_REWIND_MS,
-  PHYSICS_HZ,
-  POINT_INTERVAL,
-  RESPAWN_SECONDS,
-  SCORE_LIMIT,
-  TEAM_DECLA,
-  TEAM_RED,
-  type Team,
-  WORLD_SIZE,
-} from '../rules/constants.js';
-import { BOT_NAMES, createBrain, stepBot } from './bots.js';
+import { MAX_REWIND_MS, POINT_INTERVAL, type Team } from '../rules/constants.js';
+import { BOT_NAMES, createBrain } from './bots.js';
 import { Character, type CharacterView } from './character.js';
-import { stepProjectiles, stepShooting } from './combat.js';
-import { awardPlanetPoints, stepConquest } from './conquest.js';
-import { separateCharacters } from './contacts.js';
 import type { SimEvent } from './events.js';
 import { PoseHistory } from './history.js';
-import { applyInput } from './input.js';
+import { applyInput, applyQueuedInputs } from './input.js';
 import { type InputStream, ticksPerInput } from './input-stream.js';
 import { type InterestView, type ViewCaps, type ViewRect, viewFor } from './interest.js';
-import { stepCharacter } from './physics.js';
 import { Rng } from './prng.js';
 import type { Projectile, ProjectileView } from './projectile.js';
 import { fillBots, joinHuman, leaveHuman, smallerTeam } from './roster.js';
+import { type RoundState, resetRound, resolveOptions, type SimulationOptions } from './round.js';
 import { spawnRoundStart } from './round-start.js';
 import { spawnCharacter } from './spawn.js';
+import { stepPlaying } from './step.js';
 import { generateWorld, type World } from './world.js';
 
-/** Options of {@link createSimulation}; every field has a decla.red default. */
-export interface SimulationOptions {
-  /** World and gameplay seed (uint32). @defaultValue 1 */
-  seed?: number;
-  /** Radius of the generated disc. @defaultValue 8000 */
-  worldSize?: number;
-  /** @defaultValue 1000 */
-  scoreLimit?: number;
-  /** Fixed physics rate. @defaultValue 200 */
-  stepHz?: number;
-  /** Bots kept in the room when no human plays; each human replaces one. @defaultValue 0 */
-  botCount?: number;
-  /** @defaultValue 6 */
-  endCardSeconds?: number;
-  /** @defaultValue 5 */
-  respawnSeconds?: number;
-  /**
-   * Longest stretch one `advance` call catches up; time beyond it is dropped so a stalled server
-   * does not spiral into ever longer catch-ups. Below it, chunking never changes results.
-   * The server should pass e.g. 1000; tests and tools advance long stretches at once.
-   * @defaultValue Infinity (no limit)
-   */
-  maxCatchUpMs?: number;
-  /**
-   * Longest rewind of a lag-compensated shot (its shooter's view age is clamped to this). Tests
-   * raise it to show what an unbounded rewind would allow. @defaultValue {@link MAX_REWIND_MS}
-   */
-  maxRewindMs?: number;
-}
-
-/** Round progress. */
-export interface RoundState {
-  number: number;
-  phase: 'playing' | 'ended';
-  winner: Team | -1;
-  /** Seconds left on the end card. */
-  endsIn: number;
-  /** Seed of the current world. */
-  seed: number;
-}
+export type { RoundState, SimulationOptions } from './round.js';
 
 /**
  * The deterministic decla.red simulation: same options and same input sequence (at the same
@@ -99,21 +47,13 @@ export class Simulation {
   /** Physics steps per input step: queued frames are applied on every this-many-th step. */
   private readonly inputEvery: number;
   private botSerial = 0;
+  /** False while the constructor adds the first bots, which the round start places. */
+  private spawnOnAdd = true;
   private events: SimEvent[] = [];
   private counts: Int32Array;
 
   constructor(options: SimulationOptions = {}) {
-    this.options = {
-      seed: (options.seed ?? 1) >>> 0,
-      worldSize: options.worldSize ?? WORLD_SIZE,
-      scoreLimit: options.scoreLimit ?? SCORE_LIMIT,
-      stepHz: options.stepHz ?? PHYSICS_HZ,
-      botCount: options.botCount ?? 0,
-      endCardSeconds: options.endCardSeconds ?? END_CARD_SECONDS,
-      respawnSeconds: options.respawnSeconds ?? RESPAWN_SECONDS,
-      maxCatchUpMs: options.maxCatchUpMs ?? Number.POSITIVE_INFINITY,
-      maxRewindMs: options.maxRewindMs ?? MAX_REWIND_MS,
-    };
+    this.options = resolveOptions(options);
     this.rng = new Rng(this.options.seed);
     this.stepNs = Math.round(1e9 / this.options.stepHz);
     this.dt = this.stepNs / 1e9;
@@ -125,8 +65,11 @@ export class Simulation {
     this.world = generateWorld(worldSeed, this.options.worldSize);
     this.counts = new Int32Array(this.world.planets.length * 2);
     this.round = { number: 1, phase: 'playing', winner: -1, endsIn: 0, seed: worldSeed };
+    // The first round starts like every other: teams spread over their halves (sim/round-start.ts);
+    // the bots are placed by that rule only, not first by the respawn rule as well.
+    this.spawnOnAdd = false;
     fillBots(this);
-    // The first round starts like every other: teams spread over their halves (sim/round-start.ts).
+    this.spawnOnAdd = true;
     spawnRoundStart(this);
   }
 
@@ -142,7 +85,7 @@ export class Simulation {
     if (isBot) ch.bot = createBrain(this);
     this.characters.push(ch);
     this.byId.set(id, ch);
-    spawnCharacter(this, ch);
+    if (this.spawnOnAdd) spawnCharacter(this, ch);
     return ch;
   }
 
@@ -263,51 +206,17 @@ export class Simulation {
   /** Runs exactly one fixed step and returns its events. */
   step(): SimEvent[] {
     this.events = [];
-    if (this.tick % this.inputEvery === 0) this.applyQueuedInputs();
+    if (this.tick % this.inputEvery === 0) applyQueuedInputs(this.characters, this.tick, this.maxRewindTicks);
     const dt = this.dt;
     if (this.round.phase === 'ended') {
       this.round.endsIn -= dt;
       if (this.round.endsIn <= 0) this.startRound();
     } else {
-      this.stepPlaying(dt);
+      stepPlaying(this, dt, this.counts, (this.tick + 1) % this.pointSteps === 0);
     }
     this.tick++;
     this.history.record(this.tick, this.characters);
     return this.events;
-  }
-
-  /** The input step's frame of every human whose frame arrived (the others keep their input). */
-  private applyQueuedInputs(): void {
-    for (const ch of this.characters) {
-      if (ch.isBot) continue;
-      const frame = ch.inputs.next();
-      if (frame !== null) applyInput(ch, frame, this.tick, this.maxRewindTicks);
-    }
-  }
-
-  private stepPlaying(dt: number): void {
-    for (const ch of this.characters) if (ch.bot !== null) stepBot(this, ch, dt);
-    for (const ch of this.characters) {
-      if (ch.alive) {
-        stepCharacter(this.world, ch, dt);
-        stepShooting(this, ch, dt);
-      } else {
-        ch.respawnIn -= dt;
-        if (ch.respawnIn <= 0) spawnCharacter(this, ch);
-      }
-    }
-    separateCharacters(this.characters);
-    stepProjectiles(this, dt);
-    stepConquest(this, dt, this.counts);
-    if ((this.tick + 1) % this.pointSteps === 0) awardPlanetPoints(this);
-    const limit = this.options.scoreLimit;
-    if (this.scores[TEAM_DECLA] >= limit || this.scores[TEAM_RED] >= limit) {
-      const winner = this.scores[TEAM_RED] > this.scores[TEAM_DECLA] ? TEAM_RED : TEAM_DECLA;
-      this.round.phase = 'ended';
-      this.round.winner = winner;
-      this.round.endsIn = this.options.endCardSeconds;
-      this.emit({ type: 'roundEnd', tick: this.tick, winner, scores: [this.scores[0], this.scores[1]] });
-    }
   }
 
   /** New world, scores and statistics reset, everyone spawned spread over their team's half. */
@@ -316,23 +225,7 @@ export class Simulation {
     this.world = generateWorld(seed, this.options.worldSize);
     this.counts = new Int32Array(this.world.planets.length * 2);
     this.projectiles.length = 0;
-    this.scores[0] = 0;
-    this.scores[1] = 0;
-    this.round.number++;
-    this.round.phase = 'playing';
-    this.round.winner = -1;
-    this.round.endsIn = 0;
-    this.round.seed = seed;
-    this.emit({ type: 'roundStart', tick: this.tick, round: this.round.number, seed });
-    for (const ch of this.characters) {
-      ch.kills = 0;
-      ch.deaths = 0;
-      ch.captures = 0;
-      ch.alive = false;
-      ch.nearby.length = 0;
-      if (ch.bot !== null) ch.bot = createBrain(this);
-    }
-    spawnRoundStart(this);
+    resetRound(this, seed);
   }
 }
 
