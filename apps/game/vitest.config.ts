@@ -6,7 +6,7 @@ export default defineProject({
   plugins: [react()],
   resolve: { conditions: ['source'] },
   test: {
-    include: ['src/**/*.test.ts', 'src/**/*.test.tsx'],
+    include: ['src/**/*.test.ts', 'src/**/*.test.tsx', 'test/**/*.test.ts'],
     environment: 'jsdom',
   },
 });

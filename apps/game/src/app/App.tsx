@@ -1,5 +1,5 @@
-import { GameScreen } from '../game/GameScreen.js';
 import { Lobby } from '../lobby/Lobby.js';
+import { GameScreen } from '../screen/GameScreen.js';
 import { useGameStore } from '../store/context.js';
 
 /** Landing page or game, by the store's screen. */

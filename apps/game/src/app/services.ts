@@ -1,6 +1,6 @@
 import { SoundEngine } from '../audio/sound-engine.js';
+import { GameSession } from '../connection/session.js';
 import { resolveServerUrl } from '../lobby/server-url.js';
-import { GameSession } from '../net/session.js';
 import { createGameStore, type GameStore } from '../store/game-store.js';
 
 /** Long-lived objects of the client (one per page), shared through React context. */

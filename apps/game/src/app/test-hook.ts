@@ -1,4 +1,4 @@
-import type { FrameState } from '../world/frame.js';
+import type { FrameState } from '../frame/frame.js';
 import type { Services } from './services.js';
 
 /** Frame statistics the game screen records for tests and the benchmark. */

@@ -2,11 +2,11 @@
 import { act, render, screen, within } from '@testing-library/react';
 import { Profiler } from 'react';
 import { describe, expect, it } from 'vitest';
-import { leaveMessage } from '../net/leave-message.js';
-import { playersRecord } from '../net/state-reader.js';
+import { leaveMessage } from '../connection/leave-message.js';
+import { emptyFrame } from '../frame/frame.js';
+import { playersRecord } from '../mirror/state-reader.js';
 import { StoreProvider } from '../store/context.js';
 import { createGameStore } from '../store/game-store.js';
-import { emptyFrame } from '../world/frame.js';
 import { Announcements } from './Announcements.js';
 import { ConnectionBanner } from './ConnectionBanner.js';
 import { KillFeed } from './KillFeed.js';

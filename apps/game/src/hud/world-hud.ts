@@ -1,7 +1,7 @@
 import { ownerOf } from '@decla-red/game-core';
+import { worldToScreen } from '../frame/camera.js';
+import type { FrameState } from '../frame/frame.js';
 import type { PlayerEntry, PointPopup } from '../store/game-store.js';
-import { worldToScreen } from '../world/camera.js';
-import type { FrameState } from '../world/frame.js';
 import { TEAM_CSS } from '../world/palette.js';
 
 /** How long a "+1" floats, ms. */

@@ -1,5 +1,5 @@
 import { beforeEach, describe, expect, it } from 'vitest';
-import { playersRecord, roundInfo, sameRound } from '../net/state-reader.js';
+import { playersRecord, roundInfo, sameRound } from '../mirror/state-reader.js';
 import { createGameStore } from './game-store.js';
 
 describe('store', () => {

@@ -16,7 +16,7 @@ import type {
   Polygon as PolygonShape,
 } from 'three-sdf2d';
 import { renderStats } from '../app/test-hook.js';
-import type { FrameState, ProjectileFrame } from './frame.js';
+import type { FrameState, ProjectileFrame } from '../frame/frame.js';
 import { ownershipColor, TEAM_CSS } from './palette.js';
 import type { SceneIndex } from './scene-index.js';
 

@@ -1,4 +1,4 @@
-import type { CharacterFrame, FrameState, PlanetFrame } from './frame.js';
+import type { CharacterFrame, FrameState, PlanetFrame } from '../frame/frame.js';
 
 type Listener = () => void;
 

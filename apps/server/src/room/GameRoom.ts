@@ -62,7 +62,6 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
   private sync!: StateSync;
   /** What the per-client patch work reads (clients.ts). */
   private ctx!: ClientsContext;
-  /** What the message handlers and the tick's drain read (inbox.ts). */
   private inbox!: InboxContext;
   private readonly sessions = new Map<string, Session>();
   private pending: SimEvent[] = [];
@@ -202,14 +201,11 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
   }
 
   /**
-   * The fixed tick, as in Colyseus' fixed-tick template: drain every session's validated messages
-   * (inbox.ts: input frames join the simulation's input queues), run the fixed steps due after
-   * `deltaMs` of wall time (`sim.advance`), keep their events for the next patch
-   * ({@link onBeforePatch}, at the patch rate). Paused while nobody is connected.
+   * The fixed tick: drain every session's validated messages (inbox.ts), run the steps due after
+   * `deltaMs` (`sim.advance`), keep their events for the patch. Paused while nobody is connected.
    */
   private tick(deltaMs: number): void {
-    // Nothing accumulates while paused: the world resumes where it stopped.
-    if (this.sessions.size === 0) return;
+    if (this.sessions.size === 0) return; // nothing accumulates: the world resumes where it stopped
     const now = Date.now();
     for (const session of this.sessions.values()) if (session.connected) drain(this.inbox, session, now);
     const events = this.stepClock.run(this.sim, deltaMs, this.metrics);

@@ -1,6 +1,6 @@
 import { createSimulation, type InputFrame, inputFrame, Rng, TEAM_DECLA } from '@decla-red/game-core';
-import { CoreStepper } from './core-stepper.js';
-import { Predictor, type PredictorOptions } from './predictor.js';
+import { CoreStepper } from '../src/prediction/core-stepper.js';
+import { Predictor, type PredictorOptions } from '../src/prediction/predictor.js';
 
 /** Options of {@link runLatencyScenario}. */
 export interface LatencyScenario {

@@ -2,11 +2,11 @@ import type { Services } from '../app/services.js';
 import { renderStats } from '../app/test-hook.js';
 import { playEvents } from '../audio/game-feedback.js';
 import { InputController } from '../controls/input-controller.js';
+import { fairView, worldToScreen } from '../frame/camera.js';
+import type { FrameState } from '../frame/frame.js';
 import { MinimapView } from '../hud/minimap.js';
 import { WorldHud } from '../hud/world-hud.js';
 import { KILL_FEED_MS } from '../store/game-store.js';
-import { fairView, worldToScreen } from '../world/camera.js';
-import type { FrameState } from '../world/frame.js';
 import type { SceneIndex } from '../world/scene-index.js';
 import { drawOverlay } from './overlay.js';
 

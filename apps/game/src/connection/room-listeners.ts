@@ -7,8 +7,8 @@ import {
   type SimEvent,
   type WelcomeMessage,
 } from '@decla-red/game-core';
+import type { ShotPredictor } from '../prediction/shot-predictor.js';
 import type { GameStore } from '../store/game-store.js';
-import type { ShotPredictor } from './shot-predictor.js';
 
 /** What the room's messages change in a session (a `GameSession`). */
 export interface MessageTarget {

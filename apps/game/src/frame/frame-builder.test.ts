@@ -1,7 +1,7 @@
 import { SnapshotBuffer } from '@decla-red/game-core';
 import { describe, expect, it } from 'vitest';
-import { STEP_KEYS } from '../net/state-reader.js';
-import { WorldModel } from '../net/world-model.js';
+import { STEP_KEYS } from '../mirror/state-reader.js';
+import { WorldModel } from '../mirror/world-model.js';
 import { emptyFrame } from './frame.js';
 import { buildFrame, type FrameSource } from './frame-builder.js';
 

@@ -7,11 +7,11 @@ import {
   type SimEvent,
   TEAM_DECLA,
 } from '@decla-red/game-core';
-import { emptyFrame, type ProjectileFrame } from '../world/frame.js';
-import { CoreStepper } from './core-stepper.js';
-import { InputPacer } from './pacing.js';
-import { Predictor } from './predictor.js';
-import { type ServerProjectile, ShotPredictor } from './shot-predictor.js';
+import { InputPacer } from '../src/connection/pacing.js';
+import { emptyFrame, type ProjectileFrame } from '../src/frame/frame.js';
+import { CoreStepper } from '../src/prediction/core-stepper.js';
+import { Predictor } from '../src/prediction/predictor.js';
+import { type ServerProjectile, ShotPredictor } from '../src/prediction/shot-predictor.js';
 
 /** Options of {@link runShotScenario}. */
 export interface ShotScenario {

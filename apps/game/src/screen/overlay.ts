@@ -1,6 +1,6 @@
 import type { TouchJoystick } from '../controls/joystick.js';
-import { pixelsPerUnit, worldToScreen } from '../world/camera.js';
-import type { FrameState } from '../world/frame.js';
+import { pixelsPerUnit, worldToScreen } from '../frame/camera.js';
+import type { FrameState } from '../frame/frame.js';
 
 /**
  * 2D overlay over the SDF canvas: eyes on every head (an SDF union would hide them inside the

@@ -1,6 +1,6 @@
 import { Projectile } from '@decla-red/game-core';
 import { describe, expect, it } from 'vitest';
-import type { ProjectileFrame } from '../world/frame.js';
+import type { ProjectileFrame } from '../frame/frame.js';
 import { Predictor, type Stepper } from './predictor.js';
 import { ShotPredictor } from './shot-predictor.js';
 

@@ -11,18 +11,18 @@ import {
   SnapshotBuffer,
   type World,
 } from '@decla-red/game-core';
+import { emptyFrame, type FrameState } from '../frame/frame.js';
+import { buildFrame } from '../frame/frame-builder.js';
+import { RemoteProjectiles } from '../mirror/remote-projectiles.js';
+import { characterSample, publishPatch, STEP_KEYS } from '../mirror/state-reader.js';
+import { WorldModel } from '../mirror/world-model.js';
+import { CoreStepper } from '../prediction/core-stepper.js';
+import { Predictor } from '../prediction/predictor.js';
+import { ShotPredictor } from '../prediction/shot-predictor.js';
 import type { GameStore } from '../store/game-store.js';
-import { emptyFrame, type FrameState } from '../world/frame.js';
-import { buildFrame } from '../world/frame-builder.js';
-import { CoreStepper } from './core-stepper.js';
 import { leaveMessage } from './leave-message.js';
 import { InputPacer, ViewDebouncer } from './pacing.js';
-import { Predictor } from './predictor.js';
-import { RemoteProjectiles } from './remote-projectiles.js';
 import { listenToRoom, type MessageTarget } from './room-listeners.js';
-import { ShotPredictor } from './shot-predictor.js';
-import { characterSample, publishPatch, STEP_KEYS } from './state-reader.js';
-import { WorldModel } from './world-model.js';
 
 /** Aim drawn before the first prediction. */
 const DEFAULT_AIM = { x: 1, y: 0 } as const;

@@ -1,5 +1,5 @@
 import type { Projectile, ShotEvent, SimEvent } from '@decla-red/game-core';
-import type { ProjectileFrame } from '../world/frame.js';
+import type { ProjectileFrame } from '../frame/frame.js';
 import { EnergyReconciler } from './energy-reconciler.js';
 import type { DrawnOffset, OwnShot, ServerProjectile, ShotSource } from './shot-types.js';
 

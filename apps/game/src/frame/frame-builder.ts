@@ -8,11 +8,11 @@ import {
   type Sample,
   type SnapshotBuffer,
 } from '@decla-red/game-core';
-import type { CoreStepper } from '../net/core-stepper.js';
-import type { Predictor } from '../net/predictor.js';
-import type { RemoteProjectiles } from '../net/remote-projectiles.js';
-import type { ShotPredictor } from '../net/shot-predictor.js';
-import type { WorldModel } from '../net/world-model.js';
+import type { RemoteProjectiles } from '../mirror/remote-projectiles.js';
+import type { WorldModel } from '../mirror/world-model.js';
+import type { CoreStepper } from '../prediction/core-stepper.js';
+import type { Predictor } from '../prediction/predictor.js';
+import type { ShotPredictor } from '../prediction/shot-predictor.js';
 import { FollowCamera } from './camera.js';
 import { type CharacterFrame, type Circle, type FrameState, toWorld } from './frame.js';
 

@@ -7,7 +7,7 @@ import {
   stepProjectiles,
   type World,
 } from '@decla-red/game-core';
-import type { ProjectileFrame } from '../world/frame.js';
+import type { ProjectileFrame } from '../frame/frame.js';
 
 /*
  * Other players' projectiles, flown on the client. The server writes a projectile's position only

@@ -10,7 +10,7 @@ import {
   stepProjectiles,
 } from '@decla-red/game-core';
 import { describe, expect, it } from 'vitest';
-import type { ProjectileFrame } from '../world/frame.js';
+import type { ProjectileFrame } from '../frame/frame.js';
 import { type RemoteProjectileEntry, RemoteProjectiles } from './remote-projectiles.js';
 
 /*
