@@ -1,9 +1,8 @@
 import { EventEmitter } from 'node:events';
 import type { Client } from '@colyseus/core';
-import { MAX_REWIND_MS } from '@decla-red/game-core';
+import { acceptRewind, applyInput, inputFrame, MAX_REWIND_MS } from '@decla-red/game-core';
 import { describe, expect, it } from 'vitest';
 import { LatencyEstimate, MIN_MARGIN_MS, VIEW_DELAY_MS } from '../src/room/latency-estimate.js';
-import { acceptRewind } from '../src/room/rewind-clamp.js';
 
 describe('rewind clamp (pure)', () => {
   it('keeps a claim inside [estimate ± margin] and the bound, replaces one outside by the estimate', () => {
@@ -34,21 +33,26 @@ describe('latency estimate', () => {
     expect(jittery.marginMs).toBeGreaterThan(MIN_MARGIN_MS + 100);
   });
 
-  it('turns a claimed viewTick into the accepted one and counts the clamped claims', () => {
-    let clamped = 0;
-    const estimate = new LatencyEstimate(() => clamped++);
-    // No measurement yet: the claim passes (the simulation bounds it).
-    expect(estimate.acceptViewTick(950, 1000, 200)).toBe(950);
+  it('gives the simulation a window that replaces a claim outside it and counts it', () => {
+    const estimate = new LatencyEstimate();
+    expect(estimate.window).toBeNull(); // no measurement yet: only the hard bound
     for (let i = 0; i < 20; i++) estimate.add(2);
-    // 50 ticks at 200 Hz = 250 ms claimed, ~114.5 ms expected.
-    const accepted = estimate.acceptViewTick(950, 1000, 200) as number;
-    expect((1000 - accepted) * 5).toBeCloseTo(2 + VIEW_DELAY_MS + 12.5, 0);
-    expect((1000 - accepted) * 5).toBeLessThan(MAX_REWIND_MS);
-    expect(clamped).toBe(1);
+    const ch = {
+      ...inputFrame(),
+      shootOnce: false,
+      rewindTicks: 0,
+      pendingShotId: 0,
+      rewindWindow: estimate.window,
+    };
+    // 50 ticks at 200 Hz = 250 ms claimed by a 2 ms client, ~114.5 ms expected.
+    expect(applyInput(ch, inputFrame({ viewTick: 950 }), 1000, 50, 5)).toBe(true);
+    expect(ch.rewindTicks * 5).toBeCloseTo(2 + VIEW_DELAY_MS + 12.5, -1);
+    expect(ch.rewindTicks * 5).toBeLessThan(MAX_REWIND_MS);
     // An honest claim (~115 ms = 23 ticks) passes unchanged.
-    expect(estimate.acceptViewTick(977, 1000, 200)).toBe(977);
-    expect(estimate.acceptViewTick(undefined, 1000, 200)).toBeUndefined();
-    expect(clamped).toBe(1);
+    expect(applyInput(ch, inputFrame({ viewTick: 977 }), 1000, 50, 5)).toBe(false);
+    expect(ch.rewindTicks).toBe(23);
+    expect(applyInput(ch, inputFrame(), 1000, 50, 5)).toBe(false);
+    expect(ch.rewindTicks).toBe(0);
   });
 
   it('measures with its own ping frames, ignoring pongs it did not ask for', () => {

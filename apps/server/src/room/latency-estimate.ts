@@ -1,6 +1,5 @@
 import type { Client } from '@colyseus/core';
-import { MAX_REWIND_MS } from '@decla-red/game-core';
-import { acceptRewind } from './rewind-clamp.js';
+import type { RewindWindow } from '@decla-red/game-core';
 
 /**
  * How far in the past the game client draws other players (its SnapshotBuffer's `delayMs`): a
@@ -41,8 +40,6 @@ export class LatencyEstimate {
   private seq = 0;
   private detach: (() => void) | null = null;
 
-  constructor(private readonly onClamped: () => void = () => {}) {}
-
   /** Adds one round-trip sample, ms. */
   add(rttMs: number): void {
     if (!Number.isFinite(rttMs) || rttMs < 0) return;
@@ -67,21 +64,11 @@ export class LatencyEstimate {
   }
 
   /**
-   * The `viewTick` a frame's shots get at server tick `tick`: the claim when it lies within the
-   * measured window, else the tick the estimate gives (counted by `onClamped`). Before the first
-   * pong the claim is only bounded by `MAX_REWIND_MS` (the simulation does that).
+   * The window the simulation checks this client's claimed view ages against
+   * (`Simulation.setRewindWindow`), or null before the first pong.
    */
-  acceptViewTick(viewTick: number | undefined, tick: number, stepHz: number): number | undefined {
-    if (viewTick === undefined || !Number.isFinite(viewTick) || this.samples === 0) return viewTick;
-    const msPerTick = 1000 / stepHz;
-    const accepted = acceptRewind(
-      (tick - viewTick) * msPerTick,
-      this.expectedViewAgeMs,
-      this.marginMs,
-      MAX_REWIND_MS,
-    );
-    if (accepted.outside) this.onClamped();
-    return tick - accepted.ms / msPerTick;
+  get window(): RewindWindow | null {
+    return this.samples === 0 ? null : { expectedMs: this.expectedViewAgeMs, marginMs: this.marginMs };
   }
 
   /** Starts pinging a (new) connection; the previous one's listener is dropped. */

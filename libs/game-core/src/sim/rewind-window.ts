@@ -43,3 +43,15 @@ export function acceptRewind(
   if (!inside) return { ms: estimate, outside: true };
   return { ms: Math.min(bound, Math.max(0, claimedMs)), outside: false };
 }
+
+/**
+ * The view ages the server expects of one player's shots, set by the room from its own latency
+ * measurement (`Simulation.setRewindWindow`). Without one, a claim is only bounded by
+ * `maxRewindMs`.
+ */
+export interface RewindWindow {
+  /** The view age the server expects, ms (measured RTT + the client's interpolation delay). */
+  expectedMs: number;
+  /** How far an honest claim may stray from it, ms. */
+  marginMs: number;
+}
