@@ -134,7 +134,17 @@ const modelP95 = (size: number, profile: BandwidthProfile, phase = 'steady') =>
 // Joins and leaves of hundreds of bench clients are not what is measured: warnings only.
 setServerLogger(createLogger({ level: 'warn', format: 'json' }));
 // Hundreds of clients from one address and a room count past the public defaults: capacity, not limits.
-const game = createGameServer({ room: { seed: 1 }, ops: { maxSocketsPerIp: 1000, maxRooms: 256 } });
+const game = createGameServer({
+  room: { seed: 1 },
+  ops: {
+    maxSocketsPerIp: 1000,
+    maxRooms: 256,
+    matchmakeRate: 1000,
+    matchmakeBurst: 10_000,
+    maxPrivateRoomsPerIp: 256,
+    maxStreamsPerIp: 10_000,
+  },
+});
 // 32 humans + 32 bots: botCount 64 keeps max(0, 64 − humans) bots.
 // The historical row keeps decla.red's 8000 world (rooms of 64 now get a bigger one by default).
 game.server.define('bench-64', GameRoom, {

@@ -40,6 +40,10 @@ async function main(argv: string[]): Promise<void> {
   });
   setServerLogger(logger);
   installProcessGuard(logger);
+  if (argv.some((arg) => arg === '--metrics-token' || arg.startsWith('--metrics-token='))) {
+    // Every local user can read a process's arguments (ps, /proc/<pid>/cmdline).
+    logger.warn('--metrics-token shows in ps; set METRICS_TOKEN or --metrics-token-file instead');
+  }
   const gameDir = process.env['GAME_DIR'] ?? staticRoots.game;
   const docsDir = process.env['DOCS_DIR'] ?? staticRoots.docs;
   let port = config.port;

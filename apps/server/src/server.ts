@@ -1,5 +1,5 @@
 import type { AddressInfo } from 'node:net';
-import { LobbyRoom, matchMaker, Server } from '@colyseus/core';
+import { LobbyRoom, LocalDriver, matchMaker, Server } from '@colyseus/core';
 import { WebSocketTransport } from '@colyseus/ws-transport';
 import { ROOM_NAME } from '@decla-red/game-core';
 import { DEFAULT_OPS_CONFIG, type OpsConfig } from './config/ops-config.js';
@@ -9,6 +9,7 @@ import { SocketLimiter } from './http/socket-limit.js';
 import { colyseusLogger, type Logger, serverLogger } from './lifecycle/logger.js';
 import { guardMatchmaking } from './lifecycle/matchmaking.js';
 import { RedisBackend } from './lifecycle/redis.js';
+import { OutageWrites } from './lifecycle/redis-writes.js';
 import { LocalRooms } from './lifecycle/rooms-registry.js';
 import { AddressBudget } from './limits/address-budget.js';
 import { installMatchmakeGate } from './limits/matchmake-gate.js';
@@ -98,7 +99,10 @@ export function createGameServer(options: GameServerOptions = {}): GameServer {
 
   const server = new Server({
     transport: new WebSocketTransport({ verifyClient: limiter.verifyClient }),
-    ...(backend ? { presence: backend.presence, driver: backend.driver } : {}),
+    // Without Redis too: a failed listing write is logged, never left to stop a dispose or leave.
+    ...(backend
+      ? { presence: backend.presence, driver: backend.driver }
+      : { driver: new OutageWrites(() => false, logger).proxy(new LocalDriver()) }),
     // The matchmaker reads the public address once, at construction: callers that use Redis and
     // port 0 must pick the port first (the CLI does).
     ...(options.publicAddress ? { publicAddress: options.publicAddress } : {}),
@@ -140,7 +144,7 @@ export function createGameServer(options: GameServerOptions = {}): GameServer {
   });
   // After an outage: write our listings back, retrying a few times if Redis is still flaky.
   const reRegister = async (attempt: number): Promise<void> => {
-    if (draining || (await local.reRegister(logger)) || attempt >= 5) return;
+    if (draining || (await local.reRegister(logger, backend?.rawDriver)) || attempt >= 5) return;
     setTimeout(() => void reRegister(attempt + 1), 1000).unref();
   };
   backend?.on('recovered', () => void reRegister(0));

@@ -73,20 +73,46 @@ describe('no crash path', () => {
     t = undefined;
   });
 
-  it('keeps a room running while the driver rejects its metadata updates', async () => {
+  it('keeps a room running while the driver rejects every call it has', async () => {
     t = await startTestGame({ botCount: 2 });
     const room = await createGameRoom();
-    const persist = vi
-      .spyOn(matchMaker.driver, 'persist')
-      .mockRejectedValue(new Error('driver unreachable (test)'));
-    // Joining replaces a bot: the listing changes and the room persists its metadata.
     const player = await join(t, room, { playerName: 'meta' });
-    await until(() => persist.mock.calls.length > 0, 3000, 'a metadata write');
+    const other = await join(t, room, { playerName: 'other' });
+    const driver = matchMaker.driver as unknown as Record<string, unknown>;
+    const names = new Set<string>();
+    for (let o: object | null = driver; o && o !== Object.prototype; o = Object.getPrototypeOf(o)) {
+      for (const name of Object.getOwnPropertyNames(o)) {
+        if (name !== 'constructor' && typeof driver[name] === 'function') names.add(name);
+      }
+    }
+    const spies = [...names].map((name) =>
+      vi
+        .spyOn(driver as Record<string, () => unknown>, name)
+        .mockRejectedValue(new Error(`driver ${name} unreachable (test)`)),
+    );
+    expect(names).toEqual(
+      expect.objectContaining(new Set(['persist', 'update', 'remove', 'query', 'findOne'])),
+    );
+    // A player leaving brings a bot back: the listing changes and the room writes it.
+    other.client.reconnection.enabled = false;
+    const otherLeft = other.client.leave();
+    await until(() => spies.some((s) => s.mock.calls.length > 0), 3000, 'a driver call');
     let patches = 0;
     player.client.onStateChange(() => patches++);
-    await until(() => patches >= 5, 3000, 'patches after the failed write');
-    await until(() => logs.lines.some((l) => l['where'] === 'setMetadata'), 2000, 'the logged failure');
+    await until(() => patches >= 5, 3000, 'patches after the failed writes');
+    await until(
+      () => logs.lines.some((l) => l['msg'] === 'matchmaking store write failed; the room goes on'),
+      2000,
+      'the logged failure',
+    );
+    // The leave completes although its listing update failed: the socket is closed.
+    await otherLeft;
+    expect(other.client.connection.isOpen).toBe(false);
     expect(matchMaker.getLocalRoomById(room.roomId)).toBe(room);
+    // Listings fail loudly but answer: the HTTP side reports it instead of hanging.
+    expect((await fetch(`${t.url}/rooms`)).status).toBe(503);
+    expect(player.client.connection.isOpen).toBe(true);
+    vi.restoreAllMocks();
   });
 
   it('isolates a room whose simulation and patch phase throw; another room keeps patching', async () => {

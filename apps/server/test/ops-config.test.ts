@@ -1,4 +1,7 @@
+import { mkdtempSync, writeFileSync } from 'node:fs';
 import type { IncomingMessage } from 'node:http';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { DEFAULT_OPS_CONFIG } from '../src/config/ops-config.js';
 import { parseServerConfig, usage } from '../src/config/server-config.js';
@@ -90,5 +93,23 @@ describe('operating flags', () => {
     expect(budgetKey('2001:db8:1:3::1')).not.toBe(budgetKey('2001:db8:1:2::1'));
     expect(budgetKey('::1')).toBe('0:0:0:0::/64');
     expect(budgetKey('203.0.113.7')).toBe('203.0.113.7');
+  });
+
+  it('reads the metrics token from METRICS_TOKEN_FILE / --metrics-token-file (kept out of ps)', () => {
+    const dir = mkdtempSync(join(tmpdir(), 'decla-token-'));
+    const file = join(dir, 'token');
+    writeFileSync(file, 'from-a-mounted-secret\n');
+    expect(parseServerConfig([], { METRICS_TOKEN_FILE: file }).ops.metricsToken).toBe(
+      'from-a-mounted-secret',
+    );
+    expect(
+      parseServerConfig(['--metrics-token-file', file], { METRICS_TOKEN: 'from-the-environment' }).ops
+        .metricsToken,
+    ).toBe('from-a-mounted-secret');
+    expect(() => parseServerConfig(['--metrics-token-file', join(dir, 'missing')], {})).toThrow(
+      /--metrics-token-file \(METRICS_TOKEN_FILE\) cannot be read/,
+    );
+    writeFileSync(file, 'short');
+    expect(() => parseServerConfig([], { METRICS_TOKEN_FILE: file })).toThrow(/--metrics-token/);
   });
 });

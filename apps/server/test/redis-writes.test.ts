@@ -3,7 +3,7 @@ import { OutageWrites } from '../src/lifecycle/redis-writes.js';
 import { captureLogs } from './log-capture.js';
 
 describe('Redis writes during an outage', () => {
-  it('resolve at once while down (logged once per kind), and on connection errors; other errors reject', async () => {
+  it('resolve at once while down (logged once per kind), and resolve, logged, when a write fails', async () => {
     let down = false;
     const { logger, lines } = captureLogs();
     const writes = new OutageWrites(() => down, logger);
@@ -19,7 +19,7 @@ describe('Redis writes during an outage', () => {
       },
     };
     writes.wrap(target, 'driver', ['update', 'remove']);
-    await expect(target.update(listing, -1)).rejects.toThrow('WRONGTYPE');
+    await expect(target.update(listing, -1)).resolves.toBeUndefined();
     await expect(target.remove()).resolves.toBeUndefined();
     down = true;
     const started = Date.now();
@@ -27,12 +27,17 @@ describe('Redis writes during an outage', () => {
     await target.update(listing, -1);
     expect(Date.now() - started).toBeLessThan(40);
     expect(listing.clients).toBe(-1);
-    const kinds = () =>
-      lines.filter((l) => l['msg']?.toString().startsWith('Redis away')).map((l) => l['kind']);
-    expect(kinds()).toEqual(['driver.remove', 'driver.update']);
+    const kinds = () => lines.filter((l) => l['kind'] !== undefined).map((l) => `${l['kind']}: ${l['msg']}`);
+    const failed = 'matchmaking store write failed; the room goes on';
+    const away = 'Redis away: write skipped, re-registration repairs it on recovery';
+    expect(kinds()).toEqual([`driver.update: ${failed}`, `driver.remove: ${failed}`]);
     writes.recovered();
     await target.update(listing, 1);
-    expect(kinds()).toEqual(['driver.remove', 'driver.update', 'driver.update']);
-    expect(writes.skipped.get('driver.update')).toBe(3);
+    expect(kinds()).toEqual([
+      `driver.update: ${failed}`,
+      `driver.remove: ${failed}`,
+      `driver.update: ${away}`,
+    ]);
+    expect(writes.skipped.get('driver.update')).toBe(4);
   });
 });

@@ -22,9 +22,10 @@ describe('graceful shutdown of the CLI', () => {
     const stream = (await fetch(`${url}/rooms/stream`)).body?.getReader();
     if (!stream) throw new Error('no stream');
     await stream.read();
+    // Ended means the server closed the stream cleanly (done); a reset connection is not that.
     const streamEnded = (async () => {
       for (;;) if ((await stream.read()).done) return true;
-    })().catch(() => true);
+    })().catch(() => false);
     const started = Date.now();
     spawned.child.kill('SIGTERM');
     const code = await spawned.exited;

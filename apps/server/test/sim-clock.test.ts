@@ -54,4 +54,29 @@ describe('SimClock', () => {
     expect(clock.loadPercent).toBe(30);
     spy.mockRestore();
   });
+
+  it('keeps its step samples in a ring: the newest `capacity`, oldest first, fresh after a drain', () => {
+    const sim = createSimulation({ seed: 2, botCount: 0 });
+    const clock = new SimClock(100);
+    let now = 0;
+    const spy = vi.spyOn(performance, 'now').mockImplementation(() => now);
+    try {
+      // 250 single steps whose measured wall time is their own index: 0, 1, 2, …
+      const step = 1000 / sim.options.stepHz;
+      for (let i = 0; i < 250; i++) {
+        const at = now;
+        spy.mockImplementationOnce(() => at).mockImplementationOnce(() => at + i);
+        clock.run(sim, step);
+        now += 1;
+      }
+    } finally {
+      spy.mockRestore();
+    }
+    const { stepMs } = clock.drain();
+    expect(stepMs).toHaveLength(100);
+    expect(stepMs[0]).toBe(150);
+    expect(stepMs[99]).toBe(249);
+    expect(clock.drain().stepMs).toEqual([]);
+    expect(clock.steps).toBe(250);
+  });
 });

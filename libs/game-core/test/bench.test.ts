@@ -28,7 +28,8 @@ describe('bench scenario', () => {
     expect(s.sim.projectiles.length).toBeGreaterThanOrEqual(45);
   });
 
-  // Timing figures only when asked (BENCH=1): CI machines are too noisy for a hard limit.
+  // Timing figures only when asked: `./run bench:server` sets BENCH=1 and runs this file first (CI
+  // machines are too noisy for a hard limit in `./run test`).
   test.runIf(process.env.BENCH === '1')(
     '32 players + 32 bots step time',
     () => {

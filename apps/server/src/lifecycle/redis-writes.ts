@@ -5,9 +5,11 @@
  * `driver.remove` left a room that never ran `onDispose` (its slot and timers leaked), a rejected
  * listing update left a consented leave unresolved, a rejected `hdel` ended SIGTERM before anyone
  * was told. While Redis is down these writes resolve at once without waiting for Redis (logged once
- * per kind and outage); a write that fails with a connection error resolves too. Reads still reject, so
- * matchmaking answers its 503. What the skipped writes missed is repaired by the re-registration
- * after recovery (lifecycle/rooms-registry.ts writes this process's listings back).
+ * per kind and outage); a write that fails otherwise resolves too, logged (server.ts puts the
+ * in-memory driver behind the same guard). Reads still reject, so matchmaking answers its 503.
+ * What the skipped writes missed is repaired by the re-registration after recovery
+ * (lifecycle/rooms-registry.ts writes this process's listings back through the unguarded driver,
+ * so a failure there is seen and retried).
  */
 import type { Logger } from './logger.js';
 
@@ -27,13 +29,10 @@ export const PRESENCE_WRITES = [
   'publish',
 ] as const;
 
-/** ioredis' words for "the connection is not there", as opposed to a command Redis refused. */
-const CONNECTION_ERROR =
-  /Connection is closed|max retries|ECONNREFUSED|ECONNRESET|Stream isn't writeable|EPIPE/i;
-
-/** Decides per call; remembers which kinds it already logged during this outage. */
+/** Decides per call; remembers which kinds it logged lately. */
 export class OutageWrites {
-  private readonly logged = new Set<string>();
+  /** When each kind was last logged (cleared on recovery; otherwise logged again after a minute). */
+  private readonly logged = new Map<string, number>();
   /** Writes skipped or swallowed since the process started, per kind (for tests and logs). */
   readonly skipped = new Map<string, number>();
 
@@ -49,12 +48,37 @@ export class OutageWrites {
 
   private note(kind: string, error?: unknown): void {
     this.skipped.set(kind, (this.skipped.get(kind) ?? 0) + 1);
-    if (this.logged.has(kind)) return;
-    this.logged.add(kind);
+    const last = this.logged.get(kind);
+    if (last !== undefined && Date.now() - last < 60_000) return;
+    this.logged.set(kind, Date.now());
+    const down = this.isDown();
     this.logger.warn(
       { kind, err: error instanceof Error ? error.message : undefined },
-      'Redis away: write skipped, re-registration repairs it on recovery',
+      down
+        ? 'Redis away: write skipped, re-registration repairs it on recovery'
+        : 'matchmaking store write failed; the room goes on',
     );
+  }
+
+  /**
+   * Calls one write. Always called: the driver's update applies $set/$inc to the room's listing
+   * object before it writes, and that object is what the re-registration writes back.
+   */
+  call(kind: string, method: (...args: unknown[]) => unknown, target: unknown, args: unknown[]): unknown {
+    const result: unknown = method.apply(target, args);
+    if (!(result instanceof Promise)) return result;
+    if (this.isDown()) {
+      // Not waited for: ioredis would hold it until its retry gives up (up to a second).
+      result.catch(() => {});
+      this.note(kind);
+      return Promise.resolve(undefined);
+    }
+    // A failed lifecycle write must not stop the lifecycle halfway (a dispose that never runs
+    // onDispose, a leave that never closes its socket): logged, then resolved.
+    return result.catch((error: unknown) => {
+      this.note(kind, error);
+      return undefined;
+    });
   }
 
   /** Replaces `methods` of `target` (own properties shadow the prototype's) with resilient ones. */
@@ -64,24 +88,25 @@ export class OutageWrites {
       const method = callable[name];
       if (typeof method !== 'function') continue;
       const kind = `${prefix}.${name}`;
-      callable[name] = (...args: unknown[]) => {
-        // Always called: the driver's update applies $set/$inc to the room's listing object before
-        // it writes, and that object is what the re-registration writes back.
-        const result: unknown = method.apply(target, args);
-        if (!(result instanceof Promise)) return result;
-        if (this.isDown()) {
-          // Not waited for: ioredis would hold it until its retry gives up (up to a second).
-          result.catch(() => {});
-          this.note(kind);
-          return Promise.resolve(undefined);
-        }
-        return result.catch((error: unknown) => {
-          const message = error instanceof Error ? error.message : String(error);
-          if (!this.isDown() && !CONNECTION_ERROR.test(message)) throw error;
-          this.note(kind, error);
-          return undefined;
-        });
-      };
+      callable[name] = (...args: unknown[]) =>
+        this.call(kind, method as (...a: unknown[]) => unknown, target, args);
     }
+  }
+
+  /**
+   * A view of `driver` whose write methods go through {@link call}, looked up on every access, so
+   * whatever the methods are replaced with later (a test's spy) is still covered.
+   */
+  proxy<T extends object>(driver: T, prefix = 'driver', methods: readonly string[] = DRIVER_WRITES): T {
+    const writes = new Set(methods);
+    return new Proxy(driver, {
+      get: (target, property, receiver) => {
+        const value: unknown = Reflect.get(target, property, receiver);
+        if (typeof property !== 'string' || !writes.has(property) || typeof value !== 'function')
+          return value;
+        return (...args: unknown[]) =>
+          this.call(`${prefix}.${property}`, value as (...a: unknown[]) => unknown, target, args);
+      },
+    });
   }
 }

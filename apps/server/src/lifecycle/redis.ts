@@ -109,7 +109,10 @@ class WatchedRedisPresence extends RedisPresence {
  */
 export class RedisBackend extends EventEmitter<{ recovered: []; lost: [] }> {
   readonly presence: RedisPresence;
+  /** The driver Colyseus uses: {@link rawDriver} with its writes guarded (redis-writes.ts). */
   readonly driver: RedisDriver;
+  /** The driver itself, whose writes reject when they fail (the re-registration uses it). */
+  readonly rawDriver: RedisDriver;
   private readonly connections = new Map<string, Redis>();
   private readonly up = new Set<string>();
   private lostAt: number | null = null;
@@ -124,13 +127,13 @@ export class RedisBackend extends EventEmitter<{ recovered: []; lost: [] }> {
     super();
     const driverClient = new Redis(url, CLIENT_OPTIONS);
     this.watch('driver', driverClient);
-    this.driver = recoverListings(new RedisDriver(driverClient));
+    this.rawDriver = recoverListings(new RedisDriver(driverClient));
     this.presence = new WatchedRedisPresence(new Redis(url, CLIENT_OPTIONS), (name, connection) =>
       this.watch(name, connection),
     );
     // Down = lost after having been up: writes issued while first connecting wait in ioredis' queue.
     this.writes = new OutageWrites(() => this.lostAt !== null, logger);
-    this.writes.wrap(this.driver, 'driver', DRIVER_WRITES);
+    this.driver = this.writes.proxy(this.rawDriver, 'driver', DRIVER_WRITES);
     this.writes.wrap(this.presence, 'presence', PRESENCE_WRITES);
     this.on('recovered', () => this.writes.recovered());
     settleQuietly(this.driver, DRIVER_METHODS);

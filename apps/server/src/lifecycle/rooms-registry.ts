@@ -16,16 +16,16 @@ export class LocalRooms {
    * restarted without persistence has forgotten every room and process, and even one that kept its
    * data missed the changes made during the outage (player counts, metadata, rooms closed since).
    */
-  async reRegister(logger: Logger): Promise<boolean> {
+  async reRegister(logger: Logger, driver: typeof matchMaker.driver = matchMaker.driver): Promise<boolean> {
     try {
       const mine = await matchMaker.query({ processId: matchMaker.processId });
       const live = new Set([...this.rooms].map((room) => room.roomId));
-      for (const stale of mine) if (!live.has(stale.roomId)) await matchMaker.driver.remove(stale.roomId);
+      for (const stale of mine) if (!live.has(stale.roomId)) await driver.remove(stale.roomId);
       for (const room of this.rooms) {
         // The listing object is the room's own, kept current while Redis was away.
         const listing = (room as unknown as { _listing: Parameters<typeof matchMaker.driver.persist>[0] })
           ._listing;
-        if (listing.roomId) await matchMaker.driver.persist(listing, true);
+        if (listing.roomId) await driver.persist(listing, true);
       }
       await matchMaker.stats.persist(true);
       logger.info({ rooms: this.rooms.size }, 'rooms re-registered with Redis');

@@ -13,8 +13,15 @@ export class SimClock {
   /** Steps run, and those dropped because the room fell behind. */
   steps = 0;
   droppedSteps = 0;
-  /** Per-step wall times (ms) since the last {@link SimClock.drain}; bounded ring. */
-  private samples: number[] = [];
+  /**
+   * Per-step wall times (ms) since the last {@link SimClock.drain}: a ring that keeps the newest
+   * `capacity` (a room nobody drains holds a fixed 8 bytes × capacity, and a drain after a long
+   * run reports its latest steps rather than its first ones).
+   */
+  private readonly samples: Float64Array;
+  /** Next slot to write, and how many slots hold a sample. */
+  private head = 0;
+  private filled = 0;
   /** Longest gap between ticks seen since the last drain, ms. */
   maxGapMs = 0;
   /** Busy and wall time of the current one-second load window, ms. */
@@ -22,6 +29,17 @@ export class SimClock {
   private wallMs = 0;
   /** Share of wall time spent simulating in the last full window, 0–100 (tick health). */
   loadPercent = 0;
+
+  /** @param capacity - per-step samples kept between drains (16384 = 82 s at 200 Hz) */
+  constructor(readonly capacity = 16_384) {
+    this.samples = new Float64Array(Math.max(1, Math.floor(capacity)));
+  }
+
+  private record(ms: number): void {
+    this.samples[this.head] = ms;
+    this.head = (this.head + 1) % this.samples.length;
+    if (this.filled < this.samples.length) this.filled++;
+  }
 
   /** Runs the steps due after `deltaMs` and returns their events. */
   run(sim: Simulation, deltaMs: number, metrics?: GameMetrics): SimEvent[] {
@@ -51,16 +69,20 @@ export class SimClock {
       this.steps += ran;
       for (let i = 0; i < ran; i++) {
         metrics?.stepSeconds.observe(perStep / 1000);
-        if (this.samples.length < 100_000) this.samples.push(perStep);
+        this.record(perStep);
       }
     }
     return events;
   }
 
-  /** Returns and clears the collected per-step times and the longest gap. */
+  /** Returns (oldest first) and clears the collected per-step times, and the longest gap. */
   drain(): { stepMs: number[]; maxGapMs: number } {
-    const out = { stepMs: this.samples, maxGapMs: this.maxGapMs };
-    this.samples = [];
+    const size = this.samples.length;
+    const start = (this.head - this.filled + size) % size;
+    const stepMs = Array.from({ length: this.filled }, (_, i) => this.samples[(start + i) % size] as number);
+    const out = { stepMs, maxGapMs: this.maxGapMs };
+    this.head = 0;
+    this.filled = 0;
     this.maxGapMs = 0;
     return out;
   }
