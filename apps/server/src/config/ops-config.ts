@@ -141,12 +141,12 @@ export const OPS_FLAGS: Readonly<Record<string, OpsFlag>> = {
     env: 'METRICS_TOKEN',
     kind: 'string',
     description:
-      '/metrics needs "Authorization: Bearer <token>"; prefer the env or a file, flags show in ps (default open)',
+      '/metrics needs "Authorization: Bearer <token>", 16+ visible ASCII characters; prefer the variable or --metrics-token-file, flags show in ps (default open)',
   },
   'metrics-token-file': {
     env: 'METRICS_TOKEN_FILE',
     kind: 'string',
-    description: 'read the /metrics token from this file (e.g. a mounted secret)',
+    description: 'file holding the /metrics token, e.g. a mounted secret; wins over --metrics-token',
   },
 };
 

@@ -43,7 +43,11 @@ export const FLAGS: Readonly<Record<string, FlagSpec>> = {
     kind: 'string',
     description: 'interface to bind (default 127.0.0.1; 0.0.0.0 for all)',
   },
-  name: { env: 'SERVER_NAME', kind: 'string', description: 'room name in the lobby (default decla.red)' },
+  name: {
+    env: 'SERVER_NAME',
+    kind: 'string',
+    description: 'room name in the lobby, 1–40 characters (default decla.red)',
+  },
   'player-limit': { env: 'PLAYER_LIMIT', kind: 'number', description: 'humans per room, 1–256 (default 16)' },
   'bot-count': {
     env: 'BOT_COUNT',
@@ -51,33 +55,43 @@ export const FLAGS: Readonly<Record<string, FlagSpec>> = {
     description: 'bots fill rooms to this, 0–256 (default 16)',
   },
   seed: { env: 'SEED', kind: 'number', description: 'world seed, unsigned 32-bit (default random)' },
-  'score-limit': { env: 'SCORE_LIMIT', kind: 'number', description: 'points to win a round (default 1000)' },
+  'score-limit': {
+    env: 'SCORE_LIMIT',
+    kind: 'number',
+    description: 'points to win a round, 1–1 000 000 (default 1000)',
+  },
   'world-size': {
     env: 'WORLD_SIZE',
     kind: 'number',
-    description: 'world radius in units (default 8000, growing with √ of the room size past 32 characters)',
+    description:
+      'world radius in units, 1000–50 000 (default 8000, growing with √ of the room size past 32 characters)',
   },
   'physics-rate': {
     env: 'PHYSICS_RATE',
     kind: 'number',
     description: 'physics steps per second, 20–500 (default 200)',
   },
-  'patch-rate': { env: 'PATCH_RATE', kind: 'number', description: 'state patches per second (default 20)' },
+  'patch-rate': {
+    env: 'PATCH_RATE',
+    kind: 'number',
+    description: 'state patches per second, 1–60 (default 20)',
+  },
   'reconnect-seconds': {
     env: 'RECONNECT_SECONDS',
     kind: 'number',
-    description: 'seconds to rejoin and keep your character (default 20)',
+    description: 'seconds to rejoin and keep your character, 0–300 (default 20)',
   },
   rooms: { env: 'ROOMS', kind: 'number', description: 'rooms opened at start, 0–32 (default 1)' },
   'redis-url': {
     env: 'REDIS_URL',
     kind: 'string',
-    description: 'share matchmaking over Redis (default off)',
+    description: 'redis://… to share matchmaking with other processes (default off)',
   },
   'public-address': {
     env: 'PUBLIC_ADDRESS',
     kind: 'string',
-    description: 'address clients reach this process at behind a proxy (with --redis-url)',
+    description:
+      'with --redis-url: host:port or host/path clients reach this process at (default the bound host:port)',
   },
   ...OPS_FLAGS,
 };
