@@ -1,3 +1,4 @@
+import { request } from 'node:http';
 import { matchMaker } from '@colyseus/core';
 import { ColyseusSDK } from '@colyseus/sdk';
 import { afterEach, describe, expect, it } from 'vitest';
@@ -100,6 +101,28 @@ describe('abuse limits', () => {
     expect(mine.map((a) => a.status)).toEqual([200, 200, 429]);
     expect(JSON.parse(mine[2]?.body ?? '{}').error).toMatch(/private rooms open/);
     expect((await open('127.0.0.3')).status).toBe(200);
+  });
+
+  it('gives one address its share of room streams, the others theirs', async () => {
+    t = await startTestGame({ botCount: 0 }, {}, { maxStreamsPerIp: 2, maxStreams: 64 });
+    const open: Array<{ status: number; close: () => void }> = [];
+    const stream = (from: string) =>
+      new Promise<{ status: number; close: () => void }>((resolve, reject) => {
+        const req = request(`${t!.url}/rooms/stream`, { localAddress: from }, (res) => {
+          res.on('data', () => {});
+          resolve({ status: res.statusCode ?? 0, close: () => req.destroy() });
+        });
+        req.on('error', reject);
+        req.end();
+      });
+    for (const from of ['127.0.0.2', '127.0.0.2', '127.0.0.2', '127.0.0.3']) open.push(await stream(from));
+    expect(open.map((s) => s.status)).toEqual([200, 200, 429, 200]);
+    open[0]?.close();
+    // The slot comes back when the connection closes.
+    await new Promise((resolve) => setTimeout(resolve, 200));
+    const again = await stream('127.0.0.2');
+    expect(again.status).toBe(200);
+    for (const s of [...open, again]) s.close();
   });
 
   it('takes room options from the server only, whatever the client sends', async () => {
