@@ -58,7 +58,7 @@ export class GameMetrics {
   });
   readonly rewindClamped = new Counter({
     name: 'decla_rewind_clamped_total',
-    help: "Shots whose claimed view time lay outside the server's measured latency window (rewound by the estimate instead)",
+    help: "Input frames (their shots rewind by the frame's view time) whose claimed view time lay outside the server's measured latency window; the estimate was used instead",
     registers: [this.registry],
   });
   readonly clientFps = new Histogram({
