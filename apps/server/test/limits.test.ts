@@ -83,6 +83,8 @@ describe('abuse limits', () => {
     const reasons = new Set(refused.map((a) => (JSON.parse(a.body) as { reason: string }).reason));
     expect([...reasons].every((r) => r === 'rate' || r === 'seats')).toBe(true);
     expect(Number(refused[0]?.headers['retry-after'])).toBeGreaterThan(0);
+    // Readable by the game on another origin, as Colyseus' own answers are.
+    expect(refused[0]?.headers['access-control-allow-origin']).toBe('*');
     // Another address is not held back by the first one's refusals.
     const other = await postFrom(
       t.url,

@@ -22,14 +22,23 @@ interface Call {
 type Listener = (req: IncomingMessage, res: ServerResponse) => void;
 type Invoke = typeof matchMaker.controller.invokeMethod;
 
-/** Answers a refusal: 429, `Retry-After`, and `{ error, reason }`. */
-export function refuse(res: ServerResponse, refusal: Refusal): void {
+/**
+ * Answers a refusal: 429, `Retry-After`, and `{ error, reason }`, with the CORS headers Colyseus
+ * gives its own answers (so a browser on another origin can read the reason).
+ */
+export function refuse(req: IncomingMessage, res: ServerResponse, refusal: Refusal): void {
   const body = JSON.stringify({ error: refusal.message, reason: refusal.reason });
+  const controller = matchMaker.controller;
+  const headers = new Headers();
+  for (const [name, value] of Object.entries(req.headers)) {
+    if (typeof value === 'string') headers.set(name, value);
+  }
   res.writeHead(TOO_MANY, {
+    ...controller.DEFAULT_CORS_HEADERS,
+    ...controller.getCorsHeaders(headers),
     'content-type': 'application/json',
     'content-length': Buffer.byteLength(body),
     'retry-after': String(refusal.retryAfterSeconds),
-    'access-control-allow-origin': '*',
   });
   res.end(body);
 }
@@ -49,6 +58,7 @@ export function installMatchmakeGate(
   const log = logger.child({ component: 'budget' });
   const calls = new AsyncLocalStorage<Call>();
   const trusted = trustFunction(trust);
+  const logged = new Map<string, { at: number; suppressed: number }>();
   const listeners = http.listeners('request') as Listener[];
   http.removeAllListeners('request');
   const forward = (req: IncomingMessage, res: ServerResponse) => {
@@ -60,10 +70,21 @@ export function installMatchmakeGate(
     const key = budgetKey(address);
     const started = budget.beginMatchmake(key);
     if (typeof started !== 'function') {
-      log.warn({ ip: address, reason: started.reason }, 'matchmaking refused: address budget');
+      // One line per address and reason every 10 s: a flood must not become a flood of log lines.
+      const quiet = `${key} ${started.reason}`;
+      const last = logged.get(quiet);
+      const now = Date.now();
+      if (!last || now - last.at >= 10_000) {
+        log.warn(
+          { ip: address, reason: started.reason, suppressed: last?.suppressed ?? 0 },
+          'matchmaking refused: address budget',
+        );
+        logged.set(quiet, { at: now, suppressed: 0 });
+        if (logged.size > 10_000) logged.clear();
+      } else last.suppressed++;
       // Drain the body so the connection stays usable for keep-alive clients.
       req.resume();
-      return refuse(res, started);
+      return refuse(req, res, started);
     }
     const call: Call = { key };
     res.once('close', () => started(call.sessionId));
