@@ -68,4 +68,15 @@ describe('SnapshotBuffer', () => {
     expect(buffer.tickAt(250)).toBeCloseTo(1030);
     expect(buffer.tickAt(1000)).toBeCloseTo(1040);
   });
+
+  it('blends into one reused record per entity: no allocation per frame once an entity was seen', () => {
+    const buffer = new SnapshotBuffer();
+    buffer.push(0, one(0));
+    buffer.push(50, one(100));
+    const out = new Map<string, Sample>();
+    const first = buffer.sample(120, out).get('a');
+    const again = buffer.sample(130, out).get('a');
+    expect(again).toBe(first);
+    expect(again?.['x']).toBeCloseTo(60);
+  });
 });

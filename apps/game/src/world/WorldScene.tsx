@@ -230,7 +230,7 @@ export function WorldScene({ index, onFrame, scalesRef, gi = false }: WorldScene
         <Planet key={id} id={id} index={index} />
       ))}
       {lamps.map((id) => {
-        const lamp = index.frame?.lamps.find((l) => l.id === id);
+        const lamp = index.lampById.get(id);
         if (lamp && gi)
           return (
             <Circle

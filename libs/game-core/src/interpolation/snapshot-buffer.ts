@@ -53,6 +53,8 @@ export class SnapshotBuffer {
   private readonly maxExtrapolateMs: number;
   private readonly teleportDistance: number;
   private readonly snapshots: Snapshot[] = [];
+  /** One reused output record per entity id: blending allocates nothing once an entity was seen. */
+  private readonly blended = new Map<string, Record<string, number>>();
 
   constructor(options: SnapshotBufferOptions = {}) {
     this.delayMs = options.delayMs ?? 100;
@@ -100,7 +102,8 @@ export class SnapshotBuffer {
 
   /**
    * Interpolated entities at `now − delayMs` into `out` (cleared first). Entities missing from the
-   * older snapshot appear with the newer one; entities missing from the newer one are gone.
+   * older snapshot appear with the newer one; entities missing from the newer one are gone. The
+   * samples are the buffer's own records, valid until the next call (copy what you keep).
    */
   sample(now: number, out: Map<string, Sample>): Map<string, Sample> {
     out.clear();
@@ -116,9 +119,9 @@ export class SnapshotBuffer {
       const f = span > 0 ? 1 + ahead / span : 1;
       for (const [id, b] of newest.entities) {
         const a = older.entities.get(id);
-        out.set(id, a ? this.blend(a, b, f) : b);
+        out.set(id, a ? this.blend(id, a, b, f) : b);
       }
-      return out;
+      return this.prune(out);
     }
     let i = n - 2;
     while (i > 0 && (list[i] as Snapshot).time > t) i--;
@@ -127,9 +130,9 @@ export class SnapshotBuffer {
     const f = Math.min(1, Math.max(0, (t - a.time) / (b.time - a.time)));
     for (const [id, sb] of b.entities) {
       const sa = a.entities.get(id);
-      out.set(id, sa ? this.blend(sa, sb, f) : sb);
+      out.set(id, sa ? this.blend(id, sa, sb, f) : sb);
     }
-    return out;
+    return this.prune(out);
   }
 
   /**
@@ -156,10 +159,21 @@ export class SnapshotBuffer {
     return a.tick + (b.tick - a.tick) * f;
   }
 
-  private blend(a: Sample, b: Sample, f: number): Sample {
+  /** Forgets the records of entities that left, once they outnumber the present ones. */
+  private prune(out: Map<string, Sample>): Map<string, Sample> {
+    if (this.blended.size > 2 * out.size + 16)
+      for (const id of this.blended.keys()) if (!out.has(id)) this.blended.delete(id);
+    return out;
+  }
+
+  private blend(id: string, a: Sample, b: Sample, f: number): Sample {
     const jump = Math.hypot((b['x'] ?? 0) - (a['x'] ?? 0), (b['y'] ?? 0) - (a['y'] ?? 0));
     if (jump > this.teleportDistance) return b;
-    const out: Record<string, number> = {};
+    let out = this.blended.get(id);
+    if (out === undefined) {
+      out = {};
+      this.blended.set(id, out);
+    }
     for (const key in b) {
       const vb = b[key] as number;
       const va = a[key];
