@@ -128,9 +128,13 @@ describe('StateSync', () => {
     writeProjectile(target, flight, true);
     writeProjectile(target, { ...flight, x: 125 }, false);
     expect(target.x).toBe(0);
-    writeProjectile(target, { ...flight, x: 250, vx: -2250 }, false);
+    writeProjectile(target, { ...flight, x: 250, vx: -2250 }, false, 70_000);
     expect(target.x).toBe(250);
     expect(target.vx).toBe(-2250);
+    // The position is stamped with the tick it is of (mod 65 536), for a client it enters the view of.
+    expect(target.at).toBe(70_000 - 65_536);
+    writeProjectile(target, { ...flight, x: 375, vx: -2250 }, false, 70_025);
+    expect(target.at).toBe(70_000 - 65_536);
   });
 
   it('round-trips planet shapes exactly, so the client draws what the server collides with', () => {

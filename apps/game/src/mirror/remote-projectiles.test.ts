@@ -156,4 +156,39 @@ describe('RemoteProjectiles', () => {
     expect(report.maxJump).toBeLessThan(40 * 0.2);
     expect(report.endError).toBeLessThan(1);
   });
+
+  it('a projectile entering view with a position written 0.4 s ago is drawn where it is now', () => {
+    const world = generateWorld(3, 1000);
+    const client = new RemoteProjectiles(world);
+    // Out in empty space: written at tick 60 (mod 65 536 as the schema holds it), first seen in
+    // the patch of tick 65 600 (80 ticks = 0.4 s later).
+    const entry = { team: 1, x: 5000, y: 5000, vx: PROJECTILE_SPEED, vy: 0, strength: 40, at: 60 };
+    client.onPatch(65_536 + 140, [['p', entry]]);
+    client.advance(65_536 + 140, 16);
+    const out: ProjectileFrame[] = [];
+    client.draw(out);
+    expect(out).toHaveLength(1);
+    // 80 ticks of flight at 2500 u/s: 1000 units on from the written position.
+    expect(out[0]?.x).toBeCloseTo(5000 + PROJECTILE_SPEED * 80 * (1 / PHYSICS_HZ), 0);
+    expect(client.lastError).toBe(0);
+  });
+
+  it('lives until the server removes it: drawn up to the first patch without it', () => {
+    const world = generateWorld(3, 1000);
+    const client = new RemoteProjectiles(world);
+    const entry = { team: 1, x: 5000, y: 5000, vx: PROJECTILE_SPEED, vy: 0, strength: 40, at: 100 };
+    client.onPatch(100, [['p', entry]]);
+    client.onPatch(110, []);
+    const drawnAt = (viewTick: number) => {
+      client.advance(viewTick, 16);
+      const out: ProjectileFrame[] = [];
+      client.draw(out);
+      return out.length;
+    };
+    // Between the last patch that had it (100) and the one that lacks it (110): still drawn.
+    expect(drawnAt(105)).toBe(1);
+    expect(drawnAt(109.5)).toBe(1);
+    expect(drawnAt(110.5)).toBe(0);
+    expect(client.size).toBe(0);
+  });
 });

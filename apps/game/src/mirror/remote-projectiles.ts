@@ -16,7 +16,9 @@ import type { ProjectileFrame } from '../frame/frame.js';
  * own projectile step (planet bounces, fading strength) in this round's world, tick by tick, up to
  * the tick the remote characters are drawn at (the snapshot buffer's `tickAt`). A refresh the drawn
  * tick has reached replaces the local copy, flown on to that tick; the difference fades out of the
- * drawn position, so the correction never shows as a jump.
+ * drawn position, so the correction never shows as a jump. Every position comes with the tick it
+ * is of (the schema's `at`), so one entering the view arrives where it is now, not where it was at
+ * its last refresh; and it is drawn until the patch that no longer has it.
  */
 
 /** The schema fields of a projectile this reads (structural, so tests need no Colyseus). */
@@ -27,6 +29,13 @@ export interface RemoteProjectileEntry {
   readonly vx: number;
   readonly vy: number;
   readonly strength: number;
+  /** Server tick (mod 65 536) the position is of; omitted: the patch's own tick. */
+  readonly at?: number;
+}
+
+/** The full tick of a position stamped `at` (mod 65 536) in a patch of tick `tick`. */
+function stampedTick(tick: number, at: number | undefined): number {
+  return at === undefined ? tick : tick - ((tick - at) & 0xffff);
 }
 
 interface Refresh extends RemoteProjectileEntry {
@@ -42,11 +51,9 @@ interface Tracked {
   readonly pending: Refresh[];
   /** Last values the server sent (a change is a refresh). */
   last: RemoteProjectileEntry;
-  /** Tick of the last patch that had it. */
-  seenTick: number;
   /**
-   * Tick from which it is not drawn: once a patch lacks it, the last one that had it (it hit
-   * someone or faded in between; drawn no further than the server confirmed, like the buffer).
+   * Tick from which it is not drawn: the tick of the first patch that lacks it (the server
+   * removed it by then), so it lives on screen until the server removes it.
    */
   goneTick: number;
   offsetX: number;
@@ -118,27 +125,27 @@ export class RemoteProjectiles {
           PROJECTILE_RADIUS,
           e.strength,
         );
+        // Its position may be older than the patch (refreshed a few times a second): fly it on
+        // from the tick it is of, so it enters with its current position.
         this.tracked.set(id, {
           projectile: p,
-          tick,
+          tick: stampedTick(tick, e.at),
           team: e.team,
           pending: [],
           last: values,
-          seenTick: tick,
           goneTick: Number.POSITIVE_INFINITY,
           offsetX: 0,
           offsetY: 0,
         });
         continue;
       }
-      t.seenTick = tick;
       t.goneTick = Number.POSITIVE_INFINITY;
       if (!sameValues(t.last, values)) {
         t.last = values;
-        t.pending.push({ ...values, tick });
+        t.pending.push({ ...values, tick: stampedTick(tick, e.at) });
       }
     }
-    for (const [id, t] of this.tracked) if (!seen.has(id)) t.goneTick = Math.min(t.goneTick, t.seenTick);
+    for (const [id, t] of this.tracked) if (!seen.has(id)) t.goneTick = Math.min(t.goneTick, tick);
   }
 
   /**

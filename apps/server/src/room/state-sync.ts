@@ -57,9 +57,15 @@ function wrapAngle(a: number): number {
 
 /**
  * Writes one projectile's view into its schema. Position and strength only when `refresh` is set
- * or the velocity changed (a bounce): in between, clients extrapolate the straight flight.
+ * or the velocity changed (a bounce), stamped with the server `tick` they are of (`at`): in
+ * between, clients fly the projectile on from there.
  */
-export function writeProjectile(target: ProjectileState, p: ProjectileView, refresh: boolean): void {
+export function writeProjectile(
+  target: ProjectileState,
+  p: ProjectileView,
+  refresh: boolean,
+  tick = 0,
+): void {
   const vx = clampInt(p.vx, -32768, 32767);
   const vy = clampInt(p.vy, -32768, 32767);
   if (!refresh && vx === target.vx && vy === target.vy) return;
@@ -69,6 +75,7 @@ export function writeProjectile(target: ProjectileState, p: ProjectileView, refr
   target.vx = vx;
   target.vy = vy;
   target.strength = clampInt(p.strength, 0, 255);
+  target.at = tick & 0xffff;
 }
 
 /** Projectile positions are refreshed every this many patches by default (2 Hz at 20 Hz patches). */
@@ -200,9 +207,9 @@ export class StateSync {
         entry = new ProjectileState();
         entry.id = id;
         state.projectiles.set(id, entry);
-        writeProjectile(entry, p, true);
+        writeProjectile(entry, p, true, this.sim.tick);
       } else {
-        writeProjectile(entry, p, refresh);
+        writeProjectile(entry, p, refresh, this.sim.tick);
       }
     }
     for (const id of [...state.projectiles.keys()]) if (!seen.has(id)) state.projectiles.delete(id);

@@ -53,6 +53,12 @@ export class ProjectileState extends Schema {
   @type('int16') vy = 0;
   /** Remaining strength (= damage it would do), whole points. */
   @type('uint8') strength = 0;
+  /**
+   * Server tick (`state.tick`, modulo 65 536) that `x`/`y` were written at: they are refreshed only
+   * a few times a second, so a projectile entering a client's view brings older values, which the
+   * client flies on from this tick to arrive with the current position.
+   */
+  @type('uint16') at = 0;
 }
 
 /** A planet. `shape` never changes during a round; `ownership` moves as teams conquer it. */
