@@ -51,6 +51,31 @@ const browser = await chromium.launch({
 try {
   const page = await browser.newPage({ viewport: { width, height }, deviceScaleFactor: 1 });
   await page.addInitScript(() => localStorage.setItem('decla.red/name', 'bench'));
+  // Main-thread JS per frame: every animation-frame callback is timed (r3f's loop, the game's
+  // frame work, the scene's useFrame writes and the draw calls it issues; the GPU's work is not).
+  await page.addInitScript(() => {
+    const w = window as unknown as { __mainThreadMs: number[] };
+    w.__mainThreadMs = [];
+    let frameMs = 0;
+    let frameTime = Number.NaN;
+    const raf = window.requestAnimationFrame.bind(window);
+    window.requestAnimationFrame = (callback) =>
+      raf((time) => {
+        // All callbacks of one frame get the same time: sum them, store the sum once per frame.
+        if (time !== frameTime) {
+          if (!Number.isNaN(frameTime)) w.__mainThreadMs.push(frameMs);
+          if (w.__mainThreadMs.length > 600) w.__mainThreadMs.shift();
+          frameTime = time;
+          frameMs = 0;
+        }
+        const start = performance.now();
+        try {
+          callback(time);
+        } finally {
+          frameMs += performance.now() - start;
+        }
+      });
+  });
   await page.goto(server.url('/'));
   await page.getByRole('button', { name: 'Quick play' }).click();
   await page.waitForFunction(
@@ -64,6 +89,7 @@ try {
   const measure = async (secs: number) => {
     await page.evaluate(() => {
       (window as unknown as Hook).__game.stats.frameTimes.length = 0;
+      (window as unknown as { __mainThreadMs: number[] }).__mainThreadMs.length = 0;
     });
     const seen: number[] = [];
     const cpu: number[] = [];
@@ -78,7 +104,10 @@ try {
     }
     // frameTimes keeps the last 600 frames: plenty at these frame rates.
     const times = await page.evaluate(() => [...(window as unknown as Hook).__game.stats.frameTimes]);
-    return { times, seen, cpu };
+    const main = await page.evaluate(() => [
+      ...(window as unknown as { __mainThreadMs: number[] }).__mainThreadMs,
+    ]);
+    return { times, seen, cpu, main };
   };
   const setGi = async (on: boolean) => {
     await page.evaluate((v) => (window as unknown as Hook).__game.state().setSetting('gi', v), on);
@@ -94,7 +123,7 @@ try {
     const info = gl?.getExtension('WEBGL_debug_renderer_info');
     return info && gl ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : 'unknown';
   });
-  const summary = (m: { times: number[]; seen: number[]; cpu: number[] }) => ({
+  const summary = (m: { times: number[]; seen: number[]; cpu: number[]; main?: number[] }) => ({
     frames: m.times.length,
     charactersOnScreenMean: mean(m.seen),
     charactersOnScreenMin: Math.min(...m.seen),
@@ -103,6 +132,8 @@ try {
     frameMsP95: quantile(m.times, 0.95),
     fps: m.times.length > 0 ? 1000 / mean(m.times) : 0,
     cpuHudMsMean: mean(m.cpu),
+    mainThreadMsP50: quantile(m.main ?? [], 0.5),
+    mainThreadMsP95: quantile(m.main ?? [], 0.95),
   });
   let result: object;
   if (flags['compare-gi']) {
@@ -165,7 +196,7 @@ try {
       `decla.red client, ${width}×${height}, ${m.charactersOnScreenMean.toFixed(1)} characters on screen (min ${m.charactersOnScreenMin}):`,
     );
     console.log(
-      `  frame time mean ${m.frameMsMean.toFixed(1)} ms, p50 ${m.frameMsP50.toFixed(1)} ms, p95 ${m.frameMsP95.toFixed(1)} ms (${m.fps.toFixed(1)} fps); HUD + overlay CPU per frame ${m.cpuHudMsMean.toFixed(2)} ms; ${renderer}`,
+      `  frame time mean ${m.frameMsMean.toFixed(1)} ms, p50 ${m.frameMsP50.toFixed(1)} ms, p95 ${m.frameMsP95.toFixed(1)} ms (${m.fps.toFixed(1)} fps); HUD + overlay CPU per frame ${m.cpuHudMsMean.toFixed(2)} ms; main-thread JS per frame p50 ${m.mainThreadMsP50.toFixed(2)} ms, p95 ${m.mainThreadMsP95.toFixed(2)} ms; ${renderer}`,
     );
   }
   const out = resolve(import.meta.dirname, '../bench-results');
