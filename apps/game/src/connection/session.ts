@@ -161,9 +161,15 @@ export class GameSession implements MessageTarget {
    */
   update(now: number, input: InputFrame, viewWidth: number, viewHeight: number): FrameState {
     // Shots are predicted: the private simulation fires them (energy, interval) and they are sent
-    // by id; `shoot` stays false so the server fires only those.
+    // by id; `shoot` stays false so the server fires only those. A press (`shot`, latched by the
+    // controls) fires once in the private simulation even if the button is up again.
     const predictor = this.predictor;
-    predictor?.advance(now, { ...input, shoot: input.shoot && predictor.active });
+    const active = predictor?.active === true;
+    predictor?.advance(now, {
+      ...input,
+      shoot: input.shoot && active,
+      shot: active ? input.shot : undefined,
+    });
     // The tick the remote characters are drawn at: the server tests our shots against that moment.
     const viewTick = this.buffer.tickAt(now);
     this.remote?.advance(viewTick, Number.isNaN(this.lastFrame) ? 0 : now - this.lastFrame);

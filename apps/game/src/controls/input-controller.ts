@@ -2,23 +2,36 @@ import { type InputFrame, inputFrame } from '@decla-red/game-core';
 import { readGamepad } from './gamepad.js';
 import { TouchJoystick } from './joystick.js';
 import { isGameKey, keyboardMove } from './keyboard.js';
+import { KeyLatch, PressLatch } from './press-latch.js';
 
-/** How long a tap keeps the trigger held, so the server sees at least one input with it. */
-const TAP_SHOT_MS = 120;
+/** How long a tap's aim holds, so a shot the interval delays still goes where the finger was. */
+const TAP_AIM_MS = 120;
+/** Gamepads have no events: while one is connected it is polled this often (ms) between frames. */
+const PAD_POLL_MS = 8;
+
+/**
+ * A frame with a press (click, tap, trigger) carries `shot: 1`: game-core's `applyInput` reads any
+ * `shot` as one requested shot, fired as soon as energy and the shot interval allow, even when the
+ * button was released before the frame (press-latch.ts). The session numbers the real shots.
+ */
+export const PRESS_SHOT = 1;
 
 /**
  * Collects keyboard, mouse, touch and gamepad input on an element and turns it into the game's
  * {@link InputFrame} each frame (seq 0: the pacer stamps it). Aim directions are taken from the
  * own character's position on screen (passed in by the caller, since only the renderer knows it);
  * with no aim (no pointer yet, or the pointer on the character) the aim is zero, which the
- * character reads as "keep the last aim" (game-core's `applyInput`).
+ * character reads as "keep the last aim" (game-core's `applyInput`). No press is lost to a slow
+ * frame: mouse, keys, taps and the gamepad are latched between reads (press-latch.ts).
  */
 export class InputController {
-  readonly held = new Set<string>();
+  private readonly keys = new KeyLatch();
   readonly joystick = new TouchJoystick();
   private mouse: { x: number; y: number } | null = null;
-  private mouseDown = false;
-  private tapShotUntil = 0;
+  private readonly button = new PressLatch();
+  private readonly pad = new PressLatch();
+  private padPoll: ReturnType<typeof setInterval> | undefined;
+  private tapAimUntil = 0;
   private tapAim: { x: number; y: number } | null = null;
   /** True after the first touch: the HUD then shows touch hints and vibration settings. */
   usedTouch = false;
@@ -37,12 +50,13 @@ export class InputController {
     on(window, 'keydown', (e) => {
       if (isTypingTarget(e.target)) return;
       if (isGameKey(e.code)) e.preventDefault();
-      this.held.add(e.code);
+      this.keys.press(e.code);
     });
-    on(window, 'keyup', (e) => this.held.delete(e.code));
+    on(window, 'keyup', (e) => this.keys.release(e.code));
     on(window, 'blur', () => {
-      this.held.clear();
-      this.mouseDown = false;
+      this.keys.reset();
+      this.button.reset();
+      this.pad.reset();
       this.joystick.reset();
     });
     on(element, 'mousemove', (e) => {
@@ -51,10 +65,10 @@ export class InputController {
     on(element, 'mousedown', (e) => {
       if (e.button !== 0) return;
       this.mouse = this.local(e.clientX, e.clientY);
-      this.mouseDown = true;
+      this.button.press();
     });
-    on(window, 'mouseup', () => {
-      this.mouseDown = false;
+    on(window, 'mouseup', (e) => {
+      if (e.button === 0) this.button.release();
     });
     const touch = (e: TouchEvent, fn: (id: number, x: number, y: number) => void) => {
       e.preventDefault();
@@ -84,36 +98,60 @@ export class InputController {
       const dy = self.y - p.y;
       return Math.hypot(dx, dy) > 1 ? { x: dx, y: dy } : NO_AIM;
     };
-    let move = keyboardMove(this.held);
+    let move = keyboardMove(this.keys.read());
     const stick = this.joystick.direction;
     if (stick.x !== 0 || stick.y !== 0) move = stick;
     let aim = this.mouse ? toAim(this.mouse) : NO_AIM;
-    let shoot = this.mouseDown;
+    const mouse = this.button.read();
+    let shoot = mouse.held;
+    let pressed = mouse.pressed;
     const tap = this.joystick.takeTap();
     if (tap) {
-      this.tapShotUntil = now + TAP_SHOT_MS;
+      this.tapAimUntil = now + TAP_AIM_MS;
       this.tapAim = toAim(tap);
+      pressed = true;
     }
-    const shooter = this.joystick.shooter;
+    const shooter = this.joystick.readShooter();
     if (shooter) {
       aim = toAim(shooter);
       shoot = true;
-    } else if (now < this.tapShotUntil && this.tapAim) {
+    } else if (now < this.tapAimUntil && this.tapAim) {
       aim = this.tapAim;
-      shoot = true;
     } else if (this.usedTouch && (stick.x !== 0 || stick.y !== 0)) {
       aim = stick;
     }
-    const pad = readGamepad(typeof navigator !== 'undefined' ? navigator.getGamepads?.() : undefined);
+    const pad = this.pollPad();
     if (pad) {
       if (pad.move.x !== 0 || pad.move.y !== 0) move = pad.move;
       if (pad.aim) aim = pad.aim;
-      shoot = shoot || pad.shoot;
+      const trigger = this.pad.read();
+      shoot = shoot || trigger.held;
+      pressed = pressed || trigger.pressed;
     }
-    return inputFrame({ moveX: move.x, moveY: move.y, aimX: aim.x, aimY: aim.y, shoot });
+    const frame = inputFrame({ moveX: move.x, moveY: move.y, aimX: aim.x, aimY: aim.y, shoot });
+    if (pressed) frame.shot = PRESS_SHOT;
+    return frame;
+  }
+
+  /** Reads the gamepad into its latch; while one is connected, also every {@link PAD_POLL_MS}. */
+  private pollPad(): ReturnType<typeof readGamepad> {
+    const pad = readGamepad(typeof navigator !== 'undefined' ? navigator.getGamepads?.() : undefined);
+    if (pad) this.pad.set(pad.shoot);
+    if (pad && this.padPoll === undefined) {
+      this.padPoll = setInterval(() => {
+        if (this.pollPad() === null) this.stopPadPoll();
+      }, PAD_POLL_MS);
+    }
+    return pad;
+  }
+
+  private stopPadPoll(): void {
+    if (this.padPoll !== undefined) clearInterval(this.padPoll);
+    this.padPoll = undefined;
   }
 
   dispose(): void {
+    this.stopPadPoll();
     for (const fn of this.cleanup) fn();
     this.cleanup.length = 0;
   }

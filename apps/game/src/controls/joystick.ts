@@ -15,6 +15,8 @@ interface Touch {
   startY: number;
   x: number;
   y: number;
+  /** A shooting finger a frame has read (see {@link TouchJoystick.readShooter}). */
+  seen?: boolean;
 }
 
 export class TouchJoystick {
@@ -55,6 +57,9 @@ export class TouchJoystick {
       this.pending.delete(id);
       this.tap = { x: t.x, y: t.y };
     }
+    const shooter = this.shooters.get(id);
+    // A second finger lifted before any frame read it still shoots once, as a tap there.
+    if (shooter && !shooter.seen) this.tap = { x: shooter.x, y: shooter.y };
     this.shooters.delete(id);
     if (this.stick?.id === id) this.stick = null;
   }
@@ -85,6 +90,15 @@ export class TouchJoystick {
   /** Point (CSS px) a held second finger shoots toward, or null. */
   get shooter(): { x: number; y: number } | null {
     for (const t of this.shooters.values()) return { x: t.x, y: t.y };
+    return null;
+  }
+
+  /** {@link shooter}, marking the finger as read by a frame (so lifting it is no tap). */
+  readShooter(): { x: number; y: number } | null {
+    for (const t of this.shooters.values()) {
+      t.seen = true;
+      return { x: t.x, y: t.y };
+    }
     return null;
   }
 
