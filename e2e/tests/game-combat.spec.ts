@@ -92,7 +92,8 @@ test("two players see each other, and a shot from one lowers the other's health"
   expect((await gameState(page)).players[aliceId]?.kills).toBe(1);
   for (const p of [page, bob.page]) {
     const line = p.getByRole('list', { name: 'Kill feed' }).locator('li').last();
-    await expect(line).toContainText(/Alice\s*hit\s*Bob/);
+    await expect(line).toContainText(/Alice\s*✸\s*killed\s*Bob/);
+    await expect(line.locator('.kill-icon')).toHaveClass(/team-/);
     await expect(line.locator('span').first()).toHaveClass(/team-/);
   }
   await page.screenshot({ path: test.info().outputPath('kill-feed.png') });

@@ -2,6 +2,9 @@ import { existsSync, readFileSync } from 'node:fs';
 import { join as joinPath } from 'node:path';
 import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
 import { staticRoots } from '../src/http/static.js';
+import { LatencyEstimate } from '../src/room/latency-estimate.js';
+import { scoreboardPing, scoreboardPingDue } from '../src/room/scoreboard-ping.js';
+import type { Session } from '../src/room/session.js';
 import { createGameRoom, join, startTestGame, type TestGame, until } from './helpers.js';
 
 let t: TestGame;
@@ -79,15 +82,29 @@ describe('HTTP endpoints', () => {
     expect(body).toMatch(/^decla_rejected_messages_total\{reason="invalid"\} [1-9]/m);
   });
 
-  it('puts the ping a client reports into its scoreboard line', async () => {
+  it("puts the server's measured round trip into the scoreboard line, not the client's report", async () => {
     const room = await createGameRoom();
     const a = await join(t, room, { playerName: 'pinger' });
     expect(room.state.players.get(a.client.sessionId)?.ping).toBe(0);
-    a.client.send('clientStats', { fps: 60, distanceScale: 1, lightsScale: 1, ping: 87.4 });
-    await until(() => room.state.players.get(a.client.sessionId)?.ping === 87, 3000, 'ping in the state');
+    const session = (room as unknown as { sessions: Map<string, Session> }).sessions.get(a.client.sessionId);
+    if (!session) throw new Error('no session');
+    await until(() => session.latency.samples > 0, 3000, 'a pong');
+    // A client claiming 678 ms does not change its line: the server's own measurement does, within 2 s.
+    a.client.send('clientStats', { fps: 60, distanceScale: 1, lightsScale: 1, ping: 678 });
+    // Hold the estimate at 87.4 ms (later pongs on this host would pull it toward 1 ms).
+    session.latency.add = () => undefined;
+    session.latency.srtt = 87.4;
+    await until(
+      () => room.state.players.get(a.client.sessionId)?.ping === 87,
+      3000,
+      'measured ping in the state',
+    );
+    expect(session.ping).toBe(678);
     a.client.send('clientStats', { fps: 60, distanceScale: 1, lightsScale: 1, ping: -3 });
     await until(() => a.rejected.length > 0, 2000, 'refused negative ping');
-    expect(room.state.players.get(a.client.sessionId)?.ping).toBe(87);
+    expect(scoreboardPing({ latency: session.latency, ping: 0 })).toBe(Math.round(session.latency.srtt));
+    expect(scoreboardPing({ latency: new LatencyEstimate(), ping: 42.4 })).toBe(42);
+    expect(scoreboardPingDue(0, 20) && scoreboardPingDue(40, 20) && !scoreboardPingDue(20, 20)).toBe(true);
   });
 
   it('serves the built game at /', async () => {

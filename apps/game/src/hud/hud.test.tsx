@@ -168,7 +168,9 @@ describe('HUD', () => {
       store.getState().killed('a', 'b', 'a', 1);
     });
     const item = within(container).getByRole('listitem');
-    expect(item.textContent).toBe('Ann hit bot Dora');
+    // A kill reads as one: an icon in the killer's shot colour and "killed".
+    expect(item.textContent).toBe('Ann ✸ killed bot Dora');
+    expect(item.querySelector('.kill-icon')?.classList.contains('team-decla')).toBe(true);
     expect(item.classList.contains('mine')).toBe(true);
     expect(item.querySelector('.team-decla')?.textContent).toBe('Ann');
     expect(item.querySelector('.team-red .is-bot')).not.toBeNull();
@@ -227,6 +229,14 @@ describe('HUD', () => {
     act(() => store.getState().netMeasured({ ping: 42, serverLoad: 12 }));
     expect(out.textContent).toBe('42 ms · server ok');
     expect(out.classList.contains('poor')).toBe(false);
+    // Green while the lag compensation covers the round trip fully (≤ 150 ms), amber above, red past 250.
+    act(() => store.getState().netMeasured({ ping: 150 }));
+    expect(out.className).toBe('net-status');
+    act(() => store.getState().netMeasured({ ping: 151 }));
+    expect(out.className).toBe('net-status poor');
+    act(() => store.getState().netMeasured({ ping: 251 }));
+    expect(out.className).toBe('net-status bad');
+    act(() => store.getState().netMeasured({ ping: 42 }));
     act(() => store.getState().netMeasured({ serverLoad: 95 }));
     expect(out.textContent).toBe('42 ms · server busy');
     expect(out.classList.contains('poor')).toBe(true);

@@ -13,6 +13,7 @@ import type { ResolvedRoomOptions } from '../config/room-options.js';
 import { duePatchMessages } from './cadence.js';
 import { compactEvent, directionsFor, eventsFor } from './fanout.js';
 import { minimapFor } from './minimap.js';
+import { scoreboardPing, scoreboardPingDue } from './scoreboard-ping.js';
 import type { Session } from './session.js';
 import { visibleEntities } from './visibility.js';
 
@@ -79,10 +80,13 @@ export function patchClients(
   const { sim, state } = ctx;
   const due = duePatchMessages(patch, ctx.config.patchRate);
   const minimap = due.minimap ? minimapFor(sim) : null;
+  const pingDue = scoreboardPingDue(patch, ctx.config.patchRate);
   for (const session of sessions) {
     if (!session.connected) continue;
     const info = state.players.get(session.id);
-    if (info && info.ping !== session.ping) info.ping = Math.min(65535, session.ping);
+    // The server's own round-trip measurement, every 2 s (scoreboard-ping.ts).
+    const ping = info && pingDue ? scoreboardPing(session) : undefined;
+    if (info && ping !== undefined && info.ping !== ping) info.ping = ping;
     // Sent with the first patch, not in onJoin, so a client's handlers registered right after
     // `joinOrCreate` resolves still see it.
     if (session.needsWelcome) sendWelcome(ctx, session);
