@@ -261,8 +261,16 @@ describe('listing', () => {
       scores: [120, 480],
       scoreLimit: 1000,
     });
-    expect(meta).toEqual({ name: 'n', bots: 2, round: 3, phase: 'playing', roundProgress: 48 });
+    expect(meta).toEqual({
+      name: 'n',
+      bots: 2,
+      round: 3,
+      phase: 'playing',
+      roundProgress: 48,
+      reconnecting: 0,
+    });
     expect(metadataChanged(meta, { ...meta })).toBe(false);
     expect(metadataChanged(meta, { ...meta, roundProgress: 49 })).toBe(true);
+    expect(metadataChanged(meta, { ...meta, reconnecting: 1 })).toBe(true);
   });
 });

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { bestRoom, parseListings, phaseLabel } from './rooms.js';
+import { bestRoom, isFull, parseListings, phaseLabel } from './rooms.js';
 import { resolveServerUrl } from './server-url.js';
 
 const room = (roomId: string, players: number, playerLimit = 16, roundProgress = 0) => ({
@@ -26,6 +26,12 @@ describe('lobby', () => {
     const parsed = parseListings([room('a', 1), { nonsense: true }, 3]);
     expect(parsed.map((r) => r.roomId)).toEqual(['a']);
     expect(parseListings('nope')).toEqual([]);
+    // Players in their reconnect window come apart from the connected ones, and still take a seat.
+    expect(parseListings([room('a', 1)])[0]?.reconnecting).toBe(0);
+    const away = parseListings([{ ...room('b', 1, 2), reconnecting: 1 }])[0];
+    expect(away?.reconnecting).toBe(1);
+    expect(away && isFull(away)).toBe(true);
+    expect(bestRoom(parseListings([{ ...room('b', 1, 2), reconnecting: 1 }]))).toBeNull();
     expect(phaseLabel({ ...room('a', 1, 16, 45.2), round: 3 })).toBe('round 3 · 45 %');
     expect(phaseLabel({ ...room('a', 1), phase: 'ended' })).toBe('round 1 · ending');
   });

@@ -21,12 +21,19 @@ export function parseListings(body: unknown): RoomListing[] {
     name: typeof room.name === 'string' ? room.name : 'decla.red',
     players: room.players,
     playerLimit: room.playerLimit,
+    reconnecting:
+      typeof room.reconnecting === 'number' && room.reconnecting > 0 ? Math.floor(room.reconnecting) : 0,
     bots: typeof room.bots === 'number' ? room.bots : 0,
     round: typeof room.round === 'number' ? room.round : 1,
     phase: room.phase === 'ended' ? 'ended' : 'playing',
     roundProgress: typeof room.roundProgress === 'number' ? room.roundProgress : 0,
     locked: room.locked === true,
   }));
+}
+
+/** No seat left: connected players and those whose seat is kept for a reconnection fill the room. */
+export function isFull(room: RoomListing): boolean {
+  return room.locked || room.players + (room.reconnecting ?? 0) >= room.playerLimit;
 }
 
 /** Label of the round phase on a room card, e.g. "round 3 · 45 %" or "round 3 · ending". */
@@ -43,7 +50,7 @@ export function phaseLabel(room: RoomListing): string {
 export function bestRoom(rooms: readonly RoomListing[]): RoomListing | null {
   let best: RoomListing | null = null;
   for (const room of rooms) {
-    if (room.locked || room.players >= room.playerLimit) continue;
+    if (isFull(room)) continue;
     if (
       !best ||
       room.players > best.players ||

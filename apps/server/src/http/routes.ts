@@ -23,7 +23,9 @@ export async function listRooms(): Promise<RoomListing[]> {
         roomId: room.roomId,
         processId: room.processId,
         name: meta.name ?? ROOM_NAME,
-        players: room.clients,
+        // Only connected players: those in their reconnect window are counted apart.
+        players: Math.max(0, room.clients - (meta.reconnecting ?? 0)),
+        reconnecting: meta.reconnecting ?? 0,
         playerLimit: room.maxClients,
         bots: meta.bots ?? 0,
         round: meta.round ?? 1,

@@ -136,6 +136,7 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     markAway(this.sim, this.state, session);
     this.metrics.clients.dec();
     this.log.info({ sessionId: client.sessionId, code }, 'player dropped');
+    this.refreshMetadata();
     // Dropped for abuse, or the server is going away: no seat kept for a comeback (presence.ts).
     if (!keepsSeat(code) || this.config.reconnectSeconds <= 0) return;
     // Rejects when the window ends or the room is disposing; either way the seat is simply gone.
@@ -147,6 +148,7 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
     if (!session) return;
     markBack(this.state, session, client);
     this.metrics.clients.inc();
+    this.refreshMetadata();
     updateInterest(this.ctx, session);
   }
 
@@ -250,6 +252,8 @@ export class GameRoom extends Room<{ state: GameState; metadata: RoomMetadata }>
 
   /** Persists the lobby listing when something shown there changed (listing.ts). */
   private refreshMetadata(): void {
-    this.listing.refresh(this.sim, this.config.name, this.config.scoreLimit);
+    let away = 0;
+    for (const s of this.sessions.values()) if (!s.connected) away++;
+    this.listing.refresh(this.sim, this.config.name, this.config.scoreLimit, away);
   }
 }

@@ -15,8 +15,11 @@ export class RoomListing {
     private readonly write: (next: RoomMetadata) => void,
   ) {}
 
-  /** Persists the listing when it changed; keeps the bot gauge in step. */
-  refresh(sim: Simulation, name: string, scoreLimit: number): void {
+  /**
+   * Persists the listing when it changed; keeps the bot gauge in step. `reconnecting`: humans in
+   * their reconnect window.
+   */
+  refresh(sim: Simulation, name: string, scoreLimit: number, reconnecting = 0): void {
     const bots = sim.characters.filter((c) => c.isBot).length;
     this.metrics.bots.inc(bots - this.bots);
     this.bots = bots;
@@ -27,6 +30,7 @@ export class RoomListing {
       phase: sim.round.phase,
       scores: sim.scores,
       scoreLimit,
+      reconnecting,
     });
     if (!metadataChanged(this.last, next)) return;
     this.last = next;

@@ -10,6 +10,11 @@ export interface RoomMetadata {
   phase: string;
   /** Leading team's score as a percentage of the score limit, 0–100 (decla.red's round progress). */
   roundProgress: number;
+  /**
+   * Humans in their reconnect window (tab closed or network lost, seat kept): the matchmaker still
+   * counts them as clients; the lobby shows them apart ("1 reconnecting").
+   */
+  reconnecting: number;
 }
 
 /** Builds the metadata from scores; `roundProgress` is whole percent so it changes rarely. */
@@ -20,10 +25,18 @@ export function roomMetadata(input: {
   phase: string;
   scores: readonly number[];
   scoreLimit: number;
+  reconnecting?: number;
 }): RoomMetadata {
   const leading = Math.max(0, ...input.scores);
   const roundProgress = Math.min(100, Math.floor((leading / input.scoreLimit) * 100));
-  return { name: input.name, bots: input.bots, round: input.round, phase: input.phase, roundProgress };
+  return {
+    name: input.name,
+    bots: input.bots,
+    round: input.round,
+    phase: input.phase,
+    roundProgress,
+    reconnecting: input.reconnecting ?? 0,
+  };
 }
 
 /** True when two metadata objects differ (so the room persists the listing only on change). */
@@ -34,6 +47,7 @@ export function metadataChanged(a: RoomMetadata | undefined, b: RoomMetadata): b
     a.bots !== b.bots ||
     a.round !== b.round ||
     a.phase !== b.phase ||
-    a.roundProgress !== b.roundProgress
+    a.roundProgress !== b.roundProgress ||
+    a.reconnecting !== b.reconnecting
   );
 }

@@ -7,6 +7,11 @@ export interface RoomListing {
   /** Connected humans and the most the room takes. */
   players: number;
   playerLimit: number;
+  /**
+   * Humans in their reconnect window (their seat is kept; they count toward the limit but are not
+   * playing); 0 when the server does not say.
+   */
+  reconnecting?: number;
   bots: number;
   round: number;
   phase: string;
