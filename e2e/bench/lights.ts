@@ -47,7 +47,14 @@ export interface LightBenchRow {
 }
 
 /** A seeded scene: `objects` circles and `lights` ranged circle lights spread over the view. */
-function scene(width: number, height: number, objects: number, lights: number, range: number, seed: number) {
+export function scene(
+  width: number,
+  height: number,
+  objects: number,
+  lights: number,
+  range: number,
+  seed: number,
+) {
   // Two streams: the objects depend only on (seed, objects), so the many- and few-light scenes of
   // one comparison draw exactly the same objects.
   const stream = (start: number) => {
