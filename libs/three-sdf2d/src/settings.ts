@@ -163,8 +163,13 @@ export interface SdfFrameStats {
    * lights use once that program variant has compiled (in the background).
    */
   lightProgramTypes: number;
-  /** Draw calls of this frame (distance tiles + lighting + blits). */
+  /** Draw calls of this frame (one per distance variant in use + lighting + blits). */
   drawCalls: number;
+  /**
+   * Bytes of scene data this frame sent to the GPU (the distance pass's object texture rows and
+   * tile instances that changed since the last frame; 0 for a static scene).
+   */
+  uploadedBytes: number;
   /** Compiled / still compiling distance variants. */
   variantsReady: number;
   variantsPending: number;
@@ -234,6 +239,7 @@ export function emptyStats(): SdfFrameStats {
     averageLightsPerTile: 0,
     lightProgramTypes: 0,
     drawCalls: 0,
+    uploadedBytes: 0,
     variantsReady: 0,
     variantsPending: 0,
     distanceWidth: 0,

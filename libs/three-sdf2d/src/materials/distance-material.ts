@@ -1,9 +1,8 @@
 import { GLSL3, type IUniform, RawShaderMaterial, type Texture, Vector2, Vector4 } from 'three';
 import type { ShapeDescriptor } from '../drawables/descriptor.js';
 import {
-  countUniform,
-  dataUniform,
   distanceFragmentShader,
+  headerTexels,
   tileVertexShader,
   type VariantPart,
 } from '../shaders/distance-glsl.js';
@@ -19,7 +18,8 @@ export class DistanceFrameUniforms {
   readonly u_viewSize = { value: new Vector2(1, 1) };
   readonly u_palette: IUniform<Texture | null> = { value: null };
   readonly u_paletteSize = { value: 256 };
-  readonly u_solid = { value: 0 };
+  /** Every tile's object block of the frame (see {@link DistanceMaterial.writeBlock}). */
+  readonly u_objects: IUniform<Texture | null> = { value: null };
   readonly u_solidColor = { value: new Vector4(1, 1, 1, 1) };
   /** GI: the frame's emitter table (only programs built with emission read it). */
   readonly u_emitters: IUniform<Texture | null> = { value: null };
@@ -54,11 +54,6 @@ export class DistanceFrameUniforms {
     this.u_paletteSize.value = size;
   }
 
-  /** The tile starts from solid wall (inside an inverted world) instead of empty space. */
-  set solid(value: boolean) {
-    this.u_solid.value = value ? 1 : 0;
-  }
-
   /** Colour every tile starts from (solid walls, far field), packed like a shape colour. */
   setSolidColor(packed: ArrayLike<number>): void {
     this.u_solidColor.value.set(packed[0]!, packed[1]!, packed[2]!, packed[3]!);
@@ -84,21 +79,19 @@ export class DistanceFrameUniforms {
   }
 }
 
-/** One type's object data inside a variant. */
-interface TypeSlot {
-  readonly type: ShapeDescriptor;
-  readonly data: Float32Array;
-  readonly count: IUniform<number>;
-}
-
 /**
- * The distance program of one variant: up to `counts[t]` objects of each shape type per tile. It
- * owns its object arrays; callers fill them with {@link setObjects}.
+ * The distance program of one variant: up to `counts[t]` objects of each shape type per tile,
+ * drawn as instanced tiles that read their objects from the frame's object texture.
  */
 export class DistanceMaterial extends RawShaderMaterial {
   /** Maximum objects per type (aligned with the pass's type list). */
   readonly counts: readonly number[];
-  private readonly slots: (TypeSlot | undefined)[];
+  /** Type indices of the variant's parts (types with a count), in block order. */
+  readonly partTypes: readonly number[];
+  /** Texels (vec4 slots) per object of each part. */
+  readonly partSlots: readonly number[];
+  /** Header texels at the start of each tile's block. */
+  readonly header: number;
 
   constructor(
     types: readonly ShapeDescriptor[],
@@ -109,6 +102,7 @@ export class DistanceMaterial extends RawShaderMaterial {
     emission = false,
   ) {
     const parts: VariantPart[] = [];
+    const partTypes: number[] = [];
     const uniforms: Record<string, IUniform> = {
       u_clamp: frame.u_clamp,
       u_fieldScale: frame.u_fieldScale,
@@ -116,50 +110,65 @@ export class DistanceMaterial extends RawShaderMaterial {
       u_viewSize: frame.u_viewSize,
       u_palette: frame.u_palette,
       u_paletteSize: frame.u_paletteSize,
-      u_solid: frame.u_solid,
       u_solidColor: frame.u_solidColor,
+      u_objects: frame.u_objects,
       ...(emission ? { u_emitters: frame.u_emitters } : {}),
       u_reliefSign: frame.u_reliefSign,
     };
-    const slots = counts.map((count, t): TypeSlot | undefined => {
+    counts.forEach((count, t) => {
       const type = types[t]!;
-      if (count <= 0) return undefined;
+      if (count <= 0) return;
       parts.push({ type, count });
-      const slot = { type, data: new Float32Array(count * type.slots * 4), count: { value: 0 } };
-      uniforms[dataUniform(type)] = { value: slot.data };
-      uniforms[countUniform(type)] = slot.count;
+      partTypes.push(t);
       for (const name of type.textures) uniforms[name] = frame.texture(name);
-      return slot;
     });
     super({
       name: `three-sdf2d.distance[${parts.map((p) => `${p.type.name}:${p.count}`).join(',')}]`,
       glslVersion: GLSL3,
-      vertexShader: tileVertexShader,
+      vertexShader: tileVertexShader(parts),
       fragmentShader: distanceFragmentShader(parts, byteField, emission),
       uniforms,
       depthTest: true,
       depthWrite: true,
     });
     this.counts = [...counts];
-    this.slots = slots;
+    this.partTypes = partTypes;
+    this.partSlots = parts.map((p) => p.type.slots);
+    this.header = headerTexels(parts.length);
+  }
+
+  /** Texels of a tile block holding `lists` (at most `counts[t]` objects of type `t`). */
+  blockTexels(lists: ReadonlyArray<readonly number[]>): number {
+    let n = this.header;
+    for (let k = 0; k < this.partTypes.length; k++)
+      n += (lists[this.partTypes[k]!]?.length ?? 0) * this.partSlots[k]!;
+    return n;
   }
 
   /**
-   * Uploads objects `list` (indices into `packed`, the type's packed per-object blocks) of type
-   * `t`; at most `counts[t]` of them.
+   * Writes one tile's block at float offset `at` of `out`: the parts' object counts, then the
+   * objects `lists[t]` (indices into `packed[t]`, the type's packed per-object blocks).
    */
-  setObjects(t: number, list: readonly number[], packed: Float32Array): void {
-    const slot = this.slots[t];
-    if (!slot) return;
-    const stride = slot.type.slots * 4;
-    const target = slot.data;
-    for (let k = 0; k < list.length; k++) {
-      const from = list[k]! * stride;
-      const to = k * stride;
-      for (let f = 0; f < stride; f++) target[to + f] = packed[from + f]!;
+  writeBlock(
+    out: Float32Array,
+    at: number,
+    lists: ReadonlyArray<readonly number[]>,
+    packed: readonly Float32Array[],
+  ): void {
+    const headerEnd = at + this.header * 4;
+    for (let f = at; f < headerEnd; f++) out[f] = 0;
+    let to = headerEnd;
+    for (let k = 0; k < this.partTypes.length; k++) {
+      const t = this.partTypes[k]!;
+      const list = lists[t] ?? [];
+      out[at + k] = list.length;
+      const stride = this.partSlots[k]! * 4;
+      const source = packed[t]!;
+      for (let i = 0; i < list.length; i++) {
+        const from = list[i]! * stride;
+        for (let f = 0; f < stride; f++) out[to + f] = source[from + f]!;
+        to += stride;
+      }
     }
-    slot.count.value = list.length;
-    // The same program may draw the next tile too: three re-uploads only when told.
-    this.uniformsNeedUpdate = true;
   }
 }

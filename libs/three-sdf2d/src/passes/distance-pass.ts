@@ -1,5 +1,4 @@
-import { RawShaderMaterial, type WebGLRenderer } from 'three';
-import { FullScreenQuad } from 'three/addons/postprocessing/Pass.js';
+import type { WebGLRenderer } from 'three';
 import { BYTE_FIELD_KNEE } from '../shaders/distance-glsl.js';
 import type { Rect } from '../tiles/binning.js';
 import type { PlannedTile } from '../tiles/plan.js';
@@ -7,14 +6,19 @@ import { chooseVariant, chunkLists, idealVariant } from '../tiles/variants.js';
 import type { DistancePlan } from './distance-plan.js';
 import { DistancePrograms, type Variant } from './distance-programs.js';
 import type { FieldTarget } from './field-target.js';
+import { ObjectTexture } from './object-texture.js';
+import { TileBatch } from './tile-batch.js';
 
 const powerOfTwoAbove = (n: number) => (n <= 0 ? 0 : 2 ** Math.ceil(Math.log2(n)));
+/** Pixel `px` of `size` as normalised device coordinates. */
+const ndc = (px: number, size: number) => (2 * px) / size - 1;
 
 /**
- * Pass 1: draws the memoised field of a {@link DistancePlan} tile by tile. Each leaf tile is one
- * full-screen-triangle draw cut to the tile by the scissor, with the cheapest compiled variant
- * that holds its objects; a tile no compiled variant holds is drawn in chunks combined by the depth
- * test (the distance is written as depth), so no object is ever dropped.
+ * Pass 1: draws the memoised field of a {@link DistancePlan}. Each leaf tile takes the cheapest
+ * compiled variant that holds its objects; a tile no compiled variant holds is cut into chunks
+ * combined by the depth test (the distance is written as depth), so no object is ever dropped.
+ * The tiles' object lists go into one object texture and every variant draws all its tiles in
+ * one instanced draw: a frame costs one draw call per variant in use, not one per tile.
  */
 export class DistancePass {
   readonly programs: DistancePrograms;
@@ -22,7 +26,13 @@ export class DistancePass {
   draws = 0;
   /** Tiles of the last {@link render} drawn in several chunks. */
   chunkedTiles = 0;
-  private readonly quad = new FullScreenQuad(new RawShaderMaterial());
+  /** Bytes of object and instance data the last {@link render} uploaded. */
+  uploadedBytes = 0;
+  private readonly objects = new ObjectTexture();
+  private readonly batches = new Map<Variant, TileBatch>();
+  /** The field's used size and the view area of the frame being planned (pixel rectangles of tiles). */
+  private usedX = 1;
+  private usedY = 1;
 
   constructor(
     maxUniformVectors: number,
@@ -69,19 +79,16 @@ export class DistancePass {
       typeof type.combine === 'object' ? Math.max(maxReady[t]!, budgetCounts[t]!) : maxReady[t]!,
     );
 
-    const target = field.target;
-    renderer.setRenderTarget(target);
-    renderer.clear(false, true, false);
-    target.scissorTest = true;
-    this.draws = 0;
+    this.usedX = field.used.x;
+    this.usedY = field.used.y;
     this.chunkedTiles = 0;
+    this.objects.begin();
+    for (const batch of this.batches.values()) batch.begin();
     for (const leaf of plan.leaves) {
-      this.scissorTo(leaf.tile, area, field);
-      renderer.setRenderTarget(target);
       const solid = plan.hasInverted && leaf.counts.every((c, i) => !plan.inverted[i] || c === 0);
       const variant = this.pick(leaf, ready, slots, maxReady);
       if (variant) {
-        this.drawTile(renderer, variant, leaf.lists, plan, solid);
+        this.addTile(variant, leaf.tile, leaf.lists, plan, solid);
         continue;
       }
       this.chunkedTiles++;
@@ -92,12 +99,25 @@ export class DistancePass {
         // Odd counts round up to a power of two, within the budget, so few extra variants exist.
         const rounded = counts.map((c, t) => Math.max(c, Math.min(powerOfTwoAbove(c), budgetCounts[t]!)));
         const chunk = programs.variant(idealVariant(counts, steps) ?? rounded);
-        this.drawTile(renderer, chunk, lists, plan, solid && i === 0);
+        this.addTile(chunk, leaf.tile, lists, plan, solid && i === 0);
       });
     }
+    this.objects.upload(renderer);
+    frame.u_objects.value = this.objects.texture;
+    this.uploadedBytes = this.objects.uploadedBytes;
+
+    const target = field.target;
     target.scissorTest = false;
-    target.scissor.set(0, 0, field.used.x, field.used.y);
     renderer.setRenderTarget(target);
+    renderer.clear(false, true, false);
+    this.draws = 0;
+    for (const batch of this.batches.values()) {
+      if (batch.count === 0) continue;
+      batch.draw(renderer);
+      this.uploadedBytes += batch.uploadedBytes;
+      this.draws++;
+    }
+    target.scissor.set(0, 0, field.used.x, field.used.y);
   }
 
   /** Compiles every queued variant (see {@link DistancePrograms.compilePending}). */
@@ -121,38 +141,43 @@ export class DistancePass {
     return maxReady.every((m) => m > 0) ? undefined : ideal;
   }
 
-  /** Pixel rectangle of world tile `tile`: pixels whose centres lie inside it (shared edges never overlap). */
-  private scissorTo(tile: Rect, area: Rect, field: FieldTarget): void {
-    const sx = field.used.x / (area.x1 - area.x0);
-    const sy = field.used.y / (area.y1 - area.y0);
-    const x0 = Math.round((tile.x0 - area.x0) * sx);
-    const x1 = Math.round((tile.x1 - area.x0) * sx);
-    const y0 = Math.round((tile.y0 - area.y0) * sy);
-    const y1 = Math.round((tile.y1 - area.y0) * sy);
-    field.target.scissor.set(x0, y0, x1 - x0, y1 - y0);
-  }
-
-  private drawTile(
-    renderer: WebGLRenderer,
+  /**
+   * Queues one tile (or chunk) for `variant`: its objects into the object texture, and an
+   * instance covering the pixels whose centres lie inside it (shared edges never overlap).
+   */
+  private addTile(
     variant: Variant,
+    tile: Rect,
     lists: ReadonlyArray<readonly number[]>,
     plan: DistancePlan,
     solid: boolean,
   ): void {
     const material = variant.material;
-    this.programs.frame.solid = solid;
-    for (let t = 0; t < variant.counts.length; t++) {
-      if ((variant.counts[t] ?? 0) > 0) material.setObjects(t, lists[t] ?? [], plan.packed[t]!);
+    const at = this.objects.reserve(material.blockTexels(lists));
+    material.writeBlock(this.objects.data, at * 4, lists, plan.packed);
+    let batch = this.batches.get(variant);
+    if (!batch) {
+      batch = new TileBatch(material);
+      this.batches.set(variant, batch);
     }
-    material.uniformsNeedUpdate = true;
-    this.quad.material = material;
-    this.quad.render(renderer);
-    this.draws++;
+    const area = plan.area;
+    const sx = this.usedX / (area.x1 - area.x0);
+    const sy = this.usedY / (area.y1 - area.y0);
+    batch.push(
+      ndc(Math.round((tile.x0 - area.x0) * sx), this.usedX),
+      ndc(Math.round((tile.y0 - area.y0) * sy), this.usedY),
+      ndc(Math.round((tile.x1 - area.x0) * sx), this.usedX),
+      ndc(Math.round((tile.y1 - area.y0) * sy), this.usedY),
+      at,
+      solid,
+    );
   }
 
-  /** Frees every variant program (the placeholder material never drew; the field is the renderer's). */
+  /** Frees every variant program its tile batches and the object texture (the field is the renderer's). */
   dispose(): void {
     this.programs.dispose();
-    this.quad.dispose();
+    for (const batch of this.batches.values()) batch.dispose();
+    this.batches.clear();
+    this.objects.dispose();
   }
 }

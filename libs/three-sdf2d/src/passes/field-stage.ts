@@ -78,6 +78,7 @@ export class FieldStage {
     this.planFlags.heights = plan.heights;
     Object.assign(stats, plan.stats);
     stats.chunkedTiles = this.distance.chunkedTiles;
+    stats.uploadedBytes = this.distance.uploadedBytes;
     stats.distanceWidth = this.field.used.x;
     stats.distanceHeight = this.field.used.y;
     const programs = this.distance.programs;

@@ -8,42 +8,78 @@ export interface VariantPart {
   readonly count: number;
 }
 
-/**
- * Vertex shader of the tile draws: three's full-screen triangle, cut to the tile by the scissor
- * rectangle; `vPos` is view-space world units (world minus the view centre).
- */
-export const tileVertexShader = /* glsl */ `
-precision highp float;
-in vec3 position;
-uniform vec2 u_viewSize;
-out vec2 vPos;
-void main() {
-  vPos = position.xy * 0.5 * u_viewSize;
-  gl_Position = vec4(position.xy, 0.0, 1.0);
+/** Texels per row of the object texture (a power of two: the shaders index it with shifts). */
+export const OBJECT_TEXTURE_WIDTH = 1024;
+const OBJECT_ROW_SHIFT = Math.log2(OBJECT_TEXTURE_WIDTH);
+
+/** Header texels of a tile's block: one object count per variant part, four per texel. */
+export const headerTexels = (parts: number) => Math.ceil(parts / 4);
+
+const objectFetch = /* glsl */ `
+uniform highp sampler2D u_objects;
+vec4 sdfObject(int i) {
+  return texelFetch(u_objects, ivec2(i & ${OBJECT_TEXTURE_WIDTH - 1}, i >> ${OBJECT_ROW_SHIFT}), 0);
 }
 `;
+
+const partVarying = (k: number) => `vPart${k}`;
+
+/**
+ * Vertex shader of the instanced tile draws: one instance per tile (or chunk of an over-full
+ * tile), a quad over `a_rect` (NDC of the field's viewport, cut on texel edges so neighbours
+ * never overlap). `a_block` is the first texel of the tile's block in the object texture and its
+ * solid flag; the block starts with the parts' object counts, then each part's objects. Each part
+ * reaches the fragment shader as a flat (first texel, count). `vPos` is view-space world units
+ * (world minus the view centre), as the full-screen draws had it.
+ */
+export function tileVertexShader(parts: readonly VariantPart[]): string {
+  const header = headerTexels(parts.length);
+  const lines = parts.map((p, k) => {
+    const count = `int(h${k >> 2}.${'xyzw'[k & 3]})`;
+    return `${partVarying(k)} = ivec2(next, ${count});
+  next += ${count} * ${p.type.slots};`;
+  });
+  return /* glsl */ `
+precision highp float;
+precision highp int;
+in vec3 position;
+in vec4 a_rect;
+in vec2 a_block;
+uniform vec2 u_viewSize;
+${objectFetch}
+out vec2 vPos;
+flat out float vSolid;
+${parts.map((_, k) => `flat out ivec2 ${partVarying(k)};`).join('\n')}
+void main() {
+  vec2 ndc = mix(a_rect.xy, a_rect.zw, position.xy);
+  vPos = ndc * 0.5 * u_viewSize;
+  vSolid = a_block.y;
+  int start = int(a_block.x);
+  ${Array.from({ length: header }, (_, i) => `vec4 h${i} = sdfObject(start + ${i});`).join('\n  ')}
+  int next = start + ${header};
+  ${lines.join('\n  ')}
+  gl_Position = vec4(ndc, 0.0, 1.0);
+}
+`;
+}
 
 /** Byte fields store t = d / (|d| + K) with K = this × the clamp distance. */
 export const BYTE_FIELD_KNEE = 0.125;
 
-/** Uniform name of a type's packed data and count. */
-export const dataUniform = (t: ShapeDescriptor) => `u_${t.name}`;
-export const countUniform = (t: ShapeDescriptor) => `u_${t.name}Count`;
-
-function loop(part: VariantPart): string {
+function loop(part: VariantPart, index: number): string {
   const { type, count } = part;
-  const arr = dataUniform(type);
-  const { declarations, args } = unpackArguments(arr, type.layout);
+  const { declarations, args } = unpackArguments('sdfObject', type.layout);
+  const v = partVarying(index);
   const head = `for (int i = 0; i < ${count}; i++) {
-    if (i >= ${countUniform(type)}) break;
-    int b = i * ${type.slots};
+    if (i >= ${v}.y) break;
+    int b = ${v}.x + i * ${type.slots};
     ${declarations}
     float di = sdf_${type.name}(p, ${args.join(', ')});`;
   const combine = type.combine;
   if (combine === 'union') {
     return `{
   ${head}
-    if (di < d) { d = di; color = ${arr}[b]; SDF_UNBLEND }
+    if (di < d) { d = di; color = sdfObject(b); SDF_UNBLEND }
   }
 }`;
   }
@@ -51,7 +87,7 @@ function loop(part: VariantPart): string {
     return `{
   float m = 1e30; vec4 mc = vec4(0.0);
   ${head}
-    if (di < m) { m = di; mc = ${arr}[b]; }
+    if (di < m) { m = di; mc = sdfObject(b); }
   }
   if (-m < d) { d = -m; color = mc; SDF_UNBLEND }
 }`;
@@ -61,9 +97,10 @@ function loop(part: VariantPart): string {
   float sum = 0.0; vec4 csum = vec4(0.0); vec2 asum = vec2(0.0); vec3 esum = vec3(0.0);
   ${head}
     float w = exp2(-di / ${k});
-    sum += w; csum += w * sdfColor(${arr}[b]);
-    asum += w * vec2(sdfReliefWidth(${arr}[b]), sdfHeightCode(${arr}[b]));
-    SDF_BLEND_EMISSION(esum, w, ${arr}[b])
+    vec4 c0 = sdfObject(b);
+    sum += w; csum += w * sdfColor(c0);
+    asum += w * vec2(sdfReliefWidth(c0), sdfHeightCode(c0));
+    SDF_BLEND_EMISSION(esum, w, c0)
   }
   // The blend is packed again (RGB to 8 bits, as the colour target stores it) with its members'
   // mean relief width and height; GI: its emission is the members' blended emission too.
@@ -85,8 +122,7 @@ export function distanceFragmentShader(
   for (const { type } of parts) for (const t of type.textures) textures.add(t);
   const declarations = parts
     .map(
-      ({ type, count }) => `uniform vec4 ${dataUniform(type)}[${count * type.slots}];
-uniform int ${countUniform(type)};
+      ({ type }, k) => `flat in ivec2 ${partVarying(k)};
 ${renameSnippet(type.glsl, 'sdf', type.name)}`,
     )
     .join('\n');
@@ -94,9 +130,10 @@ ${renameSnippet(type.glsl, 'sdf', type.name)}`,
 precision highp float;
 precision highp int;
 in vec2 vPos;
+flat in float vSolid;
+${objectFetch}
 uniform float u_clamp;
 uniform float u_fieldScale;
-uniform float u_solid;
 uniform vec4 u_solidColor;
 uniform vec2 u_viewCenter;
 uniform sampler2D u_palette;
@@ -143,7 +180,7 @@ ${declarations}
 
 void main() {
   vec2 p = vPos;
-  float d = u_solid > 0.5 ? -u_clamp : u_clamp;
+  float d = vSolid > 0.5 ? -u_clamp : u_clamp;
   // Colours stay packed (palette index or RGBA) until the nearest object is known: one look-up per pixel.
   // Far from everything the field is the clamp value and the colour the wall colour (inverted worlds).
   vec4 color = u_solidColor;

@@ -3,19 +3,20 @@ import type { PropertyLayout } from '../drawables/descriptor.js';
 const components = ['x', 'y', 'z', 'w'];
 
 /** GLSL expression reading a float/vec2/vec3 at `offset` floats past slot `slot0` of object base `b`. */
-function read(array: string, slot0: number, offset: number, width: 1 | 2 | 3): string {
+function read(fetch: string, slot0: number, offset: number, width: 1 | 2 | 3): string {
   const slot = slot0 + Math.floor(offset / 4);
   const c = offset % 4;
   const swizzle = components.slice(c, c + width).join('');
-  return `${array}[b + ${slot}].${swizzle}`;
+  return `${fetch}(b + ${slot}).${swizzle}`;
 }
 
 /**
- * Declarations and argument list that unpack one object's properties from a vec4 uniform array.
- * Slot 0 of every object is reserved (colour for shapes, fade for lights).
+ * Declarations and argument list that unpack one object's properties, read slot by slot through
+ * the GLSL function `fetch(int slot) → vec4` from base slot `b`. Slot 0 of every object is reserved
+ * (colour for shapes, fade for lights).
  */
 export function unpackArguments(
-  array: string,
+  fetch: string,
   layout: ReadonlyArray<PropertyLayout>,
 ): { declarations: string; args: string[] } {
   const lines: string[] = [];
@@ -25,14 +26,14 @@ export function unpackArguments(
       const local = `a_${p.name}`;
       lines.push(`vec2 ${local}[${p.count}];`);
       for (let k = 0; k < p.count; k++)
-        lines.push(`${local}[${k}] = ${read(array, 1, p.offset + 2 * k, 2)};`);
+        lines.push(`${local}[${k}] = ${read(fetch, 1, p.offset + 2 * k, 2)};`);
       args.push(local);
     } else if (p.kind === 'float') {
-      args.push(read(array, 1, p.offset, 1));
+      args.push(read(fetch, 1, p.offset, 1));
     } else if (p.kind === 'color') {
-      args.push(read(array, 1, p.offset, 3));
+      args.push(read(fetch, 1, p.offset, 3));
     } else {
-      args.push(read(array, 1, p.offset, 2));
+      args.push(read(fetch, 1, p.offset, 2));
     }
   }
   return { declarations: lines.join('\n    '), args };
