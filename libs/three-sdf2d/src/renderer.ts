@@ -1,14 +1,25 @@
 import { EventDispatcher, SRGBColorSpace, Vector2, type WebGLRenderer, type WebGLRenderTarget } from 'three';
+import {
+  type FieldStageApi,
+  type GiStageApi,
+  type LightSumsStageApi,
+  type PipelineBackend,
+  type ShadingStageApi,
+  webglBackend,
+} from './backend.js';
 import { ViewTransform } from './coordinates.js';
 import type { ShapeDescriptor } from './drawables/descriptor.js';
 import type { Shape } from './drawables/shape.js';
+import type { FieldTextures, GiLight, LightSums, Writable } from './frame.js';
+import type { GiFrame } from './gi/gi-pass.js';
 import { GiState } from './gi/gi-state.js';
 import { builtinLightTypes } from './lights/builtin.js';
 import type { LightDescriptor } from './lights/descriptor.js';
 import { Light } from './lights/descriptor.js';
-import { FieldStage } from './passes/field-stage.js';
+import type { FieldInput } from './passes/field-stage.js';
 import { resolveFieldEncoding } from './passes/field-target.js';
-import { LightsPass } from './passes/lights-pass.js';
+import type { LightSumsInput } from './passes/light-sums-pass.js';
+import { lightingSize, type ShadingInput } from './passes/shading-pass.js';
 import type { Drawable, SdfRendererEventMap } from './renderer-events.js';
 import {
   defaultSettings,
@@ -23,9 +34,22 @@ export type { Drawable, SdfRendererEventMap };
 
 const size = new Vector2();
 
+/** The stages of one build and the records they pass on (made once per build, filled per frame). */
+interface Pipeline {
+  readonly field: FieldStageApi;
+  readonly lightSums: LightSumsStageApi;
+  /** GI builds only. */
+  readonly gi: GiStageApi | null;
+  readonly shading: ShadingStageApi;
+  readonly fieldOut: Writable<FieldTextures>;
+  readonly sumsOut: Writable<LightSums>;
+  readonly giOut: Writable<GiLight> | null;
+}
+
 /**
- * Renders 2D signed-distance-field scenes with soft shadows through a user's WebGLRenderer:
- * a tiled distance pass into a memoised field, then a full-screen lighting pass.
+ * Renders 2D signed-distance-field scenes with soft shadows through a user's WebGLRenderer, as
+ * one pipeline of stages: field → light sums → (GI) → shading, each stage's output record
+ * feeding the next (see backend.ts for the stage contract and the backend seam).
  *
  * @example
  * ```ts
@@ -46,8 +70,9 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
   readonly shapes = new Set<Shape>();
   readonly lights = new Set<Light>();
   private pixelRatio: number;
-  private fields!: FieldStage;
-  private lighting!: LightsPass;
+  private pipeline!: Pipeline;
+  /** Makes the stages (the seam a second backend plugs into). */
+  private readonly backend: PipelineBackend = webglBackend;
   private readonly lightTypes: readonly LightDescriptor[];
   private readonly paletteSize: number;
   private readonly extraTypes: ShapeDescriptor[];
@@ -56,6 +81,11 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
   readonly fieldEncoding: FieldEncoding;
   /** GI mode (built per mode; see `settings.globalIllumination`). */
   private readonly gi: GiState;
+  /** Each stage's input record, refilled every frame (no per-frame allocation). */
+  private readonly fieldIn: Writable<FieldInput>;
+  private readonly sumsIn: Writable<LightSumsInput>;
+  private readonly giIn: Writable<GiFrame>;
+  private readonly shadingIn: Writable<ShadingInput>;
 
   constructor(
     readonly renderer: WebGLRenderer,
@@ -73,7 +103,37 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     this.pixelRatio = options.pixelRatio ?? renderer.getPixelRatio();
     this.view.displaySize.set(options.width ?? size.x, options.height ?? size.y);
     this.view.size.copy(this.view.displaySize);
+    const [s, view] = [this.settings, this.view];
+    this.fieldIn = {
+      shapes: this.shapes,
+      view,
+      settings: s,
+      width: 1,
+      height: 1,
+      emitters: null,
+      stats: this.stats,
+    };
     this.build();
+    const p = this.pipeline;
+    this.sumsIn = { field: p.fieldOut, lights: this.lights, view, settings: s, width: 1, height: 1 };
+    this.giIn = {
+      field: p.fieldOut,
+      lightSums: p.sumsOut,
+      outputWidth: 1,
+      viewOrigin: view.bottomLeft,
+      settings: s,
+    };
+    this.shadingIn = {
+      field: p.fieldOut,
+      lightSums: p.sumsOut,
+      gi: null,
+      settings: s,
+      viewWidth: 1,
+      outputWidth: 1,
+      outputHeight: 1,
+      scale: 1,
+      encodeSrgb: false,
+    };
   }
 
   /** Creates every GPU-side object (also after a context restore, see {@link rebuild}). */
@@ -81,13 +141,32 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     const maxUniforms = this.renderer.capabilities.maxFragmentUniforms;
     const byte = this.fieldEncoding === 'byte';
     const types = [...this.extraTypes, ...[...this.shapes].map((s) => s.descriptor as ShapeDescriptor)];
-    const compiled = () => this.dispatchEvent({ type: 'compiled' });
-    this.fields = new FieldStage(maxUniforms, byte, this.gi.built, this.paletteSize, types, compiled);
-    this.gi.create((cascade, count, phase) =>
-      this.dispatchEvent({ type: 'gicascade', cascade, count, phase }),
-    );
-    this.lighting = new LightsPass(this.lightTypes, byte);
-    this.lighting.setShadowTrace(this.settings.shadowTraceCount, this.settings.secondShadows);
+    const b = this.backend;
+    const field = b.createField({
+      maxUniforms,
+      byteField: byte,
+      emission: this.gi.built,
+      paletteSize: this.paletteSize,
+      types,
+      onCompiled: () => this.dispatchEvent({ type: 'compiled' }),
+    });
+    const lightSums = b.createLightSums({ types: this.lightTypes, byteField: byte });
+    lightSums.setShadowTrace(this.settings.shadowTraceCount, this.settings.secondShadows);
+    this.gi.create();
+    const gi = this.gi.built ? b.createGi() : null;
+    if (gi)
+      gi.onCascade = (cascade, count, phase) =>
+        this.dispatchEvent({ type: 'gicascade', cascade, count, phase });
+    const shading = b.createShading({ types: this.lightTypes, byteField: byte });
+    this.pipeline = {
+      field,
+      lightSums,
+      gi,
+      shading,
+      fieldOut: field.createOutput(),
+      sumsOut: lightSums.createOutput(),
+      giOut: gi?.createOutput() ?? null,
+    };
   }
 
   /** Shallow-merges settings (colours and textures are replaced by reference). */
@@ -122,7 +201,7 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
       if (d instanceof Light) this.lights.add(d);
       else {
         this.shapes.add(d);
-        this.fields.register(d.descriptor as ShapeDescriptor);
+        this.pipeline.field.register(d.descriptor as ShapeDescriptor);
       }
     }
     return this;
@@ -145,7 +224,8 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
   /** Compiles every queued shader variant and the lighting shader in parallel; resolves when ready. */
   async compile(): Promise<void> {
     const r = this.renderer;
-    await Promise.all([this.fields.compile(r), this.lighting.compile(r), this.gi.compile(r)]);
+    const p = this.pipeline;
+    await Promise.all([p.field.compile(r), p.lightSums.compile(r), p.gi?.compile(r), p.shading.compile(r)]);
     this.dispatchEvent({ type: 'compiled' });
   }
 
@@ -168,8 +248,11 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
   }
 
   private disposeGpu(): void {
-    this.fields.dispose();
-    this.lighting.dispose();
+    const p = this.pipeline;
+    p.field.dispose();
+    p.lightSums.dispose();
+    p.gi?.dispose();
+    p.shading.dispose();
     this.gi.dispose();
   }
 
@@ -199,44 +282,69 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     const clampScale = (v: number) => Math.min(1, Math.max(0.05, v));
     const dScale = toOutput * clampScale(s.distanceScale);
     const lScale = toOutput * clampScale(s.lightsScale);
-    this.fields.field.resize(outW * dScale, outH * dScale);
+    const p = this.pipeline;
+    const view = this.view;
 
-    this.fields.draw(r, this.shapes, this.view, s, stats, this.gi.emitters);
+    const fieldIn = this.fieldIn;
+    fieldIn.shapes = this.shapes;
+    fieldIn.view = view;
+    fieldIn.settings = s;
+    fieldIn.width = outW * dScale;
+    fieldIn.height = outH * dScale;
+    fieldIn.emitters = this.gi.emitters;
+    fieldIn.stats = stats;
+    p.field.render(r, fieldIn, p.fieldOut);
     this.dispatchEvent({ type: 'afterdistance' });
-    const field = this.fields.textures(this.view, s);
 
-    const l = this.lighting;
-    l.render(
-      r,
-      {
-        field,
-        lights: this.lights,
-        view: this.view,
-        settings: s,
-        outputWidth: outW,
-        outputHeight: outH,
-        scale: lScale,
-        // Like three's own materials: encode for the canvas only. A render target holds linear
-        // values (an sRGB8 one is encoded by the GPU on write).
-        encodeSrgb: !target && r.outputColorSpace === SRGBColorSpace,
-        ...this.gi.lightInputs(r, field, this.fields.field.emission, outW, s, this.view.bottomLeft),
-      },
-      target,
-    );
-    const lit = l.lights;
+    const [lightW, lightH] = lightingSize(outW, outH, lScale);
+    const sumsIn = this.sumsIn;
+    sumsIn.field = p.fieldOut;
+    sumsIn.lights = this.lights;
+    sumsIn.view = view;
+    sumsIn.settings = s;
+    sumsIn.width = lightW;
+    sumsIn.height = lightH;
+    p.lightSums.render(r, sumsIn, p.sumsOut);
+
+    if (p.gi && p.giOut) {
+      const giIn = this.giIn;
+      giIn.field = p.fieldOut;
+      giIn.lightSums = p.sumsOut;
+      giIn.outputWidth = outW;
+      giIn.viewOrigin = view.bottomLeft;
+      giIn.settings = s;
+      p.gi.render(r, giIn, p.giOut);
+    }
+
+    const shadingIn = this.shadingIn;
+    shadingIn.field = p.fieldOut;
+    shadingIn.lightSums = p.sumsOut;
+    shadingIn.gi = p.giOut;
+    shadingIn.settings = s;
+    shadingIn.viewWidth = view.size.x;
+    shadingIn.outputWidth = outW;
+    shadingIn.outputHeight = outH;
+    shadingIn.scale = lScale;
+    // Like three's own materials: encode for the canvas only. A render target holds linear
+    // values (an sRGB8 one is encoded by the GPU on write).
+    shadingIn.encodeSrgb = !target && r.outputColorSpace === SRGBColorSpace;
+    p.shading.render(r, shadingIn, target);
+
+    const lit = p.lightSums.lights;
     stats.lightsDrawn = lit.drawn;
     stats.lightsCulled = lit.culled;
     stats.lightTiles = lit.tiling.leaves;
     stats.maxLightsPerTile = lit.tiling.maxPerTile;
     stats.averageLightsPerTile = lit.tiling.averagePerTile;
-    stats.lightProgramTypes = l.programTypes;
-    stats.lightsWidth = l.shadingSize.x;
-    stats.lightsHeight = l.shadingSize.y;
-    this.gi.report(stats);
+    stats.lightProgramTypes = p.lightSums.programTypes;
+    stats.lightsWidth = p.shading.shadingSize.x;
+    stats.lightsHeight = p.shading.shadingSize.y;
+    stats.uploadedBytes = p.field.uploadedBytes;
+    this.gi.report(stats, p.gi?.layout ?? null);
 
     r.setRenderTarget(previousTarget);
     r.autoClear = previousAutoClear;
-    stats.drawCalls = this.fields.draws + l.draws + this.gi.draws;
+    stats.drawCalls = p.field.draws + p.lightSums.draws + (p.gi?.draws ?? 0) + p.shading.draws;
     stats.cpuMs = performance.now() - start;
     this.dispatchEvent({ type: 'render', stats });
   }

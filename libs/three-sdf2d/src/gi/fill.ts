@@ -7,7 +7,7 @@ import {
   type Texture,
   WebGLRenderTarget,
 } from 'three';
-import type { FieldTextures } from '../materials/light-material.js';
+import type { FieldTextures } from '../frame.js';
 import { fullScreenVertexShader } from '../shaders/lights-glsl.js';
 import { fieldChunk } from './cascade-glsl.js';
 import { fieldUniforms, setFieldUniforms } from './gi-materials.js';

@@ -1,6 +1,6 @@
 import { GLSL3, type IUniform, RawShaderMaterial, type Texture, Vector2 } from 'three';
+import type { FieldTextures } from '../frame.js';
 import { fieldReadUniforms, setFieldReadUniforms } from '../materials/field-uniforms.js';
-import type { FieldTextures } from '../materials/light-material.js';
 import { fullScreenVertexShader } from '../shaders/lights-glsl.js';
 import { cascadeFragmentShader, gatherFragmentShader } from './cascade-glsl.js';
 import type { CascadeLayout } from './layout.js';

@@ -1,16 +1,7 @@
-import {
-  Color,
-  LinearFilter,
-  NearestFilter,
-  type ShaderMaterial,
-  type Texture,
-  Vector2,
-  type WebGLRenderer,
-} from 'three';
-import { FullScreenQuad } from 'three/addons/postprocessing/Pass.js';
-import type { FieldTextures } from '../materials/light-material.js';
-import type { LightSums } from '../materials/shading-material.js';
+import { LinearFilter, NearestFilter, type Texture, Vector2, type WebGLRenderer } from 'three';
+import type { FieldTextures, GiLight, LightSums, Writable } from '../frame.js';
 import { compileMaterials } from '../passes/compile.js';
+import { FullScreenPass } from '../passes/full-screen-pass.js';
 import { halfFloatTarget } from '../textures/half-float-target.js';
 import { FillMaterial, outsideLightTarget } from './fill.js';
 import { CascadeMaterial, GatherMaterial } from './gi-materials.js';
@@ -28,28 +19,18 @@ export interface GiSettings {
 
 /** One frame's input of {@link GiPass.render}. */
 export interface GiFrame {
+  /** The field, built with its emission attachment. */
   readonly field: FieldTextures;
-  readonly emission: Texture;
   /** The light pass's sums (its shadowed sum is injected into the cascades). */
   readonly lightSums: LightSums;
   readonly outputWidth: number;
   /** World position of the view's bottom-left corner (a moved view drops the temporal history). */
   readonly viewOrigin: Vector2;
-  readonly settings: GiSettings;
-}
-
-/** The GI light as the shading reads it: one texel per cascade-0 probe over the view. */
-export interface GiLight {
-  readonly texture: Texture;
-  /** vUv (0–1 over the view) × this = uv in the texture. */
-  readonly uvScale: Vector2;
-  readonly intensity: number;
+  readonly settings: GiSettings & { readonly giIntensity: number };
 }
 
 /** Called around each cascade's draw (GPU timers hook here), from the top cascade (`count − 1`) down. */
 export type CascadeListener = (cascade: number, count: number, phase: 'begin' | 'end') => void;
-
-const clearColor = new Color();
 
 /**
  * Global illumination by radiance cascades over the memoised field (gi/layout.ts explains the
@@ -58,11 +39,9 @@ const clearColor = new Color();
  * light (probes inside objects filled from the light around them, gi/fill.ts). The gathered light also feeds the next frame's cascades (one bounce per frame). Nothing
  * here depends on the number of emitters: they are texels of the field's emission attachment.
  */
-export class GiPass {
+export class GiPass extends FullScreenPass {
   /** Layout of the last frame (null before the first). */
   layout: CascadeLayout | null = null;
-  /** Draw calls of the last frame. */
-  draws = 0;
   /** Hooks around each cascade draw (see {@link CascadeListener}). */
   onCascade: CascadeListener | null = null;
   private readonly cascades = [
@@ -86,32 +65,37 @@ export class GiPass {
   private readonly cascade = new CascadeMaterial();
   private readonly gather = new GatherMaterial();
   private readonly fill = new FillMaterial();
-  private readonly quad = new FullScreenQuad();
-  private readonly light = {
-    texture: this.gathered[0]!.texture as Texture,
-    uvScale: new Vector2(),
-    intensity: 1,
-  };
   private readonly lightUvScale = new Vector2();
   private readonly lightUvClamp = new Vector2();
+
+  constructor() {
+    super('three-sdf2d.gi');
+  }
+
+  /** A record for {@link render}'s output. */
+  createOutput(): Writable<GiLight> {
+    return { texture: this.gathered[0]!.texture as Texture, uvScale: new Vector2(), intensity: 1 };
+  }
 
   /** Compiles the cascade and gather programs. */
   compile(renderer: WebGLRenderer): Promise<unknown> {
     return compileMaterials(renderer, [this.cascade, this.gather, this.fill], this.gathered[0]!);
   }
 
-  /** Runs every cascade and the gather; returns the GI light for the shading. */
-  render(renderer: WebGLRenderer, frame: GiFrame, intensity: number): GiLight {
+  /** Runs every cascade and the gather; `output` receives the GI light for the shading. */
+  render(renderer: WebGLRenderer, frame: GiFrame, output: Writable<GiLight>): void {
     const s = frame.settings;
+    const emission = frame.field.emission;
+    if (!emission) throw new Error('three-sdf2d: GI needs a field built with its emission attachment');
     const f = frame.field;
     const layout = cascadeLayout(f.viewSize.x, f.viewSize.y, frame.outputWidth, s.giProbeSpacing);
     this.resize(renderer, layout);
     this.layout = layout;
     const history = this.gathered[this.current]!;
-    const output = this.gathered[1 - this.current]!;
+    const gathered = this.gathered[1 - this.current]!;
     this.current = 1 - this.current;
     const same = this.sameView(frame.viewOrigin, f.viewSize, layout);
-    this.draws = 0;
+    this.begin();
     const sums = frame.lightSums;
     this.lightUvScale.set(sums.used.x / sums.size.x, sums.used.y / sums.size.y);
     this.lightUvClamp.set((sums.used.x - 0.5) / sums.size.x, (sums.used.y - 0.5) / sums.size.y);
@@ -120,7 +104,7 @@ export class GiPass {
     c.bilinearFix = s.giBilinearFix;
     c.setFrame(f, layout, {
       color: f.color,
-      emission: frame.emission,
+      emission,
       previous: history.texture,
       light: sums.shadowed,
       lightUvScale: this.lightUvScale,
@@ -144,16 +128,15 @@ export class GiPass {
     // Temporal accumulation only over the same view: a moved view's history lies elsewhere.
     const temporal = same ? Math.min(0.95, Math.max(0, s.giTemporal || 0)) : 0;
     this.fill.setFrame(f, layout, this.outside.texture, history.texture, temporal);
-    renderer.setRenderTarget(output);
+    renderer.setRenderTarget(gathered);
     this.draw(renderer, this.fill);
-    this.light.texture = output.texture;
+    output.texture = gathered.texture;
     // vUv × viewSize / spacing0 = continuous probe coordinates; ÷ probes = uv.
-    this.light.uvScale.set(
+    output.uvScale.set(
       f.viewSize.x / (layout.spacing0 * layout.probesX),
       f.viewSize.y / (layout.spacing0 * layout.probesY),
     );
-    this.light.intensity = intensity;
-    return this.light;
+    output.intensity = s.giIntensity;
   }
 
   /** True when the view and grid are last frame's; remembers this frame's. */
@@ -171,30 +154,19 @@ export class GiPass {
     for (const target of [...this.cascades, this.outside, ...this.gathered])
       target.setSize(layout.probesX, layout.probesY);
     this.historyView.fill(Number.NaN);
-    renderer.getClearColor(clearColor);
-    const alpha = renderer.getClearAlpha();
-    renderer.setClearColor(0x000000, 0);
     for (const g of this.gathered) {
       renderer.setRenderTarget(g);
-      renderer.clear(true, false, false);
+      this.clear(renderer, 0x000000, 0);
     }
-    renderer.setClearColor(clearColor, alpha);
   }
 
-  private draw(renderer: WebGLRenderer, material: ShaderMaterial): void {
-    this.quad.material = material;
-    material.uniformsNeedUpdate = true;
-    this.quad.render(renderer);
-    this.draws++;
-  }
-
-  dispose(): void {
+  override dispose(): void {
+    super.dispose();
     for (const t of this.cascades) t.dispose();
     for (const g of this.gathered) g.dispose();
     this.outside.dispose();
     this.cascade.dispose();
     this.gather.dispose();
     this.fill.dispose();
-    this.quad.dispose();
   }
 }

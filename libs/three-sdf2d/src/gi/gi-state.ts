@@ -1,15 +1,6 @@
-import type { Texture, Vector2, WebGLRenderer } from 'three';
-import type { FieldTextures } from '../materials/light-material.js';
-import type { LightSums } from '../materials/shading-material.js';
 import type { SdfFrameStats } from '../settings.js';
 import { EmitterTable } from './emitters.js';
-import { type CascadeListener, type GiLight, GiPass, type GiSettings } from './gi-pass.js';
-
-/** What the light pass takes from GI each frame (both absent when GI is off). */
-export interface GiLightInputs {
-  readonly emission: Texture | null;
-  readonly globalIllumination: ((sums: LightSums) => GiLight | null) | undefined;
-}
+import type { CascadeLayout } from './layout.js';
 
 /** Said once per renderer when GI is asked for where it cannot run. */
 export const GI_UNAVAILABLE_WARNING =
@@ -18,11 +9,11 @@ export const GI_UNAVAILABLE_WARNING =
 
 /**
  * The renderer's GI mode: whether its GPU objects were built with emission (the distance
- * programs write an emission attachment only then), and the GI pass and emitter table of that
- * build. GI needs float targets; without them it stays off with one clear warning.
+ * programs write an emission attachment only then), and the emitter table of that build (the GI
+ * stage itself comes from the backend). GI needs float targets; without them it stays off with
+ * one clear warning.
  */
 export class GiState {
-  pass: GiPass | null = null;
   emitters: EmitterTable | null = null;
   /** The current GPU objects were built for GI. */
   built = false;
@@ -46,63 +37,20 @@ export class GiState {
     return true;
   }
 
-  /** Creates the GI pass and emitter table when built for GI (part of the renderer's build). */
-  create(onCascade: CascadeListener | null = null): void {
-    if (!this.built) return;
-    this.pass = new GiPass();
-    this.pass.onCascade = onCascade;
-    this.emitters = new EmitterTable();
+  /** Creates the emitter table when built for GI (part of the renderer's build). */
+  create(): void {
+    if (this.built) this.emitters = new EmitterTable();
   }
 
-  compile(renderer: WebGLRenderer): Promise<unknown> {
-    return this.pass?.compile(renderer) ?? Promise.resolve();
-  }
-
-  /**
-   * The light pass's GI inputs for one frame: the field's emission, and a hook that runs the
-   * cascades between the light sums and the shading.
-   */
-  lightInputs(
-    renderer: WebGLRenderer,
-    field: FieldTextures,
-    emission: Texture | null,
-    outputWidth: number,
-    settings: GiSettings & { readonly giIntensity: number },
-    viewOrigin: Vector2,
-  ): GiLightInputs {
-    const pass = this.pass;
-    return {
-      emission,
-      globalIllumination: pass
-        ? (lightSums) =>
-            emission
-              ? pass.render(
-                  renderer,
-                  { field, emission, lightSums, outputWidth, viewOrigin, settings },
-                  settings.giIntensity,
-                )
-              : null
-        : undefined,
-    };
-  }
-
-  /** Draw calls of the last frame's GI. */
-  get draws(): number {
-    return this.pass?.draws ?? 0;
-  }
-
-  /** Copies the last frame's GI numbers into `stats`. */
-  report(stats: SdfFrameStats): void {
-    const layout = this.pass?.layout ?? null;
+  /** Copies the last frame's GI numbers into `stats` (`layout` null: GI did not run). */
+  report(stats: SdfFrameStats, layout: CascadeLayout | null): void {
     stats.giCascades = layout?.count ?? 0;
     stats.giProbesX = layout?.probesX ?? 0;
     stats.giProbesY = layout?.probesY ?? 0;
   }
 
   dispose(): void {
-    this.pass?.dispose();
     this.emitters?.dispose();
-    this.pass = null;
     this.emitters = null;
   }
 }

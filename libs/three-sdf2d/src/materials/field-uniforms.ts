@@ -1,5 +1,5 @@
 import { type Texture, Vector2 } from 'three';
-import type { FieldTextures } from './light-material.js';
+import type { FieldTextures } from '../frame.js';
 
 /**
  * Uniforms every material that reads the memoised distance field shares (the light, shading and

@@ -1,30 +1,10 @@
 import { GLSL3, RawShaderMaterial, type Texture, Vector2 } from 'three';
+import type { FieldTextures } from '../frame.js';
 import type { LightDescriptor } from '../lights/descriptor.js';
 import type { LightBuffer } from '../lights/light-buffer.js';
 import { lightFragmentShader } from '../shaders/light-glsl.js';
 import { fullScreenVertexShader } from '../shaders/lights-glsl.js';
 import { fieldReadUniforms, setFieldReadUniforms } from './field-uniforms.js';
-
-/** The memoised field as the lighting materials read it. */
-export interface FieldTextures {
-  readonly color: Texture;
-  readonly distance: Texture;
-  /** The relief attachment: sag, has-relief weight, occluder height code (see distance-glsl.ts). */
-  readonly relief: Texture;
-  /** Some visible shape has a relief (relief shading on) / a finite height (height-aware traces). */
-  readonly hasRelief: boolean;
-  readonly hasHeights: boolean;
-  /** Texels in use and the texture's full size (it only grows). */
-  readonly used: Vector2;
-  readonly size: Vector2;
-  /** World units per stored unit (see DistancePass.decodeScale). */
-  readonly decodeScale: number;
-  /** World size of the view. */
-  readonly viewSize: Vector2;
-  /** The stored field is clamped to ±this (world units). */
-  readonly clampDistance: number;
-  readonly inverted: boolean;
-}
 
 /** Options of {@link LightMaterial}. */
 export interface LightMaterialParameters {

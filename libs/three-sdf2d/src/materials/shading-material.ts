@@ -1,21 +1,9 @@
 import { type Color, GLSL3, NormalBlending, RawShaderMaterial, type Texture, Vector2, Vector3 } from 'three';
-import type { GiLight } from '../gi/gi-pass.js';
+import type { FieldTextures, GiLight, LightSums, LightTable } from '../frame.js';
 import type { LightDescriptor } from '../lights/descriptor.js';
-import type { LightBuffer } from '../lights/light-buffer.js';
 import { fullScreenVertexShader, shadingFragmentShader } from '../shaders/lights-glsl.js';
 import { reliefChunk } from '../shaders/relief-glsl.js';
 import { fieldReadUniforms, setFieldReadUniforms } from './field-uniforms.js';
-import type { FieldTextures } from './light-material.js';
-
-/** The light pass's two sums and the part of their target in use. */
-export interface LightSums {
-  readonly shadowed: Texture;
-  readonly unshadowed: Texture;
-  readonly used: Vector2;
-  readonly size: Vector2;
-  /** No light reached the view this frame: both sums are zero. */
-  readonly empty: boolean;
-}
 
 /** Frame-constant look of the shading (from the renderer's settings). */
 export interface ShadingLook {
@@ -99,7 +87,7 @@ export class ShadingMaterial extends RawShaderMaterial {
   }
 
   /** The frame's light data and per-tile lists (relief shading reads them). */
-  setLights(buffer: LightBuffer): void {
+  setLights(buffer: LightTable): void {
     this.u.u_lightData.value = buffer.data;
     this.u.u_lightList.value = buffer.list;
     this.u.u_lightTiles.value = buffer.tiles;
