@@ -217,15 +217,24 @@ describe('runtime wiring', () => {
     const rebuild = vi.spyOn(layer.sdf, 'rebuild').mockImplementation(() => {});
     const invalidate = vi.spyOn(layer, 'invalidate');
     const canvas = probe.state!.gl.domElement;
+    // The test renderer's context never loses itself: make it say so while the events say lost.
+    const context = probe.state!.gl.getContext();
+    let lost = false;
+    vi.spyOn(context, 'isContextLost').mockImplementation(() => lost);
+    expect(layer.insights.get()).not.toBeNull();
+    lost = true;
     canvas.dispatchEvent(new Event('webglcontextlost', { cancelable: true }));
     await r.advanceFrames(2, 1 / 60);
     expect(renders.targets).toEqual([]);
-    expect(layer.insights.get()).not.toBeNull(); // the mock context never reports itself lost
+    // useSdfInsights shows "context lost" from this null.
+    expect(layer.insights.get()).toBeNull();
+    lost = false;
     canvas.dispatchEvent(new Event('webglcontextrestored'));
     expect(rebuild).toHaveBeenCalledTimes(1);
     expect(invalidate).toHaveBeenCalled();
     await r.advanceFrames(1, 1 / 60);
     expect(renders.targets).toEqual([null]);
+    expect(layer.insights.get()).not.toBeNull();
     await r.unmount();
   });
 

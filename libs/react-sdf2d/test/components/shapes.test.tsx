@@ -8,8 +8,10 @@ import {
   defineShape,
   Flashlight as FlashlightSource,
   Light,
+  LightReach,
   LineLight as LineLightSource,
   type Polygon as PolygonShape,
+  ReachWindow,
   type Relief,
   Shape,
   SpotLight as SpotLightSource,
@@ -126,14 +128,15 @@ describe('built-in components', () => {
 
   test('spot, directional and line lights take their fields, range and castShadows as props', async () => {
     const probe = newProbe();
-    const r = await create(
+    const scene = (range: number) => (
       <SdfLayer>
-        <SpotLight center={[1, 2]} direction={[0, 1]} angle={0.4} penumbra={0.5} range={90} height={50} />
+        <SpotLight center={[1, 2]} direction={[0, 1]} angle={0.4} penumbra={0.5} range={range} height={50} />
         <DirectionalLight direction={[1, -1]} shadowDistance={120} castShadows={false} />
         <LineLight center={[0, 0]} to={[50, 0]} radius={3} color="hotpink" />
         <Capture probe={probe} />
-      </SdfLayer>,
+      </SdfLayer>
     );
+    const r = await create(scene(90));
     const lights = [...probe.layer!.sdf.lights];
     const spot = lights.find((l) => l instanceof SpotLightSource) as SpotLightSource;
     const sun = lights.find((l) => l instanceof DirectionalLightSource) as DirectionalLightSource;
@@ -147,6 +150,21 @@ describe('built-in components', () => {
     ]);
     expect([sun.direction.toArray(), sun.shadowDistance, sun.castShadows]).toEqual([[1, -1], 120, false]);
     expect([line.to.toArray(), line.radius, line.color.getHexString()]).toEqual([[50, 0], 3, 'ff69b4']);
+    // The range bounds what the renderer bins and draws: 90 lies beyond this light's falloff reach
+    // (~80), which stays; a nearer range becomes the reach, in its own window.
+    const reach = new LightReach();
+    spot.descriptor.reach(spot, reach);
+    expect(reach.window).toBe(ReachWindow.Falloff);
+    const falloff = reach.radius;
+    expect(falloff).toBeLessThan(90);
+    // A new range prop updates the same light in place, and its reach follows; 0 is the falloff's.
+    await r.update(scene(40));
+    expect([...probe.layer!.sdf.lights]).toContain(spot);
+    spot.descriptor.reach(spot, reach);
+    expect([spot.range, reach.radius, reach.window]).toEqual([40, 40, ReachWindow.Range]);
+    await r.update(scene(0));
+    spot.descriptor.reach(spot, reach);
+    expect([reach.radius, reach.window]).toEqual([falloff, ReachWindow.Falloff]);
     await r.unmount();
   });
 
