@@ -32,10 +32,19 @@ test('a solid block lit from one side is lit smoothly inside: no stripes, no rid
     }
   console.log(`largest step ${step.toFixed(2)} (${where})`);
   // Lit from the left: the left part is brighter than the right part, and the light fades smoothly.
-  console.log(
-    `left ${at(62, 45).toFixed(1)} middle ${at(100, 45).toFixed(1)} right ${at(138, 45).toFixed(1)}`,
-  );
+  const [left, middle, right] = [at(62, 45), at(100, 45), at(138, 45)];
+  console.log(`left ${left.toFixed(1)} middle ${middle.toFixed(1)} right ${right.toFixed(1)}`);
   expect(step, where).toBeLessThan(6);
+  // Measured 79.2 / 75.2 / 29.1: the far side keeps well under half of the lit side's light.
+  expect(left).toBeGreaterThan(40);
+  expect(middle).toBeLessThan(left + 1);
+  expect(right).toBeLessThan(middle);
+  expect(right).toBeLessThan(0.5 * left);
+  // Past the lit face's rim (the fill carries the face's own light 1–3 probe spacings in: it peaks
+  // near x = 70) the light only fades toward the far side: no bright band on the way.
+  let rise = 0;
+  for (let x = 72; x < 138; x += 2) rise = Math.max(rise, at(x + 2, 45) - at(x, 45));
+  expect(rise).toBeLessThan(0.5);
 });
 
 test('no dark spot at the view’s edge beside a bright emitter (upper rays starting inside it are merged)', async ({
