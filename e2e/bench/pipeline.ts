@@ -17,6 +17,9 @@ const { values: flags } = parseArgs({
     width: { type: 'string', default: '1920' },
     height: { type: 'string', default: '1080' },
     seed: { type: 'string', default: '1' },
+    // 1-pixel read-backs after the field and at the end split the frame by stage; they stall the
+    // CPU inside render(), so cpuMs then includes the field's GPU time (time cpuMs without it).
+    profile: { type: 'boolean', default: false },
     // Scenes to run: objects×lights@range, comma-separated.
     scenes: { type: 'string', default: '1000x16@50,1000x1024@50,10000x4096@50' },
   },
@@ -44,20 +47,29 @@ const browser = await chromium.launch({
   args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'],
 });
 const sdf2d = { tileMultiplier: 8, circleSteps: [1, 2, 4, 8, 16] };
-const keys = ['wallMs', 'cpuMs', 'drawCalls', 'uploadedBytes', 'maxLightsPerTile', 'averageLightsPerTile'];
+const keys = [
+  'wallMs',
+  'cpuMs',
+  'drawCalls',
+  'uploadedBytes',
+  'maxLightsPerTile',
+  'averageLightsPerTile',
+  'distanceMs',
+  'lightsMs',
+];
 try {
   const pages: Page[] = [];
   for (const [i, s] of servers.entries()) {
     const page = await browser.newPage({ viewport: { width, height }, deviceScaleFactor: 1 });
     page.on('pageerror', (e) => console.error(`${builds[i]!.name} page error:`, e.message));
-    await page.goto(`${s.url}sdf-bench/`);
+    await page.goto(`${s.url}sdf-bench/${flags.profile ? '?profile' : ''}`);
     await page.waitForFunction(() => (window as unknown as { __ready?: boolean }).__ready === true);
     pages.push(page);
   }
   console.log(
-    `| scene (${width}×${height}) | build | wall ms | cpuMs | draw calls | uploaded bytes | max / mean lights per tile |`,
+    `| scene (${width}×${height}) | build | wall ms | cpuMs | draw calls | uploaded bytes | max / mean lights per tile | field ms | light sums + shading ms |`,
   );
-  console.log('| --- | --- | ---: | ---: | ---: | ---: | ---: |');
+  console.log('| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |');
   const out: Record<string, Record<string, Record<string, number>>> = {};
   for (const spec of String(flags.scenes).split(',')) {
     const [counts, range] = spec.split('@');
@@ -83,7 +95,7 @@ try {
       out[spec][b.name] = m;
       const fmt = (x: number | undefined, d = 1) => (Number.isFinite(x) ? x!.toFixed(d) : 'n/a');
       console.log(
-        `| ${objects} objects + ${lights} lights, range ${range} | ${b.name} | ${fmt(m['wallMs'])} | ${fmt(m['cpuMs'], 2)} | ${fmt(m['drawCalls'], 0)} | ${fmt(m['uploadedBytes'], 0)} | ${m['maxLightsPerTile']} / ${fmt(m['averageLightsPerTile'])} |`,
+        `| ${objects} objects + ${lights} lights, range ${range} | ${b.name} | ${fmt(m['wallMs'])} | ${fmt(m['cpuMs'], 2)} | ${fmt(m['drawCalls'], 0)} | ${fmt(m['uploadedBytes'], 0)} | ${m['maxLightsPerTile']} / ${fmt(m['averageLightsPerTile'])} | ${fmt(m['distanceMs'])} | ${fmt(m['lightsMs'])} |`,
       );
     }
     for (const p of pages) await p.evaluate(() => (window as unknown as W).bench.teardown());
