@@ -5,14 +5,7 @@ import { Capsule } from '../src/drawables/segments.js';
 import type { Shape } from '../src/drawables/shape.js';
 import { binTile, binTileTypes, gridTiles, quarter, type Rect } from '../src/tiles/binning.js';
 import { planTile } from '../src/tiles/plan.js';
-
-function random(seed: number) {
-  let s = seed;
-  return () => {
-    s = (s * 16807) % 2147483647;
-    return s / 2147483647;
-  };
-}
+import { seededRandom as random } from './random.js';
 
 function circles(n: number, seed = 1, area = 1000, maxR = 30): Circle[] {
   const rnd = random(seed);

@@ -3,6 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { ViewTransform } from '../src/coordinates.js';
 import { Circle, circleDescriptor } from '../src/drawables/circles.js';
 import { distanceToRect, lightFade, packProperties, packShapeColor } from '../src/pack.js';
+import { seededRandom } from './random.js';
 
 function view(x: number, y: number, w: number, h: number, dw: number, dh: number) {
   const v = new ViewTransform();
@@ -24,8 +25,9 @@ describe('ViewTransform', () => {
 
   it('round-trips display ↔ world', () => {
     const v = view(-3.5, 1e6, 1920 * 2, 1080 * 2, 1280, 720);
+    const rnd = seededRandom(7);
     for (let i = 0; i < 100; i++) {
-      const d = new Vector2(Math.random() * 1280, Math.random() * 720);
+      const d = new Vector2(rnd() * 1280, rnd() * 720);
       const back = v.worldToDisplay(v.displayToWorld(d));
       expect(back.x).toBeCloseTo(d.x, 6);
       expect(back.y).toBeCloseTo(d.y, 6);

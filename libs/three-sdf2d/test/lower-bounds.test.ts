@@ -13,12 +13,9 @@ import {
 import { NoisyPolygon, Polygon } from '../src/drawables/polygons.js';
 import { Capsule, Droplet, InvertedTunnel } from '../src/drawables/segments.js';
 import type { Shape } from '../src/drawables/shape.js';
+import { seededRandom } from './random.js';
 
-let seed = 42;
-const rnd = () => {
-  seed = (seed * 16807) % 2147483647;
-  return seed / 2147483647;
-};
+const rnd = seededRandom(42);
 const point = (spread = 400) => new Vector2((rnd() - 0.5) * spread, (rnd() - 0.5) * spread);
 
 function segment(p: Vector2, a: Vector2, b: Vector2): number {

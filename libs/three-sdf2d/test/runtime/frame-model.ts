@@ -1,5 +1,6 @@
 import type { QualityAutoscaler } from '../../src/runtime/autoscaler.js';
 import type { QualityScales } from '../../src/runtime/quality-ladder.js';
+import { seededRandom } from '../random.js';
 
 /**
  * Synthetic GPU: frame time = overhead + load × pixel cost, capped below by vsync, with ±jitter.
@@ -31,14 +32,8 @@ export function frameMs(m: FrameModel, s: QualityScales, load: number, jitterFac
   return Math.max(m.vsyncMs, (m.overheadMs + load * m.fullMs * pixels) * jitterFactor);
 }
 
-/** Deterministic pseudo-random numbers in [0, 1) (a 32-bit LCG), so runs are reproducible. */
-export function lcg(seed: number): () => number {
-  let x = seed >>> 0;
-  return () => {
-    x = (Math.imul(x, 1664525) + 1013904223) >>> 0;
-    return x / 2 ** 32;
-  };
-}
+/** Deterministic pseudo-random numbers in [0, 1): the tests' one seeded PRNG. */
+export const lcg = seededRandom;
 
 export interface SimResult {
   /** Time (s), level and reason of every change. */
