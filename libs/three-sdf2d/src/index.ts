@@ -52,16 +52,16 @@ export { GI_UNAVAILABLE_WARNING } from './gi/gi-state.js';
 export { type CascadeLayout, cascadeCount, cascadeLayout, intervalStart } from './gi/layout.js';
 export { builtinLightTypes } from './lights/builtin.js';
 export { defineLight, Light, type LightDescriptor, type LightDescriptorInput } from './lights/descriptor.js';
-export { CircleLight, circleLightDescriptor, Flashlight, flashlightDescriptor } from './lights/lights.js';
+export { DirectionalLight, directionalLightDescriptor } from './lights/directional-light.js';
+export { LineLight, lineLightDescriptor } from './lights/line-light.js';
 export {
-  DirectionalLight,
-  directionalLightDescriptor,
-  LineLight,
-  lineLightDescriptor,
-  SpotLight,
-  spotLightDescriptor,
-} from './lights/more-lights.js';
+  CircleLight,
+  circleLightDescriptor,
+  Flashlight,
+  flashlightDescriptor,
+} from './lights/point-lights.js';
 export { falloffOrRange, falloffReach, INVISIBLE_LEVEL, LightReach, ReachWindow } from './lights/reach.js';
+export { SpotLight, spotLightDescriptor } from './lights/spot-light.js';
 export { type Drawable, SdfRenderer, type SdfRendererEventMap } from './renderer.js';
 export * from './runtime/index.js';
 export { SdfPass } from './sdf-pass.js';

@@ -2,7 +2,8 @@ import { Color, Vector2 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { ViewTransform } from '../src/coordinates.js';
 import { Circle, circleDescriptor } from '../src/drawables/circles.js';
-import { distanceToRect, lightFade, packProperties, packShapeColor } from '../src/pack.js';
+import { distanceToRect, lightFade } from '../src/lights/fade.js';
+import { packProperties, packShapeColor } from '../src/pack.js';
 import { seededRandom } from './random.js';
 
 function view(x: number, y: number, w: number, h: number, dw: number, dh: number) {

@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { ViewTransform } from '../src/coordinates.js';
 import { builtinLightTypes } from '../src/lights/builtin.js';
 import { LightBuffer } from '../src/lights/light-buffer.js';
-import { CircleLight } from '../src/lights/lights.js';
+import { CircleLight } from '../src/lights/point-lights.js';
 import { falloffOrRange, falloffReach, LightReach, ReachWindow } from '../src/lights/reach.js';
 
 const settings = {

@@ -3,9 +3,10 @@ import { describe, expect, it } from 'vitest';
 import { ViewTransform } from '../src/coordinates.js';
 import { builtinLightTypes } from '../src/lights/builtin.js';
 import { LightBuffer } from '../src/lights/light-buffer.js';
-import { CircleLight } from '../src/lights/lights.js';
-import { LineLight, SpotLight } from '../src/lights/more-lights.js';
-import { lightFragmentShader, texelArguments } from '../src/shaders/light-glsl.js';
+import { LineLight } from '../src/lights/line-light.js';
+import { CircleLight } from '../src/lights/point-lights.js';
+import { SpotLight } from '../src/lights/spot-light.js';
+import { lightFragmentShader, texelArguments } from '../src/shaders/light-sums-glsl.js';
 
 const circle = builtinLightTypes.findIndex((t) => t.name === 'circleLight');
 const spot = builtinLightTypes.findIndex((t) => t.name === 'spotLight');

@@ -1,4 +1,4 @@
-import { storageChunk } from '../shaders/lights-glsl.js';
+import { storageChunk } from '../shaders/shading-glsl.js';
 import { emissionCodecGlsl } from './emitters.js';
 
 /** Reads of the memoised field, shared by the cascade and gather shaders (p: view-space world). */

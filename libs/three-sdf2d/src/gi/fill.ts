@@ -8,7 +8,7 @@ import {
   WebGLRenderTarget,
 } from 'three';
 import type { FieldTextures } from '../frame.js';
-import { fullScreenVertexShader } from '../shaders/lights-glsl.js';
+import { fullScreenVertexShader } from '../shaders/shading-glsl.js';
 import { fieldChunk } from './cascade-glsl.js';
 import { fieldUniforms, setFieldUniforms } from './gi-materials.js';
 import type { CascadeLayout } from './layout.js';

@@ -1,7 +1,7 @@
 import { GLSL3, type IUniform, RawShaderMaterial, type Texture, Vector2 } from 'three';
 import type { FieldTextures } from '../frame.js';
 import { fieldReadUniforms, setFieldReadUniforms } from '../materials/field-uniforms.js';
-import { fullScreenVertexShader } from '../shaders/lights-glsl.js';
+import { fullScreenVertexShader } from '../shaders/shading-glsl.js';
 import { cascadeFragmentShader, gatherFragmentShader } from './cascade-glsl.js';
 import type { CascadeLayout } from './layout.js';
 

@@ -1,6 +1,8 @@
 import type { LightDescriptor } from './descriptor.js';
-import { circleLightDescriptor, flashlightDescriptor } from './lights.js';
-import { directionalLightDescriptor, lineLightDescriptor, spotLightDescriptor } from './more-lights.js';
+import { directionalLightDescriptor } from './directional-light.js';
+import { lineLightDescriptor } from './line-light.js';
+import { circleLightDescriptor, flashlightDescriptor } from './point-lights.js';
+import { spotLightDescriptor } from './spot-light.js';
 
 /**
  * Every built-in light type, the default of `options.lights` (one light shader handles any mix).

@@ -1,7 +1,8 @@
 import { DataTexture, FloatType, NearestFilter, type PixelFormat, RGBAFormat, RGFormat } from 'three';
 import type { ViewTransform } from '../coordinates.js';
-import { distanceToRect, lightFade, packProperties } from '../pack.js';
+import { packProperties } from '../pack.js';
 import type { Light, LightDescriptor } from './descriptor.js';
+import { distanceToRect, lightFade } from './fade.js';
 import { LightTiles } from './light-tiles.js';
 import { LightReach } from './reach.js';
 import { type Rect, reachMeetsRect, segmentRectDistance } from './reach-tests.js';

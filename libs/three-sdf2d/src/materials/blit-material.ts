@@ -1,5 +1,5 @@
 import { GLSL3, NormalBlending, RawShaderMaterial, type Texture, Vector2 } from 'three';
-import { blitFragmentShader, fullScreenVertexShader } from '../shaders/lights-glsl.js';
+import { blitFragmentShader, fullScreenVertexShader } from '../shaders/shading-glsl.js';
 
 /** Upscaling copy of the used part of a low-resolution target, with output encoding and dithering. */
 export class BlitMaterial extends RawShaderMaterial {

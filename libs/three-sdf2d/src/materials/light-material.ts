@@ -2,8 +2,8 @@ import { GLSL3, RawShaderMaterial, type Texture, Vector2 } from 'three';
 import type { FieldTextures } from '../frame.js';
 import type { LightDescriptor } from '../lights/descriptor.js';
 import type { LightBuffer } from '../lights/light-buffer.js';
-import { lightFragmentShader } from '../shaders/light-glsl.js';
-import { fullScreenVertexShader } from '../shaders/lights-glsl.js';
+import { lightFragmentShader } from '../shaders/light-sums-glsl.js';
+import { fullScreenVertexShader } from '../shaders/shading-glsl.js';
 import { fieldReadUniforms, setFieldReadUniforms } from './field-uniforms.js';
 
 /** Options of {@link LightMaterial}. */

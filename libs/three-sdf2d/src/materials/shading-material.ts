@@ -1,8 +1,8 @@
 import { type Color, GLSL3, NormalBlending, RawShaderMaterial, type Texture, Vector2, Vector3 } from 'three';
 import type { FieldTextures, GiLight, LightSums, LightTable } from '../frame.js';
 import type { LightDescriptor } from '../lights/descriptor.js';
-import { fullScreenVertexShader, shadingFragmentShader } from '../shaders/lights-glsl.js';
 import { reliefChunk } from '../shaders/relief-glsl.js';
+import { fullScreenVertexShader, shadingFragmentShader } from '../shaders/shading-glsl.js';
 import { fieldReadUniforms, setFieldReadUniforms } from './field-uniforms.js';
 
 /** Frame-constant look of the shading (from the renderer's settings). */

@@ -8,7 +8,7 @@ import {
   texelArguments,
   tileLightChunk,
   tileRunChunk,
-} from './light-glsl.js';
+} from './light-sums-glsl.js';
 
 /** One branch of the relief dispatch: radiance, centre and the point the light comes from. */
 function reliefBranch(type: LightDescriptor): string {

@@ -2,8 +2,8 @@ import type { PropertyLayout } from '../drawables/descriptor.js';
 import type { LightDescriptor } from '../lights/descriptor.js';
 import { LIGHT_TEXTURE_WIDTH, lightStride } from '../lights/texture-layout.js';
 import { heightShadowChunk } from './height-shadow-glsl.js';
-import { storageChunk } from './lights-glsl.js';
 import { renameSnippet } from './pack-glsl.js';
+import { storageChunk } from './shading-glsl.js';
 import { shadowChunk } from './shadow-glsl.js';
 
 const components = ['x', 'y', 'z', 'w'];
