@@ -11,9 +11,9 @@
 import type { Vector2, WebGLRenderer, WebGLRenderTarget } from 'three';
 import type { ShapeDescriptor } from './drawables/descriptor.js';
 import type { FieldTextures, GiLight, LightSums, Writable } from './frame.js';
-import { type CascadeListener, type GiFrame, GiPass } from './gi/gi-pass.js';
 import type { CascadeLayout } from './gi/layout.js';
 import { type FieldInput, FieldStage, type FieldStageOptions } from './passes/field-stage.js';
+import { type CascadeListener, type GiFrame, GiPass } from './passes/gi-pass.js';
 import { type LightSumsInput, type LightSumsOptions, LightSumsPass } from './passes/light-sums-pass.js';
 import { type ShadingInput, type ShadingOptions, ShadingPass } from './passes/shading-pass.js';
 

@@ -1,25 +1,15 @@
 import { EventDispatcher, SRGBColorSpace, Vector2, type WebGLRenderer, type WebGLRenderTarget } from 'three';
-import {
-  type FieldStageApi,
-  type GiStageApi,
-  type LightSumsStageApi,
-  type PipelineBackend,
-  type ShadingStageApi,
-  webglBackend,
-} from './backend.js';
+import { type PipelineBackend, webglBackend } from './backend.js';
 import { ViewTransform } from './coordinates.js';
 import type { ShapeDescriptor } from './drawables/descriptor.js';
 import type { Shape } from './drawables/shape.js';
-import type { FieldTextures, GiLight, LightSums, Writable } from './frame.js';
-import type { GiFrame } from './gi/gi-pass.js';
 import { GiState } from './gi/gi-state.js';
 import { builtinLightTypes } from './lights/builtin.js';
 import type { LightDescriptor } from './lights/descriptor.js';
 import { Light } from './lights/descriptor.js';
-import type { FieldInput } from './passes/field-stage.js';
 import { resolveFieldEncoding } from './passes/field-target.js';
-import type { LightSumsInput } from './passes/light-sums-pass.js';
-import { lightingSize, type ShadingInput } from './passes/shading-pass.js';
+import { lightingSize } from './passes/shading-pass.js';
+import { buildPipeline, type Pipeline, reportStages, StageInputs } from './pipeline.js';
 import type { Drawable, SdfRendererEventMap } from './renderer-events.js';
 import {
   defaultSettings,
@@ -33,18 +23,6 @@ import {
 export type { Drawable, SdfRendererEventMap };
 
 const size = new Vector2();
-
-/** The stages of one build and the records they pass on (made once per build, filled per frame). */
-interface Pipeline {
-  readonly field: FieldStageApi;
-  readonly lightSums: LightSumsStageApi;
-  /** GI builds only. */
-  readonly gi: GiStageApi | null;
-  readonly shading: ShadingStageApi;
-  readonly fieldOut: Writable<FieldTextures>;
-  readonly sumsOut: Writable<LightSums>;
-  readonly giOut: Writable<GiLight> | null;
-}
 
 /**
  * Renders 2D signed-distance-field scenes with soft shadows through a user's WebGLRenderer, as
@@ -82,10 +60,7 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
   /** GI mode (built per mode; see `settings.globalIllumination`). */
   private readonly gi: GiState;
   /** Each stage's input record, refilled every frame (no per-frame allocation). */
-  private readonly fieldIn: Writable<FieldInput>;
-  private readonly sumsIn: Writable<LightSumsInput>;
-  private readonly giIn: Writable<GiFrame>;
-  private readonly shadingIn: Writable<ShadingInput>;
+  private readonly inputs: StageInputs;
 
   constructor(
     readonly renderer: WebGLRenderer,
@@ -103,70 +78,31 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     this.pixelRatio = options.pixelRatio ?? renderer.getPixelRatio();
     this.view.displaySize.set(options.width ?? size.x, options.height ?? size.y);
     this.view.size.copy(this.view.displaySize);
-    const [s, view] = [this.settings, this.view];
-    this.fieldIn = {
-      shapes: this.shapes,
-      view,
-      settings: s,
-      width: 1,
-      height: 1,
-      emitters: null,
-      stats: this.stats,
-    };
     this.build();
-    const p = this.pipeline;
-    this.sumsIn = { field: p.fieldOut, lights: this.lights, view, settings: s, width: 1, height: 1 };
-    this.giIn = {
-      field: p.fieldOut,
-      lightSums: p.sumsOut,
-      outputWidth: 1,
-      viewOrigin: view.bottomLeft,
-      settings: s,
-    };
-    this.shadingIn = {
-      field: p.fieldOut,
-      lightSums: p.sumsOut,
-      gi: null,
-      settings: s,
-      viewWidth: 1,
-      outputWidth: 1,
-      outputHeight: 1,
-      scale: 1,
-      encodeSrgb: false,
-    };
+    this.inputs = new StageInputs(
+      this.shapes,
+      this.lights,
+      this.view,
+      this.settings,
+      this.stats,
+      this.pipeline,
+    );
   }
 
   /** Creates every GPU-side object (also after a context restore, see {@link rebuild}). */
   private build(): void {
-    const maxUniforms = this.renderer.capabilities.maxFragmentUniforms;
-    const byte = this.fieldEncoding === 'byte';
-    const types = [...this.extraTypes, ...[...this.shapes].map((s) => s.descriptor as ShapeDescriptor)];
-    const b = this.backend;
-    const field = b.createField({
-      maxUniforms,
-      byteField: byte,
-      emission: this.gi.built,
-      paletteSize: this.paletteSize,
-      types,
-      onCompiled: () => this.dispatchEvent({ type: 'compiled' }),
-    });
-    const lightSums = b.createLightSums({ types: this.lightTypes, byteField: byte });
-    lightSums.setShadowTrace(this.settings.shadowTraceCount, this.settings.secondShadows);
     this.gi.create();
-    const gi = this.gi.built ? b.createGi() : null;
-    if (gi)
-      gi.onCascade = (cascade, count, phase) =>
-        this.dispatchEvent({ type: 'gicascade', cascade, count, phase });
-    const shading = b.createShading({ types: this.lightTypes, byteField: byte });
-    this.pipeline = {
-      field,
-      lightSums,
-      gi,
-      shading,
-      fieldOut: field.createOutput(),
-      sumsOut: lightSums.createOutput(),
-      giOut: gi?.createOutput() ?? null,
-    };
+    this.pipeline = buildPipeline(this.backend, {
+      maxUniforms: this.renderer.capabilities.maxFragmentUniforms,
+      byteField: this.fieldEncoding === 'byte',
+      gi: this.gi.built,
+      paletteSize: this.paletteSize,
+      shapeTypes: [...this.extraTypes, ...[...this.shapes].map((s) => s.descriptor as ShapeDescriptor)],
+      lightTypes: this.lightTypes,
+      settings: this.settings,
+      onCompiled: () => this.dispatchEvent({ type: 'compiled' }),
+      onCascade: (cascade, count, phase) => this.dispatchEvent({ type: 'gicascade', cascade, count, phase }),
+    });
   }
 
   /** Shallow-merges settings (colours and textures are replaced by reference). */
@@ -285,7 +221,7 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     const p = this.pipeline;
     const view = this.view;
 
-    const fieldIn = this.fieldIn;
+    const { field: fieldIn, sums: sumsIn, gi: giIn, shading: shadingIn } = this.inputs;
     fieldIn.shapes = this.shapes;
     fieldIn.view = view;
     fieldIn.settings = s;
@@ -297,7 +233,6 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     this.dispatchEvent({ type: 'afterdistance' });
 
     const [lightW, lightH] = lightingSize(outW, outH, lScale);
-    const sumsIn = this.sumsIn;
     sumsIn.field = p.fieldOut;
     sumsIn.lights = this.lights;
     sumsIn.view = view;
@@ -307,7 +242,6 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     p.lightSums.render(r, sumsIn, p.sumsOut);
 
     if (p.gi && p.giOut) {
-      const giIn = this.giIn;
       giIn.field = p.fieldOut;
       giIn.lightSums = p.sumsOut;
       giIn.outputWidth = outW;
@@ -316,7 +250,6 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
       p.gi.render(r, giIn, p.giOut);
     }
 
-    const shadingIn = this.shadingIn;
     shadingIn.field = p.fieldOut;
     shadingIn.lightSums = p.sumsOut;
     shadingIn.gi = p.giOut;
@@ -330,21 +263,11 @@ export class SdfRenderer extends EventDispatcher<SdfRendererEventMap> {
     shadingIn.encodeSrgb = !target && r.outputColorSpace === SRGBColorSpace;
     p.shading.render(r, shadingIn, target);
 
-    const lit = p.lightSums.lights;
-    stats.lightsDrawn = lit.drawn;
-    stats.lightsCulled = lit.culled;
-    stats.lightTiles = lit.tiling.leaves;
-    stats.maxLightsPerTile = lit.tiling.maxPerTile;
-    stats.averageLightsPerTile = lit.tiling.averagePerTile;
-    stats.lightProgramTypes = p.lightSums.programTypes;
-    stats.lightsWidth = p.shading.shadingSize.x;
-    stats.lightsHeight = p.shading.shadingSize.y;
-    stats.uploadedBytes = p.field.uploadedBytes;
+    reportStages(p, stats);
     this.gi.report(stats, p.gi?.layout ?? null);
 
     r.setRenderTarget(previousTarget);
     r.autoClear = previousAutoClear;
-    stats.drawCalls = p.field.draws + p.lightSums.draws + (p.gi?.draws ?? 0) + p.shading.draws;
     stats.cpuMs = performance.now() - start;
     this.dispatchEvent({ type: 'render', stats });
   }

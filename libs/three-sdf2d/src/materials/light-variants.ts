@@ -1,6 +1,6 @@
 import type { WebGLRenderer, WebGLRenderTarget } from 'three';
 import type { LightDescriptor } from '../lights/descriptor.js';
-import { compileMaterials } from '../passes/compile.js';
+import { compileMaterials } from './compile.js';
 import { LightMaterial } from './light-material.js';
 
 /** Variants kept at most (type mixes seen); later mixes use the program for every type. */

@@ -1,8 +1,8 @@
 import type { WebGLRenderer, WebGLRenderTarget } from 'three';
 import type { ShapeDescriptor } from '../drawables/descriptor.js';
+import { compileMaterials } from '../materials/compile.js';
 import { DistanceFrameUniforms, DistanceMaterial } from '../materials/distance-material.js';
 import { type Counts, singleTypeVariants } from '../tiles/variants.js';
-import { compileMaterials } from './compile.js';
 
 /** A compiled (or compiling) distance program for fixed maximum counts per type. */
 export interface Variant {

@@ -10,8 +10,8 @@ import type { ViewTransform } from '../coordinates.js';
 import type { FieldTextures, LightSums, Writable } from '../frame.js';
 import type { Light, LightDescriptor } from '../lights/descriptor.js';
 import { LightBuffer, type LightBufferSettings } from '../lights/light-buffer.js';
+import { compileMaterials } from '../materials/compile.js';
 import { LightVariants } from '../materials/light-variants.js';
-import { compileMaterials } from './compile.js';
 import { FullScreenPass } from './full-screen-pass.js';
 import { growTo } from './grow.js';
 

@@ -9,8 +9,8 @@ import {
 import type { FieldTextures, GiLight, LightSums } from '../frame.js';
 import type { LightDescriptor } from '../lights/descriptor.js';
 import { BlitMaterial } from '../materials/blit-material.js';
+import { compileMaterials } from '../materials/compile.js';
 import { type ShadingLook, ShadingMaterial } from '../materials/shading-material.js';
-import { compileMaterials } from './compile.js';
 import { FullScreenPass } from './full-screen-pass.js';
 import { growTo } from './grow.js';
 

@@ -1,5 +1,5 @@
 import type { ShapeDescriptor } from '../drawables/descriptor.js';
-import { emissionCodecGlsl, emitterGlsl } from '../gi/emitters.js';
+import { emissionCodecGlsl, emitterGlsl } from './emission-glsl.js';
 import { renameSnippet, unpackArguments } from './pack-glsl.js';
 
 /** One type's share of a distance-shader variant. */

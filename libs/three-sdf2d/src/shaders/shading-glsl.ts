@@ -1,4 +1,4 @@
-import { emissionCodecGlsl } from '../gi/emitters.js';
+import { emissionCodecGlsl } from './emission-glsl.js';
 import { outputChunk } from './pack-glsl.js';
 
 export const fullScreenVertexShader = /* glsl */ `

@@ -1,17 +1,4 @@
-import {
-  GLSL3,
-  HalfFloatType,
-  LinearFilter,
-  LinearMipmapLinearFilter,
-  RawShaderMaterial,
-  type Texture,
-  WebGLRenderTarget,
-} from 'three';
-import type { FieldTextures } from '../frame.js';
-import { fullScreenVertexShader } from '../shaders/shading-glsl.js';
 import { fieldChunk } from './cascade-glsl.js';
-import { fieldUniforms, setFieldUniforms } from './gi-materials.js';
-import type { CascadeLayout } from './layout.js';
 
 /**
  * Light for the probes inside objects. The gather writes every outside probe's light with weight
@@ -77,54 +64,3 @@ void main() {
   outLight = accumulate(filled);
 }
 `;
-
-/** The gather's mipmapped half-float target (see {@link fillFragmentShader}); its owner sizes it. */
-export function outsideLightTarget(): WebGLRenderTarget {
-  const t = new WebGLRenderTarget(1, 1, {
-    depthBuffer: false,
-    type: HalfFloatType,
-    minFilter: LinearMipmapLinearFilter,
-    magFilter: LinearFilter,
-    generateMipmaps: true,
-  });
-  t.texture.name = 'three-sdf2d.gi.outside';
-  return t;
-}
-
-/** Fills the inside probes' light from the gathered outside light (see {@link fillFragmentShader}). */
-export class FillMaterial extends RawShaderMaterial {
-  private readonly u = {
-    ...fieldUniforms(),
-    u_outside: { value: null as Texture | null },
-    u_maxLod: { value: 0 },
-    u_history: { value: null as Texture | null },
-    u_temporal: { value: 0 },
-  };
-
-  constructor() {
-    super({
-      name: 'three-sdf2d.gi.fill',
-      glslVersion: GLSL3,
-      vertexShader: fullScreenVertexShader,
-      fragmentShader: fillFragmentShader,
-      depthTest: false,
-      depthWrite: false,
-    });
-    this.uniforms = this.u;
-  }
-
-  /** `history`: last frame's light, blended in at the share `temporal` (0: not at all). */
-  setFrame(
-    f: FieldTextures,
-    layout: CascadeLayout,
-    outside: Texture,
-    history: Texture,
-    temporal: number,
-  ): void {
-    setFieldUniforms(this.u, f, layout);
-    this.u.u_outside.value = outside;
-    this.u.u_history.value = history;
-    this.u.u_temporal.value = temporal;
-    this.u.u_maxLod.value = Math.floor(Math.log2(Math.max(layout.probesX, layout.probesY)));
-  }
-}

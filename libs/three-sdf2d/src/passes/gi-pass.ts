@@ -1,11 +1,33 @@
-import { LinearFilter, NearestFilter, type Texture, Vector2, type WebGLRenderer } from 'three';
+import {
+  HalfFloatType,
+  LinearFilter,
+  LinearMipmapLinearFilter,
+  NearestFilter,
+  type Texture,
+  Vector2,
+  type WebGLRenderer,
+  WebGLRenderTarget,
+} from 'three';
 import type { FieldTextures, GiLight, LightSums, Writable } from '../frame.js';
-import { compileMaterials } from '../passes/compile.js';
-import { FullScreenPass } from '../passes/full-screen-pass.js';
+import { type CascadeLayout, cascadeLayout } from '../gi/layout.js';
+import { compileMaterials } from '../materials/compile.js';
+import { FillMaterial } from '../materials/fill-material.js';
+import { CascadeMaterial, GatherMaterial } from '../materials/gi-materials.js';
 import { halfFloatTarget } from '../textures/half-float-target.js';
-import { FillMaterial, outsideLightTarget } from './fill.js';
-import { CascadeMaterial, GatherMaterial } from './gi-materials.js';
-import { type CascadeLayout, cascadeLayout } from './layout.js';
+import { FullScreenPass } from './full-screen-pass.js';
+
+/** The gather's mipmapped half-float target (see shaders/fill-glsl.ts); its owner sizes it. */
+function outsideLightTarget(): WebGLRenderTarget {
+  const t = new WebGLRenderTarget(1, 1, {
+    depthBuffer: false,
+    type: HalfFloatType,
+    minFilter: LinearMipmapLinearFilter,
+    magFilter: LinearFilter,
+    generateMipmaps: true,
+  });
+  t.texture.name = 'three-sdf2d.gi.outside';
+  return t;
+}
 
 /** Settings the GI pass reads each frame (a subset of SdfSettings). */
 export interface GiSettings {
@@ -36,7 +58,7 @@ export type CascadeListener = (cascade: number, count: number, phase: 'begin' | 
  * Global illumination by radiance cascades over the memoised field (gi/layout.ts explains the
  * layout): the cascades are marched and merged from the top one down into two ping-pong
  * half-float targets, then gathered into the GI light texture the shading adds to the direct
- * light (probes inside objects filled from the light around them, gi/fill.ts). The gathered light also feeds the next frame's cascades (one bounce per frame). Nothing
+ * light (probes inside objects filled from the light around them, shaders/fill-glsl.ts, materials/fill-material.ts). The gathered light also feeds the next frame's cascades (one bounce per frame). Nothing
  * here depends on the number of emitters: they are texels of the field's emission attachment.
  */
 export class GiPass extends FullScreenPass {

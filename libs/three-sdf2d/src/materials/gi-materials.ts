@@ -1,9 +1,9 @@
 import { GLSL3, type IUniform, RawShaderMaterial, type Texture, Vector2 } from 'three';
 import type { FieldTextures } from '../frame.js';
-import { fieldReadUniforms, setFieldReadUniforms } from '../materials/field-uniforms.js';
+import type { CascadeLayout } from '../gi/layout.js';
+import { cascadeFragmentShader, gatherFragmentShader } from '../shaders/cascade-glsl.js';
 import { fullScreenVertexShader } from '../shaders/shading-glsl.js';
-import { cascadeFragmentShader, gatherFragmentShader } from './cascade-glsl.js';
-import type { CascadeLayout } from './layout.js';
+import { fieldReadUniforms, setFieldReadUniforms } from './field-uniforms.js';
 
 /** Uniforms of the field reads the GI shaders share (see `fieldChunk`). */
 export function fieldUniforms() {

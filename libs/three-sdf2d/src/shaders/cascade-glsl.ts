@@ -1,5 +1,5 @@
-import { storageChunk } from '../shaders/shading-glsl.js';
-import { emissionCodecGlsl } from './emitters.js';
+import { emissionCodecGlsl } from './emission-glsl.js';
+import { storageChunk } from './shading-glsl.js';
 
 /** Reads of the memoised field, shared by the cascade and gather shaders (p: view-space world). */
 export const fieldChunk = /* glsl */ `
@@ -212,7 +212,7 @@ void main() {
  * Final gather, one texel per cascade-0 probe: cascade 0 holds each probe's mean radiance over
  * all directions, the GI light there, with weight 1 in alpha. A probe inside an object has no
  * light of its own (its rays start in the solid): it is written with weight 0, and the fill pass
- * (gi/fill.ts) gives it the light of the probes around the object.
+ * (shaders/fill-glsl.ts, materials/fill-material.ts) gives it the light of the probes around the object.
  */
 export const gatherFragmentShader = /* glsl */ `
 precision highp float;
