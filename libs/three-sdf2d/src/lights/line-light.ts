@@ -1,6 +1,6 @@
 import { Color, type ColorRepresentation, Vector2 } from 'three';
 import { defineLight, Light, type LightDescriptor } from './descriptor.js';
-import { falloffReach, INVISIBLE_LEVEL } from './reach.js';
+import { falloffOrRange } from './reach.js';
 
 /** Descriptor of {@link LineLight}: sdf-2d's falloff by distance to a segment. */
 export const lineLightDescriptor: LightDescriptor = defineLight<LineLight>({
@@ -13,7 +13,8 @@ export const lineLightDescriptor: LightDescriptor = defineLight<LineLight>({
     radius: 'float',
     range: 'float',
   },
-  // The window by distance from the tube matches the reach capsule, so culling shows no seam.
+  // The window by distance from the tube matches the reach capsule, so culling shows no seam; the
+  // reach and the window are the shared ones (falloffReach, reachWindow in light-sums-glsl.ts).
   glsl: `vec2 lightNearest(vec2 p, vec2 a, vec2 b) {
   vec2 e = b - a;
   return a + e * clamp(dot(p - a, e) / max(dot(e, e), 1e-6), 0.0, 1.0);
@@ -21,11 +22,9 @@ export const lineLightDescriptor: LightDescriptor = defineLight<LineLight>({
 vec3 light(vec2 p, vec2 center, vec2 to, vec3 color, float intensity, float radius, float range) {
   float d = max(distance(p, lightNearest(p, center, to)) - radius, 0.0);
   float f = d / max(intensity, 1e-6) + 1.0;
-  float peak = max(color.r, max(color.g, color.b));
-  float reach = intensity * (sqrt(max(peak, 0.0) / ${INVISIBLE_LEVEL.toExponential(6)}) - 1.0);
-  float w = 1.0 - smoothstep(0.8 * reach, reach, d);
-  if (range > 0.0 && range < reach) { float x = d / range; x *= x; w = clamp(1.0 - x * x, 0.0, 1.0); w *= w; }
-  return color / (f * f) * w;
+  float reach = falloffReach(color, intensity);
+  bool ranged = range > 0.0 && range < reach;
+  return color / (f * f) * reachWindow(d, ranged ? range : reach, ranged ? 2 : 1);
 }`,
   shadowTarget: `vec2 lightShadowTarget(vec2 p, vec2 center, vec2 to, vec3 color, float intensity, float radius, float range) {
   return lightNearest(p, center, to);
@@ -40,8 +39,9 @@ vec3 light(vec2 p, vec2 center, vec2 to, vec3 color, float intensity, float radi
   return (0.5 * across + radius) / dist + 0.02;
 }`,
   reach: (light, out) => {
-    const auto = falloffReach(light.color, light.intensity);
-    const reach = light.range > 0 ? Math.min(light.range, auto) : auto;
+    // The range when set and nearer than the falloff reach (as every ranged light), from the tube.
+    falloffOrRange(light, out);
+    const reach = out.radius;
     out.capsule(light.center, light.to, reach > 0 ? reach + light.radius : 0);
   },
 });

@@ -1,5 +1,6 @@
 import type { PropertyLayout } from '../drawables/descriptor.js';
 import type { LightDescriptor } from '../lights/descriptor.js';
+import { INVISIBLE_LEVEL } from '../lights/reach.js';
 import { LIGHT_TEXTURE_WIDTH, lightStride } from '../lights/texture-layout.js';
 import { heightShadowChunk } from './height-shadow-glsl.js';
 import { renameSnippet } from './pack-glsl.js';
@@ -106,15 +107,24 @@ export const tileLightChunk = (stride: number) => /* glsl */ `int k = offset + i
     int type = int(header.x);
     int flags = int(header.w);`;
 
-/** Light data reads and the reach window, shared by the light pass and relief shading. */
+/**
+ * Light data reads, the reach window and the falloff reach (the GLSL twins of lights/reach.ts),
+ * shared by the light pass, relief shading and light types that window themselves (LineLight).
+ * Their names do not start with `light`, so light snippets call them unrenamed.
+ */
 export const lightDataChunk = /* glsl */ `
 vec4 lightTexel(int k) { return texelFetch(u_lightData, ivec2(k % ${LIGHT_TEXTURE_WIDTH}, k / ${LIGHT_TEXTURE_WIDTH}), 0); }
 // Window at the reach: 1: 1 − smoothstep(0.8 R, R, d) (falloff tail below an 8-bit step); 2:
 // three.js's range window (1 − (d / R)⁴)²; 0: none.
-float lightWindow(float d, float reach, int kind) {
+float reachWindow(float d, float reach, int kind) {
   if (kind == 1) return 1.0 - smoothstep(0.8 * reach, reach, d);
   if (kind == 2) { float x = d / reach; x *= x; float w = clamp(1.0 - x * x, 0.0, 1.0); return w * w; }
   return 1.0;
+}
+// sdf-2d's falloff colour / (d / intensity + 1)² drops below an 8-bit step here (falloffReach).
+float falloffReach(vec3 color, float intensity) {
+  float peak = max(color.r, max(color.g, color.b));
+  return intensity * (sqrt(max(peak, 0.0) / ${INVISIBLE_LEVEL.toExponential(6)}) - 1.0);
 }
 `;
 
@@ -190,7 +200,7 @@ void main() {
     vec3 radiance = vec3(0.0);
     vec2 center = vec2(0.0);
     ${dispatch(types, present, radianceBranch)}
-    radiance *= 2.0 * fract(header.x) * lightWindow(distance(q, center), header.z, (flags >> 1) & 3);
+    radiance *= 2.0 * fract(header.x) * reachWindow(distance(q, center), header.z, (flags >> 1) & 3);
     unshadowed += radiance;
     bool traced = (flags & 1) == 1 && !deep && max(radiance.r, max(radiance.g, radiance.b)) >= WEAK;
     float transparency = 1.0;

@@ -82,7 +82,7 @@ vec3 sdfReliefLight(vec2 q, vec3 n) {
       types.map((_, i) => i),
       reliefBranch,
     )}
-    radiance *= 2.0 * fract(header.x) * lightWindow(distance(q, center), header.z, (flags >> 1) & 3);
+    radiance *= 2.0 * fract(header.x) * reachWindow(distance(q, center), header.z, (flags >> 1) & 3);
     vec2 toward = from - q;
     float len = length(toward);
     vec2 l = len > 1e-4 ? toward / len : vec2(0.0);
