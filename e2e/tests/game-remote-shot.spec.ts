@@ -7,7 +7,8 @@ import { startLatencyProxy } from '../support/latency-proxy.js';
 // (the proxy's too) come from 127.0.0.1: more than the public per-address default of 8.
 test.use({
   gameServerArgs: ['--bot-count', '0', '--seed', '3', '--world-size', '1000', '--max-sockets-per-ip', '64'],
-  viewport: { width: 480, height: 320 },
+  // Small windows: two software-rendered pages share a busy machine; each frame step counts.
+  viewport: { width: 360, height: 240 },
 });
 
 const KEYS: [string, number][] = [
@@ -90,7 +91,7 @@ test("with 150 ms of latency another player's shot moves smoothly across the scr
     await expect.poll(() => screenOf(page, shooterId), { timeout: 30_000 }).not.toBeNull();
     await page.waitForTimeout(1000);
     // The shooter aims over the watcher's head (toward it, lifted away from the planet, which
-    // stands at the origin): its shots cross the watcher's whole view. It holds the trigger 3 s.
+    // stands at the origin): its shots cross the watcher's whole view. It holds the trigger 6 s.
     const me = (await frameCharacters(page)).find((c) => c.isSelf);
     const him = (await frameCharacters(shooter.page)).find((c) => c.isSelf);
     const at = await screenOf(shooter.page, shooterId);
@@ -104,7 +105,7 @@ test("with 150 ms of latency another player's shot moves smoothly across the scr
     // Screen y points down.
     await shooter.page.mouse.move(at.x + (aim.x / aimLength) * 60, at.y - (aim.y / aimLength) * 60);
     await shooter.page.mouse.down();
-    await shooter.page.waitForTimeout(3000);
+    await shooter.page.waitForTimeout(6000);
     await shooter.page.mouse.up();
     await page.waitForTimeout(1500);
     const drawn = await page.evaluate(() => (window as unknown as { drawn: Drawn[] }).drawn);
@@ -124,28 +125,28 @@ test("with 150 ms of latency another player's shot moves smoothly across the scr
         steps.set(s.id, list);
       }
     }
-    const seen = [...steps.values()].filter((list) => list.length >= 3);
-    // Its per-frame distance: the shot's own speed (the median over its frames) times the frame's
-    // time. No step may be more than twice that (a correction, an entry with old values, a snap).
+    const seen = [...steps.values()];
+    // Its per-frame distance: the rules' shot speed (game-core's PROJECTILE_SPEED, 2500 u/s, frame times in ms; the
+    // e2e package does not depend on game-core) times the frame's time. No step may be more than
+    // twice that (a correction, an entry with old values, a snap would be).
+    const SPEED = 2500;
     let worst = 0;
     let frames = 0;
-    for (const list of seen) {
-      const speeds = list.map((s) => s.d / s.dt).sort((x, y) => x - y);
-      const speed = speeds[Math.floor(speeds.length / 2)] as number;
+    for (const list of seen)
       for (const s of list) {
-        worst = Math.max(worst, s.d / (speed * s.dt));
+        worst = Math.max(worst, s.d / ((SPEED / 1000) * s.dt));
         frames++;
       }
-    }
-    const speedsAll = seen.map((list) => {
+    const medians = seen.map((list) => {
       const speeds = list.map((s) => s.d / s.dt).sort((x, y) => x - y);
       return Math.round((speeds[Math.floor(speeds.length / 2)] as number) * 1000);
     });
     console.log(
       `remote shots at 150 ms RTT: ${seen.length} shots over ${frames} frame steps (${drawn.length} frames); ` +
-        `median speeds ${speedsAll.join(', ')} u/s; largest step ${worst.toFixed(2)} × the shot's per-frame distance`,
+        `median speeds ${medians.join(', ')} u/s; largest step ${worst.toFixed(2)} × the per-frame distance`,
     );
     expect(seen.length).toBeGreaterThanOrEqual(2);
+    expect(frames).toBeGreaterThanOrEqual(6);
     expect(worst).toBeLessThanOrEqual(2);
     await shooter.context.close();
   } finally {
