@@ -43,8 +43,10 @@ export function SettingsPanel() {
         aria-expanded={open}
         aria-controls={panelId}
         aria-label="Settings"
-        onClick={() => {
+        onClick={(e) => {
           services.sound.click();
+          // Closing drops the focus too: a tapped ⚙ would otherwise stay lit after its panel closed.
+          if (open) e.currentTarget.blur();
           setOpen(!open);
         }}
       >

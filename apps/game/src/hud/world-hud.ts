@@ -3,10 +3,13 @@ import { worldToScreen } from '../frame/camera.js';
 import type { FrameState } from '../frame/frame.js';
 import type { PlayerEntry, PointPopup } from '../store/game-store.js';
 import { TEAM_CSS } from '../world/palette.js';
+import { framePoint, SafeFrameMeter } from './safe-frame.js';
 
 /** How long a "+1" floats, ms. */
 export const POPUP_MS = 1200;
 const ARROW_MARGIN = 28;
+/** Gap between the own character's top on screen and its tag, px. */
+const SELF_TAG_GAP = 6;
 
 /** Element pool keyed by id: creates on demand, hides what a frame did not use. */
 class Pool {
@@ -63,8 +66,10 @@ export class WorldHud {
   private readonly rings: Pool;
   private readonly popups: Pool;
   private readonly arrows: Pool;
+  private readonly safe: SafeFrameMeter;
 
   constructor(root: HTMLElement) {
+    this.safe = new SafeFrameMeter(root, ARROW_MARGIN);
     this.tags = new Pool(root, () =>
       div('tag', div('tag-name'), div('tag-health', div('tag-health-fill')), div('tag-score')),
     );
@@ -85,9 +90,12 @@ export class WorldHud {
     const scale = Math.max(width / view.width, height / view.height);
     for (const c of frame.characters) {
       const head = c.circles[0];
-      // Above the head, along the character's up.
+      // Above the head, along the character's up; the own tag above the character on the screen
+      // instead, so it never covers it on the side or underside of a planet.
       const up = { x: -Math.sin(c.angle), y: Math.cos(c.angle) };
-      const p = worldToScreen(view, width, height, head.x + up.x * 90, head.y + up.y * 90);
+      const p = c.isSelf
+        ? aboveOnScreen(c.circles, view, width, height, scale)
+        : worldToScreen(view, width, height, head.x + up.x * 90, head.y + up.y * 90);
       if (p.x < -100 || p.y < -60 || p.x > width + 100 || p.y > height + 60) continue;
       const el = this.tags.get(c.id);
       el.style.transform = `translate(${p.x.toFixed(1)}px, ${p.y.toFixed(1)}px) translate(-50%, -100%)`;
@@ -141,10 +149,12 @@ export class WorldHud {
     }
     this.popups.finish();
 
+    // Arrows run along a frame clear of the score bar, the buttons and the minimap (safe-frame.ts).
+    const safe = this.safe.get(frame.now, width, height);
     const place = (kind: 'ally' | 'enemy', team: number, angles: readonly number[]) => {
       angles.forEach((angle, i) => {
         const el = this.arrows.get(`${kind}-${i}`);
-        const p = edgePoint(angle, width, height, ARROW_MARGIN);
+        const p = framePoint(angle, width, height, safe);
         el.style.transform = `translate(${p.x.toFixed(1)}px, ${p.y.toFixed(1)}px) translate(-50%, -50%) rotate(${(-angle).toFixed(3)}rad)`;
         el.style.borderLeftColor = TEAM_CSS[team === 1 ? 1 : 0];
         el.dataset['kind'] = kind;
@@ -154,6 +164,27 @@ export class WorldHud {
     place('enemy', 1 - selfTeam, frame.enemies);
     this.arrows.finish();
   }
+}
+
+/** The point just above a character's circles on the screen (x: their middle), CSS px. */
+function aboveOnScreen(
+  circles: readonly { x: number; y: number; r: number }[],
+  view: FrameState['view'],
+  width: number,
+  height: number,
+  scale: number,
+): { x: number; y: number } {
+  let top = Number.POSITIVE_INFINITY;
+  let left = Number.POSITIVE_INFINITY;
+  let right = Number.NEGATIVE_INFINITY;
+  for (const c of circles) {
+    const p = worldToScreen(view, width, height, c.x, c.y);
+    const r = c.r * scale;
+    top = Math.min(top, p.y - r);
+    left = Math.min(left, p.x - r);
+    right = Math.max(right, p.x + r);
+  }
+  return { x: (left + right) / 2, y: top - SELF_TAG_GAP };
 }
 
 /** Where a ray from the screen centre at `angle` (radians, y up) meets the inset screen edge. */
