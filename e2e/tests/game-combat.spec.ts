@@ -22,7 +22,7 @@ const KEYS: [string, number][] = [
   ['KeyS', 270],
 ];
 
-test("two players see each other, and a shot from one lowers the other's health", async ({
+test('two players see each other, a shot lowers health, a kill reads as one and the kill cam follows the killer', async ({
   page,
   browser,
   gameServer,
@@ -90,6 +90,7 @@ test("two players see each other, and a shot from one lowers the other's health"
   }
   await page.mouse.up();
   expect((await gameState(page)).players[aliceId]?.kills).toBe(1);
+
   for (const p of [page, bob.page]) {
     const line = p.getByRole('list', { name: 'Kill feed' }).locator('li').last();
     await expect(line).toContainText(/Alice\s*✸\s*killed\s*Bob/);
@@ -97,6 +98,47 @@ test("two players see each other, and a shot from one lowers the other's health"
     await expect(line.locator('span').first()).toHaveClass(/team-/);
   }
   await page.screenshot({ path: test.info().outputPath('kill-feed.png') });
+
+  // Kill cam (the feed checked first, before its lines expire): dead, Bob reads "watching Alice" and his view is centred on her until he respawns.
+  await expect(bob.page.getByText(/Reviving in \d+ · watching Alice/)).toBeVisible({ timeout: 5000 });
+  const camera = () =>
+    bob.page.evaluate((alice) => {
+      const hook = (
+        window as unknown as {
+          __game: {
+            frame(): {
+              following: string | null;
+              view: { x: number; y: number };
+              characters: { id: string; x: number; y: number; isSelf: boolean }[];
+            } | null;
+          };
+        }
+      ).__game;
+      const f = hook.frame();
+      const target = f?.characters.find((c) => c.id === alice);
+      const self = f?.characters.find((c) => c.isSelf);
+      return {
+        following: f?.following ?? null,
+        offKiller: f && target ? Math.hypot(f.view.x - target.x, f.view.y - target.y) : Number.NaN,
+        offSelf: f && self ? Math.hypot(f.view.x - self.x, f.view.y - self.y) : Number.NaN,
+      };
+    }, aliceId);
+  // The camera eases toward the killer within a few hundred ms, then stays on her.
+  await expect.poll(async () => (await camera()).offKiller, { timeout: 3000 }).toBeLessThan(100);
+  let watched = 0;
+  while (!(await gameState(bob.page)).self.alive) {
+    const cam = await camera();
+    if ((await gameState(bob.page)).self.alive) break;
+    expect(cam.following).toBe(aliceId);
+    expect(cam.offKiller).toBeLessThan(100);
+    watched++;
+    await bob.page.waitForTimeout(150);
+  }
+  expect(watched).toBeGreaterThan(3);
+  // Respawned: the countdown and the kill cam end, the view is back on Bob.
+  await expect(bob.page.getByText(/watching Alice/)).toHaveCount(0);
+  await expect.poll(async () => (await camera()).offSelf, { timeout: 3000 }).toBeLessThan(100);
+  expect((await camera()).following).toBeNull();
   await page.getByRole('button', { name: 'Scores' }).click();
   const board = page.getByRole('region', { name: 'Scoreboard' });
   const aliceRow = board.locator('tbody tr', { hasText: 'Alice' });
