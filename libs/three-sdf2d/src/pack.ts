@@ -32,9 +32,16 @@ export function packProperties(
       out[o + p.offset + 1] = c.g;
       out[o + p.offset + 2] = c.b;
     } else {
-      const list = p.isArray ? (value as Vector2[]) : [value as Vector2];
       const dx = p.kind === 'position' ? cx : 0;
       const dy = p.kind === 'position' ? cy : 0;
+      if (!p.isArray) {
+        // One vector: no list around it (this runs for every shape and light of every frame).
+        const v = value as Vector2;
+        out[o + p.offset] = v.x - dx;
+        out[o + p.offset + 1] = v.y - dy;
+        continue;
+      }
+      const list = value as Vector2[];
       for (let k = 0; k < p.count; k++) {
         const v = list[k] ?? list[list.length - 1]!;
         out[o + p.offset + 2 * k] = v.x - dx;

@@ -6,6 +6,7 @@ import { distanceToRect, lightFade } from './fade.js';
 import { LightTiles } from './light-tiles.js';
 import { LightReach } from './reach.js';
 import { type Rect, reachMeetsRect, segmentRectDistance } from './reach-tests.js';
+import { Snapshot } from './snapshot.js';
 import { LIGHT_TEXTURE_WIDTH, lightStride } from './texture-layout.js';
 
 /** What a frame's light upload needs from the settings. */
@@ -16,6 +17,8 @@ export interface LightBufferSettings {
   readonly lightTileSplitThreshold: number;
   readonly maxLightTileSplits: number;
 }
+
+const REACH_KINDS: readonly LightReach['kind'][] = ['none', 'circle', 'cone', 'capsule', 'everywhere'];
 
 function floatTexture(width: number, height: number, format: PixelFormat, channels: number, name: string) {
   const texture = new DataTexture(
@@ -55,6 +58,12 @@ export class LightBuffer {
   private readonly used: boolean[];
   private readonly reaches: LightReach[] = [];
   private readonly view: Rect = { x0: 0, y0: 0, x1: 0, y1: 0 };
+  /** Last frame's packed light data, and its reaches with the tile options (what binning reads). */
+  private readonly packed = new Snapshot();
+  private readonly binned = new Snapshot();
+  private binKey = new Float64Array(16);
+  /** Frames whose lights were binned (not reused) since construction. */
+  builds = 0;
 
   constructor(readonly types: readonly LightDescriptor[]) {
     this.stride = lightStride(types);
@@ -109,16 +118,48 @@ export class LightBuffer {
     for (let t = 0; t < this.used.length; t++) if (this.used[t]) this.present.push(t);
     this.drawn = drawn;
     this.culled = culled;
-    this.data.needsUpdate = true;
+    const data = this.data.image.data as Float32Array;
+    // A static set of lights uploads its data once.
+    if (!this.packed.same(data, drawn * this.stride * 4)) this.data.needsUpdate = true;
 
     const binned = s.lightBinning;
-    this.tiling.build(this.reaches, drawn, {
-      area: v,
-      n: binned ? Math.max(1, Math.round(s.tileMultiplier)) : 1,
-      splitAbove: s.lightTileSplitThreshold,
-      maxSplits: binned ? s.maxLightTileSplits : 0,
-    });
+    const n = binned ? Math.max(1, Math.round(s.tileMultiplier)) : 1;
+    const maxSplits = binned ? s.maxLightTileSplits : 0;
+    // The bins are a function of the reaches and the tile options: unchanged, they stand.
+    if (this.binningUnchanged(drawn, n, s.lightTileSplitThreshold, maxSplits)) return;
+    this.builds++;
+    this.tiling.build(this.reaches, drawn, { area: v, n, splitAbove: s.lightTileSplitThreshold, maxSplits });
     this.upload();
+  }
+
+  /** Compares this frame's reaches and tile options with the last binned ones (and keeps them). */
+  private binningUnchanged(drawn: number, n: number, splitAbove: number, maxSplits: number): boolean {
+    const size = 7 + 10 * drawn;
+    if (this.binKey.length < size) this.binKey = new Float64Array(2 * size);
+    const k = this.binKey;
+    const v = this.view;
+    k[0] = v.x0;
+    k[1] = v.y0;
+    k[2] = v.x1;
+    k[3] = v.y1;
+    k[4] = n;
+    k[5] = splitAbove;
+    k[6] = maxSplits;
+    for (let i = 0; i < drawn; i++) {
+      const r = this.reaches[i]!;
+      const o = 7 + 10 * i;
+      k[o] = REACH_KINDS.indexOf(r.kind);
+      k[o + 1] = r.x;
+      k[o + 2] = r.y;
+      k[o + 3] = r.x2;
+      k[o + 4] = r.y2;
+      k[o + 5] = r.radius;
+      k[o + 6] = r.dx;
+      k[o + 7] = r.dy;
+      k[o + 8] = r.halfAngle;
+      k[o + 9] = r.window;
+    }
+    return this.binned.same(k, size);
   }
 
   private upload(): void {

@@ -33,6 +33,11 @@ export class DistancePass {
   /** The field's used size and the view area of the frame being planned (pixel rectangles of tiles). */
   private usedX = 1;
   private usedY = 1;
+  /** The plan, field size and compiled-variant count the batches were last written for. */
+  private lastPlan: DistancePlan | null = null;
+  private lastReady = -1;
+  /** Frames whose tiles were written (not reused) since construction. */
+  written = 0;
 
   constructor(
     maxUniformVectors: number,
@@ -62,6 +67,22 @@ export class DistancePass {
     frame.setSolidColor(plan.solidColor);
     frame.u_reliefSign.value = plan.worldInverted ? -1 : 1;
 
+    let readyCount = 0;
+    for (const v of programs.variants.values()) if (v.ready) readyCount++;
+    if (
+      plan === this.lastPlan &&
+      readyCount === this.lastReady &&
+      field.used.x === this.usedX &&
+      field.used.y === this.usedY
+    ) {
+      // The planner handed back its last plan: the object texture and every batch already hold it.
+      this.uploadedBytes = 0;
+      this.drawBatches(renderer, field);
+      return;
+    }
+    this.lastPlan = plan;
+    this.lastReady = readyCount;
+    this.written++;
     const types = programs.types;
     const steps = types.map((t) => programs.stepsOf(t));
     const ready: (readonly number[])[] = [];
@@ -105,7 +126,11 @@ export class DistancePass {
     this.objects.upload(renderer);
     frame.u_objects.value = this.objects.texture;
     this.uploadedBytes = this.objects.uploadedBytes;
+    this.drawBatches(renderer, field);
+  }
 
+  /** Draws every batch that holds tiles (one instanced draw each) into the field. */
+  private drawBatches(renderer: WebGLRenderer, field: FieldTarget): void {
     const target = field.target;
     target.scissorTest = false;
     renderer.setRenderTarget(target);

@@ -4,8 +4,9 @@ import type { Shape } from '../drawables/shape.js';
 import { type EmitterTable, encodeEmitter } from '../gi/emitters.js';
 import { HAS_HEIGHT, HAS_RELIEF, packProperties, packShapeColor } from '../pack.js';
 import type { SdfSettings } from '../settings.js';
-import { gridTiles, type Rect } from '../tiles/binning.js';
-import { type PlannedTile, planTile } from '../tiles/plan.js';
+import type { Rect } from '../tiles/binning.js';
+import type { PlannedTile } from '../tiles/plan.js';
+import { TilePlanner } from '../tiles/tile-planner.js';
 import type { DistancePrograms } from './distance-programs.js';
 
 /** Tile numbers of a plan (copied into the renderer's stats). */
@@ -50,6 +51,16 @@ export class DistancePlanner {
   private packed: Float32Array[] = [];
   private byType: Shape[][] = [];
   private readonly solidColor = new Float32Array([1, 1, 1, 1]);
+  /** The last plan and what it was made from: an unchanged frame returns it as it is. */
+  private last: DistancePlan | null = null;
+  private readonly lastPacked: Float32Array[] = [];
+  private readonly lastCounts: number[] = [];
+  private readonly lastKey = new Float64Array(10);
+  private readonly key = new Float64Array(10);
+  /** Bins and splits the tiles (its leaves are reused: a plan is valid until the next one). */
+  private readonly tiles = new TilePlanner();
+  /** Plans made (not reused) since construction. */
+  planned = 0;
 
   constructor(private readonly programs: DistancePrograms) {}
 
@@ -104,6 +115,7 @@ export class DistancePlanner {
       y1: view.bottomLeft.y + view.size.y,
     };
     const n = Math.max(1, Math.round(settings.tileMultiplier));
+    if (this.unchanged(area, clamp, n, settings, fieldWidth, types.length)) return this.last!;
     const inverted = types.map((t) => t.combine === 'inverted');
     const input = {
       objects: this.byType,
@@ -115,8 +127,8 @@ export class DistancePlanner {
       minTileSize: (view.size.x / Math.max(1, fieldWidth)) * 8,
       splitAbove: settings.tileSplitThreshold,
     };
-    const leaves: PlannedTile[] = [];
-    for (const tile of gridTiles(area, n, n)) planTile(tile, input, leaves);
+    this.tiles.plan(area, n, input);
+    const leaves = this.tiles.leaves;
 
     let total = 0;
     let max = 0;
@@ -128,7 +140,8 @@ export class DistancePlanner {
       max = Math.max(max, count);
       if (leaf.depth > 0) split++;
     }
-    return {
+    this.planned++;
+    this.last = {
       area,
       clamp,
       packed: this.packed,
@@ -148,5 +161,54 @@ export class DistancePlanner {
         maxObjectsPerTile: max,
       },
     };
+    return this.last;
+  }
+
+  /**
+   * True when this frame's packed objects, view and tile settings equal the last plan's (then
+   * its tiles are still exact: bounds are functions of the packed properties). Remembers them
+   * otherwise. A static scene is so planned once.
+   */
+  private unchanged(
+    area: Rect,
+    clamp: number,
+    n: number,
+    settings: SdfSettings,
+    fieldWidth: number,
+    types: number,
+  ): boolean {
+    const key = this.key;
+    key[0] = area.x0;
+    key[1] = area.y0;
+    key[2] = area.x1;
+    key[3] = area.y1;
+    key[4] = clamp;
+    key[5] = n;
+    key[6] = settings.maxTileSplits;
+    key[7] = settings.tileSplitThreshold;
+    key[8] = fieldWidth;
+    key[9] = (settings.isWorldInverted ? 1 : 0) + 2 * types;
+    let same = this.last !== null && this.lastCounts.length === types;
+    for (let i = 0; same && i < key.length; i++) same = key[i] === this.lastKey[i];
+    for (let t = 0; same && t < types; t++) {
+      const count = this.byType[t]!.length;
+      if (count !== this.lastCounts[t]) same = false;
+      const size = count * this.programs.types[t]!.slots * 4;
+      const now = this.packed[t]!;
+      const was = this.lastPacked[t]!;
+      for (let i = 0; same && i < size; i++) same = now[i] === was[i];
+    }
+    if (same) return true;
+    this.lastKey.set(key);
+    this.lastCounts.length = types;
+    for (let t = 0; t < types; t++) {
+      const count = this.byType[t]!.length;
+      this.lastCounts[t] = count;
+      const size = count * this.programs.types[t]!.slots * 4;
+      if ((this.lastPacked[t]?.length ?? -1) < size)
+        this.lastPacked[t] = new Float32Array(this.packed[t]!.length);
+      this.lastPacked[t]!.set(this.packed[t]!.subarray(0, size));
+    }
+    return false;
   }
 }
