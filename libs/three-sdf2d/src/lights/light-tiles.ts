@@ -34,8 +34,12 @@ export class LightTiles {
   splitLeaves = 0;
   maxPerTile = 0;
   averagePerTile = 0;
+  /**
+   * Light lists per base tile, and per split depth and child, with their counts: written by index
+   * and never shortened, so a steady frame reallocates none of them.
+   */
   private readonly base: number[][] = [];
-  /** Scratch lists per split depth and child. */
+  private baseCounts = new Int32Array(1);
   private readonly scratch: number[][][] = [];
   private readonly box: Rect = { x0: 0, y0: 0, x1: 0, y1: 0 };
   private readonly cell: Rect = { x0: 0, y0: 0, x1: 0, y1: 0 };
@@ -56,7 +60,9 @@ export class LightTiles {
     const w = (x1 - x0) / n;
     const h = (y1 - y0) / n;
     while (this.base.length < n * n) this.base.push([]);
-    for (let t = 0; t < n * n; t++) this.base[t]!.length = 0;
+    if (this.baseCounts.length < n * n) this.baseCounts = new Int32Array(n * n);
+    const counts = this.baseCounts;
+    counts.fill(0, 0, n * n);
     const clampCell = (v: number) => Math.min(n - 1, Math.max(0, Math.floor(v)));
     for (let i = 0; i < count; i++) {
       const reach = reaches[i]!;
@@ -69,15 +75,29 @@ export class LightTiles {
       for (let cy = cy0; cy <= cy1; cy++) {
         for (let cx = cx0; cx <= cx1; cx++) {
           this.setCell(x0 + cx * w, y0 + cy * h, w, h);
-          if (reachMeetsRect(reach, this.cell)) this.base[cy * n + cx]!.push(i);
+          const c = cy * n + cx;
+          if (reachMeetsRect(reach, this.cell)) this.base[c]![counts[c]!++] = i;
         }
       }
     }
     const size = 1 << splits;
     for (let cy = 0; cy < n; cy++) {
       for (let cx = 0; cx < n; cx++) {
-        const list = this.base[cy * n + cx]!;
-        total += this.leaf(reaches, list, x0 + cx * w, y0 + cy * h, w, h, cx * size, cy * size, size, 0, o);
+        const c = cy * n + cx;
+        total += this.leaf(
+          reaches,
+          this.base[c]!,
+          counts[c]!,
+          x0 + cx * w,
+          y0 + cy * h,
+          w,
+          h,
+          cx * size,
+          cy * size,
+          size,
+          0,
+          o,
+        );
       }
     }
     this.averagePerTile = this.leaves > 0 ? total / this.leaves : 0;
@@ -95,6 +115,8 @@ export class LightTiles {
   private leaf(
     reaches: readonly LightReach[],
     list: readonly number[],
+    /** Entries of `list` in use. */
+    count: number,
     x: number,
     y: number,
     w: number,
@@ -105,23 +127,25 @@ export class LightTiles {
     depth: number,
     o: LightTileOptions,
   ): number {
-    if (list.length > o.splitAbove && size > 1) {
+    if (count > o.splitAbove && size > 1) {
       while (this.scratch.length <= depth) this.scratch.push([[], [], [], []]);
       const children = this.scratch[depth]!;
       const half = size >> 1;
       let total = 0;
       for (let k = 0; k < 4; k++) {
         const child = children[k]!;
-        child.length = 0;
         const kx = k & 1;
         const ky = k >> 1;
-        for (const i of list) {
-          this.setCell(x + 0.5 * kx * w, y + 0.5 * ky * h, 0.5 * w, 0.5 * h);
-          if (reachMeetsRect(reaches[i]!, this.cell)) child.push(i);
+        this.setCell(x + 0.5 * kx * w, y + 0.5 * ky * h, 0.5 * w, 0.5 * h);
+        let kept = 0;
+        for (let j = 0; j < count; j++) {
+          const i = list[j]!;
+          if (reachMeetsRect(reaches[i]!, this.cell)) child[kept++] = i;
         }
         total += this.leaf(
           reaches,
           child,
+          kept,
           x + 0.5 * kx * w,
           y + 0.5 * ky * h,
           0.5 * w,
@@ -137,22 +161,22 @@ export class LightTiles {
     }
     this.leaves++;
     if (depth > 0) this.splitLeaves++;
-    this.maxPerTile = Math.max(this.maxPerTile, list.length);
+    this.maxPerTile = Math.max(this.maxPerTile, count);
     const offset = this.length;
-    if (this.list.length < offset + list.length) {
-      const grown = new Float32Array(Math.max(2 * this.list.length, offset + list.length));
+    if (this.list.length < offset + count) {
+      const grown = new Float32Array(Math.max(2 * this.list.length, offset + count));
       grown.set(this.list.subarray(0, offset));
       this.list = grown;
     }
-    for (let k = 0; k < list.length; k++) this.list[offset + k] = list[k]!;
-    this.length += list.length;
+    for (let k = 0; k < count; k++) this.list[offset + k] = list[k]!;
+    this.length += count;
     for (let j = gy; j < gy + size; j++) {
       for (let i = gx; i < gx + size; i++) {
         const c = 2 * (j * this.grid + i);
         this.header[c] = offset;
-        this.header[c + 1] = list.length;
+        this.header[c + 1] = count;
       }
     }
-    return list.length;
+    return count;
   }
 }
