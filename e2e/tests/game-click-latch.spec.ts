@@ -9,7 +9,11 @@ import { openLobby, quickPlay } from '../support/game-helpers.js';
 const FRAME_MS = 150;
 const PRESS_MS = 20;
 const PRESSES = 20;
-/** Between presses: longer than the shot interval (150 ms) and enough for energy to come back. */
+/**
+ * Least time between presses: longer than the shot interval (150 ms) and enough for energy to come
+ * back. On a loaded machine frames run slower than FRAME_MS; the gap then grows to 2.5 frames so
+ * that each frame still sees at most one press (what is tested is a press lost inside one frame).
+ */
 const GAP_MS = 400;
 
 async function slowFrames(page: Page): Promise<void> {
@@ -58,7 +62,7 @@ async function pressAll(page: Page, press: () => Promise<void>) {
   const before = await predicted(page);
   for (let i = 0; i < PRESSES; i++) {
     await press();
-    await page.waitForTimeout(GAP_MS);
+    await page.waitForTimeout(Math.max(GAP_MS, 2.5 * (await medianFrameMs(page))));
   }
   await expect.poll(async () => (await predicted(page)).inFlight, { timeout: 10_000 }).toBe(0);
   const after = await predicted(page);
