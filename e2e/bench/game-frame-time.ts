@@ -31,7 +31,7 @@ const bots = Number(flags.bots);
 type Hook = {
   __game: {
     frame(): { characters: unknown[] } | null;
-    stats: { frames: number; lastFrameMs: number; frameTimes: number[] };
+    stats: { frames: number; lastFrameMs: number; frameTimes: readonly number[] };
     state(): { setSetting(key: 'gi', value: boolean): void };
   };
 };
@@ -76,7 +76,8 @@ try {
         }
       });
   });
-  await page.goto(server.url('/'));
+  // `?debug` turns on the client's debug handle, `window.__game` (apps/game/src/debug/).
+  await page.goto(server.url('/?debug'));
   await page.getByRole('button', { name: 'Quick play' }).click();
   await page.waitForFunction(
     () => (window as unknown as { __game: { stats: { frames: number } } }).__game.stats.frames > 5,
@@ -87,9 +88,9 @@ try {
   );
   /** Frame times over `secs` seconds from now, with characters on screen and HUD CPU sampled. */
   const measure = async (secs: number) => {
-    await page.evaluate(() => {
-      (window as unknown as Hook).__game.stats.frameTimes.length = 0;
+    const first = await page.evaluate(() => {
       (window as unknown as { __mainThreadMs: number[] }).__mainThreadMs.length = 0;
+      return (window as unknown as Hook).__game.stats.frames;
     });
     const seen: number[] = [];
     const cpu: number[] = [];
@@ -102,8 +103,11 @@ try {
       seen.push(sample.characters);
       cpu.push(sample.cpu);
     }
-    // frameTimes keeps the last 600 frames: plenty at these frame rates.
-    const times = await page.evaluate(() => [...(window as unknown as Hook).__game.stats.frameTimes]);
+    // frameTimes keeps the last 600 frames (plenty at these frame rates): take the window's ones.
+    const times = await page.evaluate((since) => {
+      const { frames, frameTimes } = (window as unknown as Hook).__game.stats;
+      return frameTimes.slice(Math.max(0, frameTimes.length - (frames - since)));
+    }, first);
     const main = await page.evaluate(() => [
       ...(window as unknown as { __mainThreadMs: number[] }).__mainThreadMs,
     ]);

@@ -41,9 +41,16 @@ export function frameCharacters(page: Page) {
   });
 }
 
-/** Opens the landing page of the game served by `server`, with a name already typed. */
+/**
+ * Opens the landing page of the game served by `server`, with a name already typed and the
+ * client's debug handle (`window.__game`, apps/game/src/debug/debug-handle.ts) turned on for every
+ * page this `page` loads (invite links included).
+ */
 export async function openLobby(page: Page, server: RunningServer, name: string, query = ''): Promise<void> {
-  await page.addInitScript((n) => localStorage.setItem('decla.red/name', n), name);
+  await page.addInitScript((n) => {
+    localStorage.setItem('decla.red/name', n);
+    localStorage.setItem('decla.red/debug', '1');
+  }, name);
   await page.goto(server.url(`/${query}`));
 }
 

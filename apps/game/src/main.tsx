@@ -3,7 +3,7 @@ import { createRoot } from 'react-dom/client';
 import { App } from './app/App.js';
 import { createServices } from './app/services.js';
 import { ServicesProvider } from './app/services-context.js';
-import { installTestHook } from './app/test-hook.js';
+import { createDebugHandle, debugRequested } from './debug/debug-handle.js';
 import './styles.css';
 import { applyPaletteToCss } from './world/palette.js';
 
@@ -11,7 +11,9 @@ const services = createServices(
   window.location.href,
   import.meta.env['VITE_SERVER_URL'] as string | undefined,
 );
-installTestHook(services);
+if (debugRequested(window.location.href, safeLocalStorage())) {
+  (window as unknown as { __game: unknown }).__game = createDebugHandle(services);
+}
 applyPaletteToCss(document.documentElement.style);
 
 const root = document.getElementById('root');
@@ -23,3 +25,11 @@ createRoot(root).render(
     </ServicesProvider>
   </StrictMode>,
 );
+
+function safeLocalStorage(): Storage | null {
+  try {
+    return window.localStorage;
+  } catch {
+    return null;
+  }
+}

@@ -1,5 +1,6 @@
 import { SoundEngine } from '../audio/sound-engine.js';
 import { GameSession } from '../connection/session.js';
+import { FrameStats } from '../frame/frame-stats.js';
 import { resolveServerUrl } from '../lobby/server-url.js';
 import { createGameStore, type GameStore } from '../store/game-store.js';
 
@@ -8,6 +9,8 @@ export interface Services {
   readonly store: GameStore;
   readonly sound: SoundEngine;
   readonly serverUrl: string;
+  /** Frame statistics the game loop records (frame times, own shots and hits). */
+  readonly frameStats: FrameStats;
   session: GameSession | null;
   /** Joins a room by id, or quick-plays with null; resolves when joined (errors land in the store). */
   join(roomId: string | null): Promise<void>;
@@ -23,6 +26,7 @@ export function createServices(pageUrl: string, envServerUrl: string | undefined
     store,
     sound,
     serverUrl: resolveServerUrl(pageUrl, envServerUrl),
+    frameStats: new FrameStats(),
     session: null,
     join: (roomId) => enter(roomId, false),
     createPrivate: () => enter(null, true),

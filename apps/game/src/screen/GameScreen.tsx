@@ -22,7 +22,7 @@ export function GameScreen() {
   const minimapRef = useRef<HTMLCanvasElement>(null);
   const [index] = useState(() => new SceneIndex());
   const loopRef = useRef<GameLoop | null>(null);
-  const scalesRef = useRef(() => ({ distanceScale: 0, lightsScale: 0 }));
+  const scalesRef = useRef(() => ({ distanceScale: 0, lightsScale: 0, giCascades: 0 }));
   const gi = useGameStore((s) => s.settings.gi);
   useEffect(() => {
     const root = rootRef.current;

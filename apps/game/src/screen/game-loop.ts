@@ -1,5 +1,4 @@
 import type { Services } from '../app/services.js';
-import { renderStats } from '../app/test-hook.js';
 import { playEvents } from '../audio/game-feedback.js';
 import { InputController } from '../controls/input-controller.js';
 import { fairView, worldToScreen } from '../frame/camera.js';
@@ -8,6 +7,7 @@ import { MinimapView } from '../hud/minimap.js';
 import { WorldHud } from '../hud/world-hud.js';
 import { KILL_FEED_MS } from '../store/game-store.js';
 import type { SceneIndex } from '../world/scene-index.js';
+import type { LayerStats } from '../world/WorldScene.js';
 import { drawOverlay } from './overlay.js';
 
 /** How often the client reports its frame rate and render scales (server metrics). */
@@ -48,7 +48,7 @@ export class GameLoop {
     private readonly services: Services,
     private readonly el: LoopElements,
     private readonly index: SceneIndex,
-    private readonly scales: () => { distanceScale: number; lightsScale: number },
+    private readonly scales: () => LayerStats,
   ) {
     this.overlay = el.overlay.getContext('2d');
     this.hud = new WorldHud(el.hud);
@@ -66,10 +66,8 @@ export class GameLoop {
           canVibrate: settings.vibration && this.input.usedTouch && typeof navigator.vibrate === 'function',
           vibrate: (ms) => navigator.vibrate(ms),
         });
+        services.frameStats.countEvents(events, selfId);
         for (const e of events) {
-          if (e.type === 'shot' && e.shooterId === selfId) renderStats.shotsFired++;
-          if (e.type === 'hit' && e.targetId === selfId) renderStats.hitsTaken++;
-          if (e.type === 'hit' && e.shooterId === selfId) renderStats.hitsLanded++;
           if (e.type === 'point') store.getState().addPopup(String(e.planetId), e.team, performance.now());
           if (e.type === 'kill') store.getState().killed(e.killerId, e.victimId, selfId, performance.now());
         }
@@ -114,10 +112,7 @@ export class GameLoop {
     }
     state.prunePopups(now - 2000);
     state.pruneKillFeed(now - KILL_FEED_MS);
-    renderStats.frames++;
-    renderStats.lastFrameMs = performance.now() - start;
-    renderStats.frameTimes.push(dt);
-    if (renderStats.frameTimes.length > 600) renderStats.frameTimes.shift();
+    this.services.frameStats.recordFrame(dt, performance.now() - start, this.scales().giCascades);
     this.statsFrames++;
     // The first report comes after 2 s so the scoreboard shows your ping early; then every 15 s.
     const due = this.statsReports === 0 ? FIRST_STATS_MS : STATS_INTERVAL_MS;
@@ -125,7 +120,7 @@ export class GameLoop {
       const fps = (this.statsFrames * 1000) / (now - this.statsSince);
       const { distanceScale, lightsScale } = this.scales();
       session.sendStats(fps, distanceScale, lightsScale);
-      renderStats.statsSent++;
+      this.services.frameStats.reportSent();
       this.statsReports++;
       this.statsFrames = 0;
       this.statsSince = now;

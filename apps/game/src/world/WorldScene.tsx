@@ -15,7 +15,6 @@ import type {
   MetaCircle as MetaCircleShape,
   Polygon as PolygonShape,
 } from 'three-sdf2d';
-import { renderStats } from '../app/test-hook.js';
 import type { FrameState, ProjectileFrame } from '../frame/frame.js';
 import { ownershipColor, TEAM_CSS } from './palette.js';
 import type { SceneIndex } from './scene-index.js';
@@ -174,25 +173,30 @@ function FrameDriver({
   return null;
 }
 
+/** What the SDF layer reports about its last frame: adaptive render scales and GI cascades run. */
+export interface LayerStats {
+  distanceScale: number;
+  lightsScale: number;
+  giCascades: number;
+}
+
 export interface WorldSceneProps {
   index: SceneIndex;
   /** Advances the game for this frame and returns what to draw (null before the first state). */
   onFrame(now: number, size: { width: number; height: number }): FrameState | null;
-  /** Receives the layer's render scales (for the server's metrics). */
-  scalesRef: { current: () => { distanceScale: number; lightsScale: number } };
+  /** Receives a reader of the layer's render scales and GI cascades (metrics, frame statistics). */
+  scalesRef: { current: () => LayerStats };
   /** Global illumination: lamps and projectiles become emitters (the "GI" graphics setting). */
   gi?: boolean;
 }
 
 function Scales({ scalesRef }: Pick<WorldSceneProps, 'scalesRef'>) {
   const controller = useSdfLayerController();
-  // Whether GI really runs (it is unavailable without float render targets): for tests.
-  useFrame(() => {
-    renderStats.giCascades = controller.sdf.stats.giCascades;
-  });
   scalesRef.current = () => ({
     distanceScale: controller.sdf.settings.distanceScale,
     lightsScale: controller.sdf.settings.lightsScale,
+    // Whether GI really runs (it is unavailable without float render targets).
+    giCascades: controller.sdf.stats.giCascades,
   });
   return null;
 }

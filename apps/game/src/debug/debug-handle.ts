@@ -1,25 +1,18 @@
+import type { Services } from '../app/services.js';
 import type { FrameState } from '../frame/frame.js';
-import type { Services } from './services.js';
+import type { FrameStatsView } from '../frame/frame-stats.js';
 
-/** Frame statistics the game screen records for tests and the benchmark. */
-export const renderStats = {
-  frames: 0,
-  lastFrameMs: 0,
-  frameTimes: [] as number[],
-  /** Shots the own character fired (predicted: counted when drawn), hits it took and landed. */
-  shotsFired: 0,
-  hitsTaken: 0,
-  hitsLanded: 0,
-  statsSent: 0,
-  /** Radiance cascades the world's last frame ran (0: direct lighting only; see the GI setting). */
-  giCascades: 0,
-};
+/** localStorage key that turns the debug handle on for every page load of this origin. */
+export const DEBUG_STORAGE_KEY = 'decla.red/debug';
 
 /**
- * `window.__game`: read-only access to the store and the current frame for browser tests, plus
- * `dropConnection()` to simulate a network drop. Harmless in production (no secrets, no cheats).
+ * `window.__game`, the client's debug handle: read access to the store, the current frame, the
+ * connection and the frame statistics, plus `dropConnection()` to rehearse a network drop. It is
+ * off unless asked for (see {@link debugRequested}); browser tests and the frame-time benchmark
+ * turn it on. It holds no secrets and gives no advantage: everything it shows is on screen or in
+ * the messages the client receives anyway.
  */
-export interface GameTestHook {
+export interface DebugHandle {
   state(): ReturnType<Services['store']['getState']>;
   frame(): FrameState | null;
   selfId(): string | null;
@@ -30,14 +23,27 @@ export interface GameTestHook {
   predictedShots(): { inFlight: number; matched: number; refused: number };
   /** Projectiles in the received state, and other players' ones the client flies (remote-projectiles.ts). */
   projectiles(): { schema: number; flown: number };
-  stats: typeof renderStats;
+  /** A fresh copy of the frame statistics at each read. */
+  readonly stats: FrameStatsView;
   /** Closes the socket like a network drop; `spoil` also breaks the reconnection token so it fails. */
   dropConnection(spoil?: boolean): void;
   serverUrl: string;
 }
 
-export function installTestHook(services: Services): void {
-  const hook: GameTestHook = {
+/** Whether the page asked for the debug handle: `?debug` in its URL, or the localStorage flag set. */
+export function debugRequested(pageUrl: string, storage: Pick<Storage, 'getItem'> | null): boolean {
+  if (new URL(pageUrl).searchParams.has('debug')) return true;
+  try {
+    return storage?.getItem(DEBUG_STORAGE_KEY) === '1';
+  } catch {
+    // Storage can be blocked (privacy settings); then only the query turns it on.
+    return false;
+  }
+}
+
+/** Builds the debug handle over the page's services (reads them at call time, never copies). */
+export function createDebugHandle(services: Services): DebugHandle {
+  return {
     state: () => services.store.getState(),
     frame: () => services.session?.frame ?? null,
     selfId: () => services.session?.selfId ?? null,
@@ -51,7 +57,9 @@ export function installTestHook(services: Services): void {
       schema: services.session?.room.state?.projectiles?.size ?? 0,
       flown: services.session?.remote?.size ?? 0,
     }),
-    stats: renderStats,
+    get stats() {
+      return services.frameStats.view();
+    },
     dropConnection: (spoil = false) => {
       const room = services.session?.room;
       if (!room) return;
@@ -65,5 +73,4 @@ export function installTestHook(services: Services): void {
     },
     serverUrl: services.serverUrl,
   };
-  (window as unknown as { __game: GameTestHook }).__game = hook;
 }
