@@ -17,7 +17,6 @@ export {
   worldSizeFor,
 } from './config/room-options.js';
 export { FLAGS, parseServerConfig, type ServerConfig, usage } from './config/server-config.js';
-export { GameMetrics, gameMetrics } from './http/metrics.js';
 export {
   type InstalledRoutes,
   installRoutes,
@@ -34,6 +33,7 @@ export {
 } from './lifecycle/logger.js';
 export { guardMatchmaking, type MatchmakingGuardOptions } from './lifecycle/matchmaking.js';
 export { installProcessGuard } from './lifecycle/process-guard.js';
+export { GameMetrics, gameMetrics } from './metrics/metrics.js';
 export { GameRoom } from './room/GameRoom.js';
 export type { RoomMetadata } from './room/metadata.js';
 export { createGameServer, type GameServer, type GameServerOptions } from './server.js';

@@ -13,7 +13,7 @@ import {
 import type { Counter } from 'prom-client';
 import type { OpsConfig } from '../src/config/ops-config.js';
 import type { GameRoomOptions } from '../src/config/room-options.js';
-import { gameMetrics } from '../src/http/metrics.js';
+import { gameMetrics } from '../src/metrics/metrics.js';
 import { GameRoom } from '../src/room/GameRoom.js';
 import type { Session } from '../src/room/session.js';
 import { createGameServer, type GameServer } from '../src/server.js';

@@ -9,7 +9,7 @@ import {
   type ViewRect,
   type World,
 } from '@decla-red/game-core';
-import { gameMetrics } from '../src/http/metrics.js';
+import { gameMetrics } from '../src/metrics/metrics.js';
 import { type ClientsContext, patchClients, updateInterest, viewRectOf } from '../src/room/clients.js';
 import { drain, receive } from '../src/room/inbox.js';
 import { Session } from '../src/room/session.js';

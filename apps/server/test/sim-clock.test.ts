@@ -1,6 +1,6 @@
 import { createSimulation } from '@decla-red/game-core';
 import { describe, expect, it, vi } from 'vitest';
-import { GameMetrics } from '../src/http/metrics.js';
+import { GameMetrics } from '../src/metrics/metrics.js';
 import { MAX_CATCH_UP_MS, SimClock } from '../src/room/sim-clock.js';
 
 describe('SimClock', () => {

@@ -4,9 +4,9 @@ import { ROOM_NAME, type RoomListing } from '@decla-red/game-core';
 import type express from 'express';
 import { asError, serverLogger } from '../lifecycle/logger.js';
 import type { AddressBudget } from '../limits/address-budget.js';
+import { gameMetrics } from '../metrics/metrics.js';
 import { budgetKey, clientAddress, type TrustProxy, trustFunction } from '../net/client-address.js';
 import type { RoomMetadata } from '../room/metadata.js';
-import { gameMetrics } from './metrics.js';
 import { RoomsFeed } from './rooms-feed.js';
 import { serveStatic, staticRoots } from './static.js';
 

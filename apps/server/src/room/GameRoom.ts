@@ -15,8 +15,8 @@ import {
   type ResolvedRoomOptions,
   resolveRoomOptions,
 } from '../config/room-options.js';
-import { gameMetrics } from '../http/metrics.js';
 import { serverLogger } from '../lifecycle/logger.js';
+import { gameMetrics } from '../metrics/metrics.js';
 import { phasedPatchTimer } from './cadence.js';
 import {
   type ClientsContext,

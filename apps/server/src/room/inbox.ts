@@ -8,7 +8,7 @@ import {
   type Simulation,
   validateClientMessage,
 } from '@decla-red/game-core';
-import type { GameMetrics } from '../http/metrics.js';
+import type { GameMetrics } from '../metrics/metrics.js';
 import type { Session } from './session.js';
 
 /** Client message types the room accepts. */

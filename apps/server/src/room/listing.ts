@@ -1,5 +1,5 @@
 import type { Simulation } from '@decla-red/game-core';
-import type { GameMetrics } from '../http/metrics.js';
+import type { GameMetrics } from '../metrics/metrics.js';
 import { metadataChanged, type RoomMetadata, roomMetadata } from './metadata.js';
 
 /**

@@ -1,5 +1,5 @@
 import type { SimEvent, Simulation } from '@decla-red/game-core';
-import type { GameMetrics } from '../http/metrics.js';
+import type { GameMetrics } from '../metrics/metrics.js';
 
 /** Most wall time handed to the simulation at once; beyond it the backlog is dropped, not replayed. */
 export const MAX_CATCH_UP_MS = 250;
