@@ -1,30 +1,22 @@
-import {
-  FAIR_VIEW_AREA,
-  LAMP_RADIUS,
-  MAX_SHOT_STRENGTH,
-  PROJECTILE_RADIUS,
-  planetOutline,
-} from '@decla-red/game-core';
+import { FAIR_VIEW_AREA, LAMP_RADIUS, planetOutline } from '@decla-red/game-core';
 import { useFrame } from '@react-three/fiber';
 import { memo, useMemo, useRef, useSyncExternalStore } from 'react';
 import { Circle, CircleLight, MetaCircle, Polygon, SdfScene, useSdfLayerController } from 'react-sdf2d';
 import { Color, SRGBColorSpace, Vector2 } from 'three';
 import type {
   CircleLight as CircleLightShape,
-  Circle as CircleShape,
   MetaCircle as MetaCircleShape,
   Polygon as PolygonShape,
 } from 'three-sdf2d';
-import type { FrameState, ProjectileFrame } from '../frame/frame.js';
+import type { FrameState } from '../frame/frame.js';
 import { ownershipColor, TEAM_CSS } from './palette.js';
+import { GlowingProjectiles, Projectiles } from './projectile-drawables.js';
 import type { SceneIndex } from './scene-index.js';
 
 /** Outline segments per planet: one GPU polygon type for all planets, close to the collision shape. */
 const PLANET_SEGMENTS = 28;
 /** Light reach (three-sdf2d intensity, world units) per unit of a lamp's intensity. */
 const LAMP_REACH = 180;
-/** Projectile lights are pooled: no React work when shots come and go. */
-const PROJECTILE_POOL = 48;
 /** GI mode: cascade-0 probe spacing in pixels (see the settings below). */
 const GI_PROBE_SPACING = 8;
 /**
@@ -34,8 +26,6 @@ const GI_PROBE_SPACING = 8;
  */
 const GI_LAMP_RADIUS = 2 * LAMP_RADIUS;
 const LAMP_EMISSION = 4;
-/** GI mode: a projectile is a glowing disc of its game radius, radiance 2–4 by its strength. */
-const PROJECTILE_EMISSION = 2;
 
 const scratch = new Color();
 const srgb = (rgb: readonly number[]) =>
@@ -96,63 +86,6 @@ const Character = memo(function Character({ id, index }: { id: string; index: Sc
     </>
   );
 });
-
-/**
- * The pooled drawables of the frame's projectiles: each frame, one per projectile gets `show(item, p)`
- * and the rest of the pool is hidden (a fixed pool, so React never mounts shapes mid-game).
- */
-function useProjectilePool<T extends { visible: boolean }>(
-  index: SceneIndex,
-  show: (item: T, p: ProjectileFrame) => void,
-): (item: T | null, i: number) => void {
-  const refs = useRef<(T | null)[]>([]);
-  useFrame(() => {
-    const list = index.frame?.projectiles ?? [];
-    for (let i = 0; i < PROJECTILE_POOL; i++) {
-      const item = refs.current[i];
-      if (!item) continue;
-      const p = list[i];
-      item.visible = p !== undefined;
-      if (p) show(item, p);
-    }
-  }, -1);
-  return (item, i) => {
-    refs.current[i] = item;
-  };
-}
-
-/** Projectiles as small team-coloured lights, from a fixed pool (hidden when unused). */
-function Projectiles({ index }: { index: SceneIndex }) {
-  const attach = useProjectilePool<CircleLightShape>(index, (light, p) => {
-    light.center.set(p.x, p.y);
-    light.intensity = 20 + p.strength * 3;
-    light.color.set(TEAM_CSS[p.team === 1 ? 1 : 0]).multiplyScalar(3);
-  });
-  return (
-    <>
-      {Array.from({ length: PROJECTILE_POOL }, (_, i) => (
-        <CircleLight key={i} ref={(light) => attach(light, i)} visible={false} intensity={20} />
-      ))}
-    </>
-  );
-}
-
-/** GI mode: projectiles as small glowing discs (emitters of the radiance cascades), pooled too. */
-function GlowingProjectiles({ index }: { index: SceneIndex }) {
-  const attach = useProjectilePool<CircleShape>(index, (disc, p) => {
-    disc.center.set(p.x, p.y);
-    disc.emission.set(TEAM_CSS[p.team === 1 ? 1 : 0]);
-    disc.color.copy(disc.emission);
-    disc.emissionIntensity = PROJECTILE_EMISSION * (1 + p.strength / MAX_SHOT_STRENGTH);
-  });
-  return (
-    <>
-      {Array.from({ length: PROJECTILE_POOL }, (_, i) => (
-        <Circle key={i} ref={(disc) => attach(disc, i)} visible={false} radius={PROJECTILE_RADIUS} />
-      ))}
-    </>
-  );
-}
 
 /** Runs the game's per-frame work before the layer renders and keeps the view on the camera. */
 function FrameDriver({
