@@ -11,23 +11,21 @@ import {
   createSimulation,
   GameState,
   inputFrame,
-  MINIMAP_UNIT,
   Rng,
   SelfState,
   type SimEvent,
   type Simulation,
-  VIEW_CAPS,
-  type ViewCaps,
   type ViewRect,
   viewFocus,
 } from '@decla-red/game-core';
 import { worldSizeFor } from '../src/config/room-options.js';
-import { CADENCE, type Cadence, duePatchMessages } from '../src/room/cadence.js';
+import { duePatchMessages } from '../src/room/cadence.js';
 import { compactEvent, directionsFor, eventsFor } from '../src/room/fanout.js';
 import { ClientInterest } from '../src/room/interest.js';
 import { minimapFor } from '../src/room/minimap.js';
 import { StateSync } from '../src/room/state-sync.js';
 import { visibleEntities } from '../src/room/visibility.js';
+import type { BandwidthProfile } from './bandwidth-profiles.js';
 import { percentile } from './stats.js';
 
 // msgpackr is what Colyseus packs messages with; take the copy @colyseus/core resolves.
@@ -39,45 +37,6 @@ const packr = new Packr({ useRecords: false });
 /** A message frame: the ROOM_DATA code, the packed type and the packed payload. */
 const messageBytes = (type: string, payload: unknown) =>
   1 + packr.pack(type).byteLength + packr.pack(payload).byteLength;
-
-/** One way of spending bytes: update rates and view caps. */
-export interface BandwidthProfile {
-  readonly name: string;
-  readonly cadence: Cadence;
-  readonly caps: ViewCaps;
-  /** World units per minimap coordinate step. */
-  readonly minimapUnit: number;
-  /**
-   * `slim`: the room's events (room/fanout.ts: at most `MAX_NEARBY_EVENTS_PER_PATCH` nearby
-   * ones, shooter-only fields only to the shooter) and no projectiles flying away from the screen
-   * (room/visibility.ts); `full`: every nearby event with every field, every projectile in the margin.
-   */
-  readonly fanout: 'slim' | 'full';
-}
-
-/** What the room sends now (room/cadence.ts, game-core's view caps). */
-export const CURRENT_PROFILE: BandwidthProfile = {
-  name: 'now',
-  cadence: CADENCE,
-  caps: VIEW_CAPS,
-  minimapUnit: MINIMAP_UNIT,
-  fanout: 'slim',
-};
-
-/** The rates on main before the event and projectile fan-out cuts (cadence as now, full fan-out). */
-export const MAIN_PROFILE: BandwidthProfile = { ...CURRENT_PROFILE, name: 'main', fanout: 'full' };
-
-/**
- * The rates before the bandwidth work: view margin 1.2 with 48 characters, arrows at 5 Hz to 24
- * per team, projectile refresh at 5 Hz, every character every patch, minimap in 10-unit steps.
- */
-export const BEFORE_PROFILE: BandwidthProfile = {
-  name: 'before',
-  cadence: { directions: 4, projectileRefresh: 4, offScreenCharacter: 1 },
-  caps: { margin: 1.2, characters: 48, projectiles: 96, directionsPerTeam: 24 },
-  minimapUnit: 10,
-  fanout: 'full',
-};
 
 /** Events as the room sent them before room/fanout.ts dropped the shooter-only fields for others. */
 function fullEvent(event: SimEvent): Record<string, unknown> {

@@ -3,14 +3,13 @@
  * and the bandwidth model (bench/bandwidth.ts) of every profile on identical simulated games, so
  * their comparison holds however loaded the machine is. Both print their tables.
  */
+import { type ModelWindow, modelBandwidth } from './bandwidth.js';
 import {
   type BandwidthProfile,
   BEFORE_PROFILE,
   CURRENT_PROFILE,
   MAIN_PROFILE,
-  type ModelWindow,
-  modelBandwidth,
-} from './bandwidth.js';
+} from './bandwidth-profiles.js';
 import { physicsMatrix } from './physics.js';
 import { table } from './stats.js';
 

@@ -8,7 +8,7 @@ import { ROOM_NAME } from '@decla-red/game-core';
 import { createLogger, setServerLogger } from '../src/lifecycle/logger.js';
 import { GameRoom } from '../src/room/GameRoom.js';
 import { createGameServer } from '../src/server.js';
-import { BEFORE_PROFILE, CURRENT_PROFILE, MAIN_PROFILE } from './bandwidth.js';
+import { BEFORE_PROFILE, CURRENT_PROFILE, MAIN_PROFILE } from './bandwidth-profiles.js';
 import { ClientFleet, type LoadLevel, runLevel } from './load.js';
 import { loadLevelTable } from './load-table.js';
 import { reportModel, reportPhysics } from './offline.js';

@@ -1,5 +1,6 @@
 import { describe, expect, test } from 'vitest';
-import { CURRENT_PROFILE, modelBandwidth } from '../bench/bandwidth.js';
+import { modelBandwidth } from '../bench/bandwidth.js';
+import { CURRENT_PROFILE } from '../bench/bandwidth-profiles.js';
 
 // The bench's deterministic bandwidth model (simulated clock, Colyseus' real encoder): bytes, not
 // time, so the figures are the same on any machine. One seed each keeps it to a few seconds; the
