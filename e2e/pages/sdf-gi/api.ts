@@ -8,6 +8,8 @@ export interface GiRenderOptions {
   settings?: Partial<Record<keyof SdfSettings, unknown>>;
   /** emissionIntensity of the scene's emitters. */
   intensity?: number;
+  /** Wall thickness of the `box` scene. */
+  thickness?: number;
   /** Renders before reading back (bounce light builds up over frames). */
   frames?: number;
   width?: number;

@@ -17,6 +17,8 @@ export interface GiScene {
 export interface SceneParameters {
   /** emissionIntensity of the scene's emitters. */
   intensity?: number;
+  /** Wall thickness of the `box` scene (world units, 1 px at 160×100). */
+  thickness?: number;
 }
 
 const wall = (x: number, y: number, w: number, h: number, color = 0xffffff) =>
@@ -43,6 +45,25 @@ export const scenes: Record<string, (p: SceneParameters) => GiScene> = {
       wall(100, 18, 64, 4),
       wall(70, 50, 4, 68),
       wall(130, 50, 4, 68),
+    ],
+  }),
+  // A closed box (outer 66–134 × 14–86, walls `thickness` thick inward), a bright emitter outside.
+  box: ({ intensity = 4, thickness = 8 }) => {
+    const t = thickness;
+    return {
+      drawables: [
+        new Circle(new Vector2(20, 50), 8, { emission: new Color(1, 1, 1), emissionIntensity: intensity }),
+        wall(100, 86 - t / 2, 68, t),
+        wall(100, 14 + t / 2, 68, t),
+        wall(66 + t / 2, 50, t, 72),
+        wall(134 - t / 2, 50, t, 72),
+      ],
+    };
+  },
+  // A small bright emitter alone on a plain floor (rings of the cascades show around it).
+  spot: ({ intensity = 8 }) => ({
+    drawables: [
+      new Circle(new Vector2(80, 50), 3, { emission: new Color(1, 1, 1), emissionIntensity: intensity }),
     ],
   }),
   // The occluder scene with its emitter made of three melted MetaCircles (a smooth union).

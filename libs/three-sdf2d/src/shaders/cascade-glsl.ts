@@ -61,18 +61,27 @@ const float TAU = 6.283185307;
  * the solid (lit false): which face it came through is unknown there, and a start near a thin
  * wall's far face would read that face's light (bounce) into the room behind it.
  */
-vec3 surfaceRadiance(vec2 x, vec2 dir, bool lit) {
+vec3 surfaceRadiance(vec2 x, vec2 dir, float d, bool lit) {
   vec2 uv = fieldUv(x);
   vec3 emitted = sdfDecodeEmission(texture(u_emissionField, uv));
   if (!lit) return emitted;
   vec3 albedo = texture(u_colorField, uv).rgb;
-  // Last frame's light a probe spacing back along the ray: the side the ray came from (the
-  // probes inside the solid hold light from its other sides too, and a thin wall must not pass it).
-  vec2 probeUv = (x - dir * u_spacing0 - gridOrigin()) / (u_spacing0 * vec2(u_probes0));
+  // Last frame's light 1.5 probe spacings out along the surface's normal (the field's gradient,
+  // or back along the ray where it has none): the side the ray came from. The bilinear read
+  // spans one spacing either way, so all four probes it mixes lie outside the solid; read one
+  // spacing back along the ray instead, an oblique ray or a wall thinner than two spacings mixed
+  // in a probe inside the wall, which holds the light of the wall's other face (bounce through
+  // 8–16 px walls at 6-px probes: 16 levels inside a closed box).
   vec2 lightUv = min(max(x / u_viewSize + 0.5, 0.0) * u_lightUvScale, u_lightUvClamp);
   // Uniform branches: a frame without bounce or injected lights skips those reads.
   vec3 incoming = vec3(0.0);
-  if (u_bounce > 0.0) incoming += u_bounce * texture(u_previous, probeUv).rgb;
+  if (u_bounce > 0.0) {
+    vec2 e = vec2(0.25 * u_spacing0, 0.0);
+    vec2 g = vec2(field(x + e.xy), field(x + e.yx)) - d;
+    vec2 normal = dot(g, g) > 1e-12 ? normalize(g) : -dir;
+    vec2 probeUv = (x + normal * (1.5 * u_spacing0) - gridOrigin()) / (u_spacing0 * vec2(u_probes0));
+    incoming += u_bounce * texture(u_previous, probeUv).rgb;
+  }
   if (u_inject > 0.0) incoming += u_inject * texture(u_light, lightUv).rgb;
   return emitted + albedo * incoming;
 }
@@ -86,7 +95,7 @@ vec4 march(vec2 from, vec2 dir, float len) {
     // Nothing lies outside the view: a ray leaving it sees darkness.
     if (any(greaterThan(abs(x), bound))) return vec4(0.0, 0.0, 0.0, 1.0);
     float d = field(x);
-    if (d < u_hitEpsilon) return vec4(surfaceRadiance(x, dir, s > 0 || d >= 0.0), 0.0);
+    if (d < u_hitEpsilon) return vec4(surfaceRadiance(x, dir, d, s > 0 || d >= 0.0), 0.0);
     t += max(d, u_minStep);
     if (t >= len) return vec4(0.0, 0.0, 0.0, 1.0);
   }
