@@ -153,14 +153,7 @@ export function crossing(
       }
     }
     if (now % 25 === 0) {
-      const frame: InputFrame = {
-        seq: seq++,
-        moveX: 0,
-        moveY: 0,
-        aimX: aim.x,
-        aimY: aim.y,
-        shoot: trigger !== null,
-      };
+      const frame = inputFrame({ seq: seq++, aimX: aim.x, aimY: aim.y, shoot: trigger !== null });
       if (seen) frame.viewTick = trigger ?? seen.tick;
       trigger = null;
       recent.push(frame);

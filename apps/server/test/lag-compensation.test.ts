@@ -206,14 +206,7 @@ async function agreement(rewind: boolean, seconds: number) {
       if (now - lastSend > 50) stalls.push(now);
       lastSend = now;
       const seen = view(now);
-      const frame: InputFrame = {
-        seq: seq++,
-        moveX: 0,
-        moveY: 0,
-        aimX: aim.x,
-        aimY: aim.y,
-        shoot: trigger !== null,
-      };
+      const frame = inputFrame({ seq: seq++, aimX: aim.x, aimY: aim.y, shoot: trigger !== null });
       const tick = trigger?.tick ?? seen?.tick;
       if (tick !== undefined && rewind) frame.viewTick = tick;
       trigger = null;
