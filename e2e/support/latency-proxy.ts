@@ -8,17 +8,31 @@ import type { RunningServer } from './servers.js';
 export async function startLatencyProxy(target: RunningServer, oneWayMs: number): Promise<RunningServer> {
   const { hostname, port } = new URL(target.baseUrl);
   const sockets = new Set<Socket>();
-  /** Copies `from` to `to`, each chunk `oneWayMs` later than it arrived and never before the previous. */
+  /**
+   * Copies `from` to `to`, each chunk `oneWayMs` after it arrived, strictly in order: one queue
+   * and one timer per direction (separate timers per chunk may fire out of order when their due
+   * times meet, which corrupted chunked HTTP bodies: net::ERR_INVALID_CHUNKED_ENCODING).
+   */
   const delayed = (from: Socket, to: Socket) => {
-    let last = 0;
-    from.on('data', (chunk) => {
-      const at = Math.max(last, Date.now() + oneWayMs);
-      last = at;
-      setTimeout(() => {
-        if (!to.destroyed) to.write(chunk);
-      }, at - Date.now());
-    });
-    from.on('end', () => setTimeout(() => to.end(), Math.max(0, last - Date.now()) + 1));
+    const queue: { at: number; chunk: Buffer | null }[] = [];
+    let timer: NodeJS.Timeout | null = null;
+    const flush = () => {
+      timer = null;
+      while (queue.length > 0 && (queue[0]?.at ?? 0) <= Date.now()) {
+        const { chunk } = queue.shift() as { at: number; chunk: Buffer | null };
+        if (to.destroyed) continue;
+        if (chunk === null) to.end();
+        else to.write(chunk);
+      }
+      const next = queue[0];
+      if (next) timer = setTimeout(flush, Math.max(0, next.at - Date.now()));
+    };
+    const push = (chunk: Buffer | null) => {
+      queue.push({ at: Date.now() + oneWayMs, chunk });
+      if (timer === null) timer = setTimeout(flush, oneWayMs);
+    };
+    from.on('data', (chunk: Buffer) => push(chunk));
+    from.on('end', () => push(null));
     from.on('error', () => to.destroy());
   };
   const server = createServer((client) => {
