@@ -183,7 +183,9 @@ test('with 150 ms of latency the own shot is drawn in the frame after the click,
         `[${around.map((g) => g.toFixed(1)).join(', ')}] (0–255)`,
     );
     expect(atShot).toBeGreaterThan(4);
-    expect(atShot).toBeGreaterThan(sceneNoise * 3 + 1);
+    // Scene change between two earlier frames reads 0–11 levels here (the own name tag now sits
+    // above the character, toward an upward shot); the shot's own gain read 21–25 with it.
+    expect(atShot).toBeGreaterThan(sceneNoise * 1.5 + 1);
     expect([0, 1, 11]).toContain(brightest);
     expect(atShot).toBeGreaterThan(beside * 1.3);
   } finally {
